@@ -1,0 +1,130 @@
+// Airtime's simulation core: the C ABI shared by the WebAssembly module and the native build.
+//
+// Ownership and data flow
+// - One module instance holds one simulation. C++ owns every buffer named below; TypeScript reads and
+//   writes them through heap views made from the returned pointers. The module is built with a fixed
+//   heap (no memory growth), so a view stays valid for the life of the instance.
+// - Arguments too wide for a call travel through the "io" mailbox: TS writes doubles at sim_io_ptr()
+//   and then calls the function that reads them (sim_add_body, sim_add_joint, ...). Each function's
+//   comment gives its io layout. The layouts are mirrored in web/src/sim/abi.ts.
+// - Conventions: SI units, radians, Y up, gravity along -Y. Quaternions cross the ABI as (x, y, z, w)
+//   (three.js order); ODE's own (w, x, y, z) never leaves C++.
+// - Nothing here allocates after sim_finalize(): stepping, frames, snapshots and metrics reuse
+//   buffers sized at finalize time.
+#ifndef AIRTIME_SIM_H
+#define AIRTIME_SIM_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define SIM_ABI_VERSION 1
+#define SIM_IO_DOUBLES 512
+#define SIM_MAX_BODIES 24
+#define SIM_MAX_JOINTS 24
+#define SIM_MAX_DOFS 72
+#define SIM_MAX_STATICS 32
+
+// Frame: per body px py pz qx qy qz qw (floats), for rendering.
+#define SIM_FRAME_FLOATS_PER_BODY 7
+// State: per body px py pz qx qy qz qw vx vy vz wx wy wz (doubles), world frame, centre of mass.
+#define SIM_STATE_DOUBLES_PER_BODY 13
+
+// Shape kinds (io layouts below).
+#define SIM_SHAPE_CAPSULE 0 /* radius, length of the cylinder part, along the body's local Y */
+#define SIM_SHAPE_BOX 1     /* sx, sy, sz full side lengths */
+#define SIM_SHAPE_SPHERE 2  /* radius */
+
+// Joint kinds.
+#define SIM_JOINT_BALL 0
+#define SIM_JOINT_HINGE 1
+#define SIM_JOINT_UNIVERSAL 2
+
+// Status bits returned by sim_step and sim_status.
+#define SIM_STATUS_OK 0
+#define SIM_STATUS_BLOWN_UP 1   /* NaN, or speeds beyond any plausible motion: stepping stopped */
+#define SIM_STATUS_NOT_READY 2  /* sim_finalize has not run */
+
+// Metrics layout (doubles at sim_metrics_ptr()).
+#define SIM_METRIC_FIRST_WATER_TOUCH 0   /* time of first water contact, -1 before */
+#define SIM_METRIC_UPPER_SUBMERGED 1     /* time the upper body was all under water, -1 before */
+#define SIM_METRIC_ENTRY_COST 2          /* integral of body-axis angle from head-down vertical, rad*s */
+#define SIM_METRIC_ENTRY_ANGLE_TOUCH 3   /* body-axis angle from head-down vertical at first touch, rad */
+#define SIM_METRIC_ENTRY_ANGLE_MEAN 4    /* entry cost / window length, rad */
+#define SIM_METRIC_MAX_ENERGY 5          /* largest kinetic energy seen, J (diagnostic) */
+#define SIM_METRIC_COUNT 8
+
+int sim_abi_version(void);
+double* sim_io_ptr(void);
+const char* sim_last_error(void);
+
+// --- Building a scene. Call sim_begin, then the sim_add_* calls, then sim_finalize. ---
+
+// io: [0] dt, [1] gravity y, [2] contact ERP, [3] contact CFM, [4] blow-up speed limit (m/s),
+//     [5] solver: 0 for ODE's direct dWorldStep, n > 0 for dWorldQuickStep with n iterations.
+int sim_begin(void);
+// io: [0] shape, [1..3] shape dims, [4] mass, [5..7] inertia diag (body frame),
+//     [8..10] position of the centre of mass in the zero pose, [11] collides (0/1),
+//     [12] water drag normal Cd, [13] water drag axial Cd.  Returns the body index, or -1.
+int sim_add_body(void);
+// io: [0] kind, [1] parent, [2] child, [3..5] anchor (zero pose, world),
+//     [6] dof count n (ball 3, universal 2, hinge 1),
+//     then per dof i at 7 + 7*i: axis x y z (zero-pose frame, a unit axis), lo, hi, kp, kd,
+//     then at 7 + 7*n: torque limit (N*m, magnitude of the joint torque vector).
+// Returns the index of the joint's first dof, or -1.
+int sim_add_joint(void);
+// io: [0] shape (box or plane=3), [1..3] box size or plane normal, [4] plane offset or unused,
+//     [5..7] centre, [8] friction mu.  Returns the static's index, or -1.
+int sim_add_static(void);
+// io: [0] surface y, [1] density, [2] linear drag scale, [3] angular damping while submerged,
+//     [4] axis-from body a, [5] axis-from body b, [6] axis-to body, [7] upper-body count k,
+//     [8..8+k) body indices of the upper body.
+int sim_set_water(void);
+// io: [0] ankle-pitch dof left, [1] ankle-pitch dof right, [2] kp (rad per m of CoM error),
+//     [3] kd (rad per m/s), [4] max offset (rad), [5] heading body, [6] support body left,
+//     [7] support body right.
+int sim_set_balance_config(void);
+// Allocates every per-step buffer. Returns 0, or -1 with sim_last_error set.
+int sim_finalize(void);
+
+// --- Running. ---
+
+// io: [0] root x, [1] root y offset, [2] root z, [3] yaw (rad about +Y). Puts the character in its
+// zero pose at that placement, at rest, with controller state cleared and time 0.
+int sim_reset(void);
+// io: [0] duration (s), [1..1+n) target angle per dof (NaN keeps that dof's current target).
+// Each changed dof interpolates linearly from its current target value to the new one.
+int sim_set_targets(void);
+// io: [0] enabled (0/1), [1] CoM target forward of the support centre (m), [2] lateral (m).
+int sim_set_balance(void);
+// io: [0..n) per-dof gain scale (multiplies kp and kd; NaN keeps the current scale).
+int sim_set_gain_scale(void);
+int sim_step(int steps);
+int sim_status(void);
+double sim_time(void);
+int sim_step_count(void);
+int sim_body_count(void);
+int sim_dof_count(void);
+
+float* sim_frame_ptr(void);      // SIM_FRAME_FLOATS_PER_BODY * body count; filled by sim_write_frame
+void sim_write_frame(void);
+double* sim_state_ptr(void);     // SIM_STATE_DOUBLES_PER_BODY * body count; filled by sim_write_state
+void sim_write_state(void);
+int* sim_touch_ptr(void);        // per body 1 if touching a static this step; filled by sim_write_state
+double* sim_dof_angle_ptr(void); // current joint angle per dof; filled by sim_write_dof_angles
+void sim_write_dof_angles(void);
+double* sim_dof_target_ptr(void);// current interpolated target per dof; filled by sim_write_dof_angles
+double* sim_metrics_ptr(void);   // SIM_METRIC_COUNT doubles, updated every step
+
+// --- Snapshots: the whole state, bit for bit. ---
+int sim_snapshot_size(void);
+unsigned char* sim_snapshot_ptr(void);
+int sim_snapshot_save(void);     // writes sim_snapshot_size() bytes at sim_snapshot_ptr()
+int sim_snapshot_load(void);     // reads them back; 0, or -1 when the bytes are not this scene's
+// FNV-1a 64 of the snapshot bytes, as 16 hex digits (in a static buffer).
+const char* sim_state_hash(void);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,53 @@
+// The C ABI (airtime_sim.h) over one Simulation per module instance.
+#include "airtime_sim.h"
+
+#include "simulation.h"
+
+namespace {
+airtime::Simulation& sim() {
+  static airtime::Simulation instance;
+  return instance;
+}
+}  // namespace
+
+extern "C" {
+
+int sim_abi_version(void) { return SIM_ABI_VERSION; }
+double* sim_io_ptr(void) { return sim().io; }
+const char* sim_last_error(void) { return sim().lastError.c_str(); }
+
+int sim_begin(void) { return sim().begin(); }
+int sim_add_body(void) { return sim().addBody(); }
+int sim_add_joint(void) { return sim().addJoint(); }
+int sim_add_static(void) { return sim().addStatic(); }
+int sim_set_water(void) { return sim().setWater(); }
+int sim_set_balance_config(void) { return sim().setBalanceConfig(); }
+int sim_finalize(void) { return sim().finalize(); }
+
+int sim_reset(void) { return sim().reset(); }
+int sim_set_targets(void) { return sim().setTargets(); }
+int sim_set_balance(void) { return sim().setBalance(); }
+int sim_set_gain_scale(void) { return sim().setGainScale(); }
+int sim_step(int steps) { return sim().step(steps); }
+int sim_status(void) { return sim().status(); }
+double sim_time(void) { return sim().time(); }
+int sim_step_count(void) { return sim().stepCount(); }
+int sim_body_count(void) { return sim().bodyCount(); }
+int sim_dof_count(void) { return sim().dofCount(); }
+
+float* sim_frame_ptr(void) { return sim().frame(); }
+void sim_write_frame(void) { sim().writeFrame(); }
+double* sim_state_ptr(void) { return sim().state(); }
+void sim_write_state(void) { sim().writeState(); }
+int* sim_touch_ptr(void) { return sim().touch(); }
+double* sim_dof_angle_ptr(void) { return sim().dofAngles(); }
+void sim_write_dof_angles(void) { sim().writeDofAngles(); }
+double* sim_dof_target_ptr(void) { return sim().dofTargets(); }
+double* sim_metrics_ptr(void) { return sim().metrics(); }
+
+int sim_snapshot_size(void) { return sim().snapshotSize(); }
+unsigned char* sim_snapshot_ptr(void) { return sim().snapshotPtr(); }
+int sim_snapshot_save(void) { return sim().saveSnapshot(); }
+int sim_snapshot_load(void) { return sim().loadSnapshot(); }
+const char* sim_state_hash(void) { return sim().stateHash(); }
+}

@@ -1,0 +1,798 @@
+#include "simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+// ODE's internal body layout: snapshots write q and R directly, because dBodySetQuaternion
+// renormalises and would change the last bits of a restored state.
+#include "objects.h"
+
+#include "airtime_sim.h"
+
+namespace airtime {
+namespace {
+
+constexpr unsigned kCharacterCategory = 1;
+constexpr unsigned kStaticCategory = 2;
+constexpr int kMaxContactsPerPair = 4;
+constexpr int kWaterSamples = 4;
+// Ball joints have no ODE stops; these penalty gains hold them inside their ranges.
+constexpr double kLimitStiffness = 600;   // N*m/rad beyond the range
+constexpr uint32_t kSnapshotMagic = 0x41495254;  // "AIRT"
+
+Vec3 toVec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+int principalAxis(Vec3 a) {
+  const double ax = std::fabs(a.x), ay = std::fabs(a.y), az = std::fabs(a.z);
+  if (ax >= ay && ax >= az) return 0;
+  return ay >= az ? 1 : 2;
+}
+double component(Vec3 v, int i) { return i == 0 ? v.x : (i == 1 ? v.y : v.z); }
+
+// 3x3 rotation matrix (row-major) of q.
+void quatToMatrix(Quat q, double m[3][3]) {
+  const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+  const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+  const double wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+  m[0][0] = 1 - 2 * (yy + zz); m[0][1] = 2 * (xy - wz);     m[0][2] = 2 * (xz + wy);
+  m[1][0] = 2 * (xy + wz);     m[1][1] = 1 - 2 * (xx + zz); m[1][2] = 2 * (yz - wx);
+  m[2][0] = 2 * (xz - wy);     m[2][1] = 2 * (yz + wx);     m[2][2] = 1 - 2 * (xx + yy);
+}
+
+template <typename T>
+void put(std::vector<unsigned char>& buf, size_t& at, const T& value) {
+  std::memcpy(buf.data() + at, &value, sizeof(T));
+  at += sizeof(T);
+}
+template <typename T>
+void take(const std::vector<unsigned char>& buf, size_t& at, T& value) {
+  std::memcpy(&value, buf.data() + at, sizeof(T));
+  at += sizeof(T);
+}
+
+}  // namespace
+
+Simulation::Simulation() { dInitODE2(0); }
+
+Simulation::~Simulation() {
+  destroyWorld();
+  dCloseODE();
+}
+
+void Simulation::destroyWorld() {
+  if (contacts_) dJointGroupDestroy(contacts_);
+  if (space_) dSpaceDestroy(space_);  // destroys the geoms it holds
+  if (world_) dWorldDestroy(world_);  // destroys bodies and joints
+  contacts_ = nullptr;
+  space_ = nullptr;
+  world_ = nullptr;
+  bodies_.clear();
+  joints_.clear();
+  dofs_.clear();
+  statics_.clear();
+  water_ = WaterConfig{};
+  balance_ = BalanceConfig{};
+  ctl_ = ControllerState{};
+  finalized_ = false;
+}
+
+int Simulation::fail(const std::string& message) {
+  lastError = message;
+  return -1;
+}
+
+int Simulation::begin() {
+  destroyWorld();
+  lastError.clear();
+  dt_ = io[0];
+  gravityY_ = io[1];
+  contactErp_ = io[2];
+  contactCfm_ = io[3];
+  maxSpeed_ = io[4];
+  solverIterations_ = static_cast<int>(io[5]);
+  if (!(dt_ > 0 && dt_ <= 0.01)) return fail("time step must be in (0, 0.01] s");
+  world_ = dWorldCreate();
+  dWorldSetGravity(world_, 0, gravityY_, 0);
+  dWorldSetERP(world_, 0.2);
+  dWorldSetCFM(world_, 1e-9);
+  if (solverIterations_ > 0) dWorldSetQuickStepNumIterations(world_, solverIterations_);
+  space_ = dSimpleSpaceCreate(nullptr);
+  contacts_ = dJointGroupCreate(0);
+  dRandSetSeed(0);
+  return 0;
+}
+
+int Simulation::addBody() {
+  if (!world_) return fail("sim_begin was not called");
+  if (finalized_) return fail("the scene is finalized");
+  if (bodies_.size() >= SIM_MAX_BODIES) return fail("too many bodies");
+  Body body;
+  BodyDef& d = body.def;
+  d.shape = static_cast<int>(io[0]);
+  d.dims[0] = io[1];
+  d.dims[1] = io[2];
+  d.dims[2] = io[3];
+  d.mass = io[4];
+  d.inertia = {io[5], io[6], io[7]};
+  d.zeroPos = {io[8], io[9], io[10]};
+  d.collides = io[11] != 0;
+  d.cdNormal = io[12];
+  d.cdAxial = io[13];
+  if (!(d.mass > 0) || !(d.inertia.x > 0 && d.inertia.y > 0 && d.inertia.z > 0))
+    return fail("body mass and inertia must be positive");
+
+  body.id = dBodyCreate(world_);
+  dMass m;
+  dMassSetZero(&m);
+  dMassSetParameters(&m, d.mass, 0, 0, 0, d.inertia.x, d.inertia.y, d.inertia.z, 0, 0, 0);
+  dBodySetMass(body.id, &m);
+  dBodySetPosition(body.id, d.zeroPos.x, d.zeroPos.y, d.zeroPos.z);
+
+  const double pi = 3.14159265358979323846;
+  switch (d.shape) {
+    case SIM_SHAPE_CAPSULE: {
+      const double r = d.dims[0], len = d.dims[1];
+      if (!(r > 0 && len >= 0)) return fail("capsule radius must be positive");
+      body.geom = dCreateCapsule(space_, r, len);
+      // ODE capsules lie along their local Z; ours lie along the body's local Y.
+      dMatrix3 R;
+      dRFromAxisAndAngle(R, 1, 0, 0, pi / 2);
+      dGeomSetBody(body.geom, body.id);
+      dGeomSetOffsetRotation(body.geom, R);
+      body.localAxis = {0, 1, 0};
+      body.halfSpan = 0.5 * len + r;
+      body.radius = r;
+      body.volume = pi * r * r * len + 4.0 / 3.0 * pi * r * r * r;
+      break;
+    }
+    case SIM_SHAPE_BOX: {
+      const double sx = d.dims[0], sy = d.dims[1], sz = d.dims[2];
+      if (!(sx > 0 && sy > 0 && sz > 0)) return fail("box sides must be positive");
+      body.geom = dCreateBox(space_, sx, sy, sz);
+      dGeomSetBody(body.geom, body.id);
+      const Vec3 sides{sx, sy, sz};
+      const int longAxis = principalAxis(sides);
+      body.localAxis = {longAxis == 0 ? 1.0 : 0.0, longAxis == 1 ? 1.0 : 0.0, longAxis == 2 ? 1.0 : 0.0};
+      const double longSide = component(sides, longAxis);
+      body.halfSpan = 0.5 * longSide;
+      body.radius = 0.25 * (sx + sy + sz - longSide);  // mean half-width of the other two sides
+      body.volume = sx * sy * sz;
+      break;
+    }
+    case SIM_SHAPE_SPHERE: {
+      const double r = d.dims[0];
+      if (!(r > 0)) return fail("sphere radius must be positive");
+      body.geom = dCreateSphere(space_, r);
+      dGeomSetBody(body.geom, body.id);
+      body.localAxis = {0, 1, 0};
+      body.halfSpan = r;
+      body.radius = r;
+      body.volume = 4.0 / 3.0 * pi * r * r * r;
+      break;
+    }
+    default:
+      return fail("unknown shape kind");
+  }
+  dGeomSetCategoryBits(body.geom, kCharacterCategory);
+  dGeomSetCollideBits(body.geom, d.collides ? kStaticCategory : 0);
+  dGeomSetData(body.geom, reinterpret_cast<void*>(static_cast<intptr_t>(bodies_.size())));
+  bodies_.push_back(body);
+  return static_cast<int>(bodies_.size()) - 1;
+}
+
+int Simulation::addJoint() {
+  if (!world_ || finalized_) return fail("joints must be added between sim_begin and sim_finalize");
+  Joint j;
+  j.kind = static_cast<int>(io[0]);
+  j.parent = static_cast<int>(io[1]);
+  j.child = static_cast<int>(io[2]);
+  j.anchor = {io[3], io[4], io[5]};
+  j.dofCount = static_cast<int>(io[6]);
+  const int nb = static_cast<int>(bodies_.size());
+  if (j.parent < 0 || j.parent >= nb || j.child < 0 || j.child >= nb || j.parent == j.child)
+    return fail("joint bodies out of range");
+  const int expected = j.kind == SIM_JOINT_BALL ? 3 : (j.kind == SIM_JOINT_UNIVERSAL ? 2 : 1);
+  if (j.kind < 0 || j.kind > 2) return fail("unknown joint kind");
+  if (j.dofCount != expected) return fail("wrong dof count for the joint kind");
+  if (dofs_.size() + j.dofCount > SIM_MAX_DOFS) return fail("too many dofs");
+  j.firstDof = static_cast<int>(dofs_.size());
+  for (int i = 0; i < j.dofCount; ++i) {
+    const double* p = io + 7 + 7 * i;
+    Dof dof;
+    dof.axis = {p[0], p[1], p[2]};
+    dof.lo = p[3];
+    dof.hi = p[4];
+    dof.kp = p[5];
+    dof.kd = p[6];
+    dof.childAxis = principalAxis(dof.axis);
+    if (std::fabs(std::fabs(component(dof.axis, dof.childAxis)) - 1) > 1e-9)
+      return fail("dof axes must be unit body axes (+-x, +-y or +-z)");
+    if (!(dof.lo <= dof.hi)) return fail("dof range lo > hi");
+    dofs_.push_back(dof);
+  }
+  j.torqueLimit = io[7 + 7 * j.dofCount];
+
+  // Bodies are still in the zero pose (identity orientations), so world and body axes agree.
+  // ODE's hinge and universal angles measure body1 against body2 with the sign flipped; attaching
+  // the child as body1 makes ODE's angles and stops use this file's sign convention.
+  const dBodyID child = bodies_[j.child].id, parent = bodies_[j.parent].id;
+  const Dof* d = &dofs_[j.firstDof];
+  switch (j.kind) {
+    case SIM_JOINT_BALL:
+      j.id = dJointCreateBall(world_, nullptr);
+      dJointAttach(j.id, child, parent);
+      dJointSetBallAnchor(j.id, j.anchor.x, j.anchor.y, j.anchor.z);
+      break;
+    case SIM_JOINT_HINGE:
+      j.id = dJointCreateHinge(world_, nullptr);
+      dJointAttach(j.id, child, parent);
+      dJointSetHingeAnchor(j.id, j.anchor.x, j.anchor.y, j.anchor.z);
+      dJointSetHingeAxis(j.id, d[0].axis.x, d[0].axis.y, d[0].axis.z);
+      dJointSetHingeParam(j.id, dParamLoStop, d[0].lo);
+      dJointSetHingeParam(j.id, dParamHiStop, d[0].hi);
+      break;
+    case SIM_JOINT_UNIVERSAL:
+      // Axis 1 is fixed in body1 (the child) and axis 2 in body2 (the parent): dof 0 is the
+      // parent-side axis, dof 1 the child-side axis.
+      j.id = dJointCreateUniversal(world_, nullptr);
+      dJointAttach(j.id, child, parent);
+      dJointSetUniversalAnchor(j.id, j.anchor.x, j.anchor.y, j.anchor.z);
+      dJointSetUniversalAxis1(j.id, d[1].axis.x, d[1].axis.y, d[1].axis.z);
+      dJointSetUniversalAxis2(j.id, d[0].axis.x, d[0].axis.y, d[0].axis.z);
+      break;
+  }
+  // The servo: one user-mode AMotor row per dof about the dof's body axis of the child (body1).
+  j.motor = dJointCreateAMotor(world_, nullptr);
+  dJointAttach(j.motor, child, parent);
+  dJointSetAMotorMode(j.motor, dAMotorUser);
+  dJointSetAMotorNumAxes(j.motor, j.dofCount);
+  for (int i = 0; i < j.dofCount; ++i) {
+    const Vec3 a = d[i].axis * component(d[i].axis, d[i].childAxis);  // the positive body axis
+    dJointSetAMotorAxis(j.motor, i, 1, a.x, a.y, a.z);
+  }
+  joints_.push_back(j);
+  return j.firstDof;
+}
+
+int Simulation::addStatic() {
+  if (!world_ || finalized_) return fail("statics must be added between sim_begin and sim_finalize");
+  if (statics_.size() >= SIM_MAX_STATICS) return fail("too many statics");
+  Static s;
+  const int kind = static_cast<int>(io[0]);
+  if (kind == SIM_SHAPE_BOX) {
+    if (!(io[1] > 0 && io[2] > 0 && io[3] > 0)) return fail("static box sides must be positive");
+    s.geom = dCreateBox(space_, io[1], io[2], io[3]);
+    dGeomSetPosition(s.geom, io[5], io[6], io[7]);
+  } else if (kind == 3) {
+    s.geom = dCreatePlane(space_, io[1], io[2], io[3], io[4]);
+  } else {
+    return fail("static shape must be a box or a plane");
+  }
+  s.mu = io[8];
+  dGeomSetCategoryBits(s.geom, kStaticCategory);
+  dGeomSetCollideBits(s.geom, kCharacterCategory);
+  dGeomSetData(s.geom, reinterpret_cast<void*>(static_cast<intptr_t>(-1 - static_cast<int>(statics_.size()))));
+  statics_.push_back(s);
+  return static_cast<int>(statics_.size()) - 1;
+}
+
+int Simulation::setWater() {
+  if (!world_ || finalized_) return fail("water must be set between sim_begin and sim_finalize");
+  const int nb = static_cast<int>(bodies_.size());
+  WaterConfig w;
+  w.enabled = true;
+  w.surfaceY = io[0];
+  w.density = io[1];
+  w.dragScale = io[2];
+  w.angularDamping = io[3];
+  w.axisFromA = static_cast<int>(io[4]);
+  w.axisFromB = static_cast<int>(io[5]);
+  w.axisTo = static_cast<int>(io[6]);
+  const int k = static_cast<int>(io[7]);
+  if (k < 0 || k > nb) return fail("upper-body count out of range");
+  for (int i = 0; i < k; ++i) {
+    const int b = static_cast<int>(io[8 + i]);
+    if (b < 0 || b >= nb) return fail("upper-body index out of range");
+    w.upperBody.push_back(b);
+  }
+  for (int b : {w.axisFromA, w.axisFromB, w.axisTo})
+    if (b < 0 || b >= nb) return fail("water body-axis index out of range");
+  water_ = w;
+  return 0;
+}
+
+int Simulation::setBalanceConfig() {
+  if (!world_ || finalized_) return fail("balance must be configured between sim_begin and sim_finalize");
+  BalanceConfig c;
+  c.configured = true;
+  c.ankleDofL = static_cast<int>(io[0]);
+  c.ankleDofR = static_cast<int>(io[1]);
+  c.kp = io[2];
+  c.kd = io[3];
+  c.maxOffset = io[4];
+  c.headingBody = static_cast<int>(io[5]);
+  c.supportL = static_cast<int>(io[6]);
+  c.supportR = static_cast<int>(io[7]);
+  const int nd = static_cast<int>(dofs_.size()), nb = static_cast<int>(bodies_.size());
+  if (c.ankleDofL < 0 || c.ankleDofL >= nd || c.ankleDofR < 0 || c.ankleDofR >= nd)
+    return fail("balance ankle dof out of range");
+  for (int b : {c.headingBody, c.supportL, c.supportR})
+    if (b < 0 || b >= nb) return fail("balance body index out of range");
+  balance_ = c;
+  return 0;
+}
+
+int Simulation::finalize() {
+  if (!world_) return fail("sim_begin was not called");
+  if (bodies_.empty()) return fail("the scene has no bodies");
+  double total = 0;
+  Vec3 com;
+  for (const Body& b : bodies_) {
+    total += b.def.mass;
+    com = com + b.def.zeroPos * b.def.mass;
+  }
+  zeroCom_ = com * (1.0 / total);
+  frame_.assign(bodies_.size() * SIM_FRAME_FLOATS_PER_BODY, 0.f);
+  state_.assign(bodies_.size() * SIM_STATE_DOUBLES_PER_BODY, 0.0);
+  touch_.assign(bodies_.size(), 0);
+  dofAngles_.assign(dofs_.size(), 0.0);
+  dofTargets_.assign(dofs_.size(), 0.0);
+  // Snapshot layout: header, per body (pos 3, q 4, R 12, lvel 3, avel 3), per dof (5), controller.
+  const size_t size = 4 * sizeof(uint32_t) + bodies_.size() * 25 * sizeof(double) +
+                      dofs_.size() * 5 * sizeof(double) + sizeof(ControllerState);
+  snapshot_.assign(size, 0);
+  finalized_ = true;
+  io[0] = 0; io[1] = 0; io[2] = 0; io[3] = 0;
+  return reset();
+}
+
+int Simulation::reset() {
+  if (!finalized_) return fail("sim_finalize was not called");
+  const Vec3 place{io[0], io[1], io[2]};
+  const Quat yaw = axisAngle({0, 1, 0}, io[3]);
+  dQuaternion q = {yaw.w, yaw.x, yaw.y, yaw.z};
+  for (Body& b : bodies_) {
+    const Vec3 p = rotate(yaw, b.def.zeroPos) + place;
+    dBodySetPosition(b.id, p.x, p.y, p.z);
+    dBodySetQuaternion(b.id, q);
+    dBodySetLinearVel(b.id, 0, 0, 0);
+    dBodySetAngularVel(b.id, 0, 0, 0);
+    dBodySetForce(b.id, 0, 0, 0);
+    dBodySetTorque(b.id, 0, 0, 0);
+    b.touching = false;
+  }
+  for (Dof& d : dofs_) {
+    d.from = d.to = 0;
+    d.elapsed = d.duration = 0;
+    d.gainScale = 1;
+  }
+  ctl_ = ControllerState{};
+  dRandSetSeed(0);
+  return 0;
+}
+
+int Simulation::setTargets() {
+  if (!finalized_) return fail("sim_finalize was not called");
+  const double duration = io[0];
+  if (!(duration >= 0)) return fail("interpolation duration must be >= 0");
+  for (size_t i = 0; i < dofs_.size(); ++i) {
+    const double target = io[1 + i];
+    if (std::isnan(target)) continue;
+    Dof& d = dofs_[i];
+    d.from = d.current();
+    d.to = target;
+    d.elapsed = 0;
+    d.duration = duration;
+  }
+  return 0;
+}
+
+int Simulation::setBalance() {
+  if (!finalized_) return fail("sim_finalize was not called");
+  if (io[0] != 0 && !balance_.configured) return fail("this character has no balance controller");
+  ctl_.balanceEnabled = io[0] != 0;
+  ctl_.balanceForward = io[1];
+  ctl_.balanceLateral = io[2];
+  return 0;
+}
+
+int Simulation::setGainScale() {
+  if (!finalized_) return fail("sim_finalize was not called");
+  for (size_t i = 0; i < dofs_.size(); ++i)
+    if (!std::isnan(io[i])) dofs_[i].gainScale = io[i];
+  return 0;
+}
+
+Quat Simulation::bodyQuat(int i) const {
+  const dReal* q = dBodyGetQuaternion(bodies_[i].id);
+  return {q[0], q[1], q[2], q[3]};
+}
+Vec3 Simulation::bodyPos(int i) const { return toVec(dBodyGetPosition(bodies_[i].id)); }
+Vec3 Simulation::bodyAngVel(int i) const { return toVec(dBodyGetAngularVel(bodies_[i].id)); }
+
+// Joint angles in the dof order: hinge, the rotation about its axis; ball and universal, the
+// intrinsic Tait-Bryan decomposition of the child's rotation relative to the parent.
+void Simulation::jointAngles(const Joint& j, double* out) const {
+  const Quat rel = conjugate(bodyQuat(j.parent)) * bodyQuat(j.child);
+  const Dof* d = &dofs_[j.firstDof];
+  if (j.kind == SIM_JOINT_HINGE) {
+    Quat r = rel;
+    if (r.w < 0) r = {-r.w, -r.x, -r.y, -r.z};
+    out[0] = 2 * std::atan2(dot({r.x, r.y, r.z}, d[0].axis), r.w);
+    return;
+  }
+  const Vec3 a0 = d[0].axis, a1 = d[1].axis;
+  Vec3 a2 = j.kind == SIM_JOINT_BALL ? d[2].axis : cross(a0, a1);
+  const double handed = dot(cross(a0, a1), a2) >= 0 ? 1.0 : -1.0;
+  a2 = a2 * handed;
+  double R[3][3];
+  quatToMatrix(rel, R);
+  const Vec3 basis[3] = {a0, a1, a2};
+  double Rp[3][3];  // R expressed in the dof basis: Rp = M R M^T with rows of M = basis
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 rk{R[k][0], R[k][1], R[k][2]};
+        s += component(basis[r], k) * dot(rk, basis[c]);
+      }
+      Rp[r][c] = s;
+    }
+  out[0] = std::atan2(-Rp[1][2], Rp[2][2]);
+  out[1] = std::asin(std::max(-1.0, std::min(1.0, Rp[0][2])));
+  if (j.kind == SIM_JOINT_BALL) out[2] = handed * std::atan2(-Rp[0][1], Rp[0][0]);
+}
+
+double Simulation::balanceOffset() {
+  if (!ctl_.balanceEnabled) return 0;
+  const BalanceConfig& c = balance_;
+  // Heading: the heading body's forward (+Z) axis, flattened onto the ground.
+  Vec3 fwd = rotate(bodyQuat(c.headingBody), {0, 0, 1});
+  fwd.y = 0;
+  const double len = length(fwd);
+  if (len < 1e-6) return 0;
+  fwd = fwd * (1.0 / len);
+  double mass = 0;
+  Vec3 com, vel;
+  for (const Body& b : bodies_) {
+    mass += b.def.mass;
+    com = com + toVec(dBodyGetPosition(b.id)) * b.def.mass;
+    vel = vel + toVec(dBodyGetLinearVel(b.id)) * b.def.mass;
+  }
+  com = com * (1.0 / mass);
+  vel = vel * (1.0 / mass);
+  const Vec3 support = (bodyPos(c.supportL) + bodyPos(c.supportR)) * 0.5;
+  const double error = dot(com - support, fwd) - ctl_.balanceForward;
+  const double offset = c.kp * error + c.kd * dot(vel, fwd);
+  return std::max(-c.maxOffset, std::min(c.maxOffset, offset));
+}
+
+// PD servos as ODE motor rows: each dof is a velocity constraint with target (kp/kd) * error and
+// constraint force mixing 1/kd, which ODE solves as the torque kp * error - kd * rate, bounded by
+// the torque limit. The damping is thereby implicit (solved with the step), so a light foot or a
+// forearm's twist axis stays stable at a 1 ms step with the damping a standing body needs.
+void Simulation::applyJointServos() {
+  const double ankleOffset = balance_.configured ? balanceOffset() : 0;
+  static const int kVel[3] = {dParamVel, dParamVel2, dParamVel3};
+  static const int kCfm[3] = {dParamCFM, dParamCFM2, dParamCFM3};
+  static const int kFmax[3] = {dParamFMax, dParamFMax2, dParamFMax3};
+  double angles[3];
+  for (const Joint& j : joints_) {
+    const Quat rel = conjugate(bodyQuat(j.parent)) * bodyQuat(j.child);
+    // Target orientation from the interpolated dof angles, composed in dof order.
+    Quat target;
+    for (int i = 0; i < j.dofCount; ++i) {
+      const int di = j.firstDof + i;
+      double angle = dofs_[di].current();
+      if (di == balance_.ankleDofL || di == balance_.ankleDofR) angle += ankleOffset;
+      angle = std::max(dofs_[di].lo, std::min(dofs_[di].hi, angle));
+      target = target * axisAngle(dofs_[di].axis, angle);
+    }
+    // Error in the child's frame, where each dof's gains act on its own body axis (so a light
+    // twist axis can have small gains beside a heavy swing axis).
+    const Vec3 err = rotationVector(conjugate(rel) * target);
+    double spring[3] = {0, 0, 0};
+    for (int i = 0; i < j.dofCount; ++i) {
+      const Dof& d = dofs_[j.firstDof + i];
+      spring[i] = d.kp * component(err, d.childAxis);
+    }
+    if (j.kind == SIM_JOINT_BALL) {
+      // Ball joints have no ODE stops: a stiff spring pushes back beyond the range, away from the
+      // Euler decomposition's singularity only.
+      jointAngles(j, angles);
+      if (std::fabs(angles[1]) < 1.4)
+        for (int i = 0; i < 3; ++i) {
+          const Dof& d = dofs_[j.firstDof + i];
+          const double over = angles[i] > d.hi ? angles[i] - d.hi : (angles[i] < d.lo ? angles[i] - d.lo : 0);
+          spring[i] -= component(d.axis, d.childAxis) * kLimitStiffness * over;
+        }
+    }
+    for (int i = 0; i < j.dofCount; ++i) {
+      const Dof& d = dofs_[j.firstDof + i];
+      const double kd = d.kd * d.gainScale;
+      if (!(kd > 0)) {
+        dJointSetAMotorParam(j.motor, kFmax[i], 0);
+        continue;
+      }
+      dJointSetAMotorParam(j.motor, kVel[i], d.gainScale * spring[i] / kd);
+      dJointSetAMotorParam(j.motor, kCfm[i], 1.0 / kd);
+      dJointSetAMotorParam(j.motor, kFmax[i], j.torqueLimit);
+    }
+  }
+}
+
+void Simulation::applyWater() {
+  const double g = -gravityY_;
+  const double rho = water_.density;
+  for (Body& b : bodies_) {
+    const Quat q = bodyQuat(static_cast<int>(&b - bodies_.data()));
+    const Vec3 com = toVec(dBodyGetPosition(b.id));
+    const Vec3 axis = rotate(q, b.localAxis);
+    // Quick reject: the whole body above the surface.
+    if (com.y - b.halfSpan - b.radius > water_.surfaceY) continue;
+    const Vec3 v0 = toVec(dBodyGetLinearVel(b.id));
+    const Vec3 w = toVec(dBodyGetAngularVel(b.id));
+    const double segment = 2 * b.halfSpan / kWaterSamples;
+    const double areaNormal = 2 * b.radius * segment;
+    const double areaAxial = 3.14159265358979323846 * b.radius * b.radius;
+    double submergedTotal = 0;
+    for (int s = 0; s < kWaterSamples; ++s) {
+      const double along = -b.halfSpan + segment * (s + 0.5);
+      const Vec3 p = com + axis * along;
+      // Fraction under water of a slab 2r thick centred on the sample point (smooth, no jitter).
+      const double f = std::max(0.0, std::min(1.0, (water_.surfaceY - p.y) / (2 * b.radius) + 0.5));
+      if (f <= 0) continue;
+      submergedTotal += f;
+      const Vec3 v = v0 + cross(w, p - com);
+      const Vec3 va = axis * dot(v, axis);
+      const Vec3 vn = v - va;
+      const double k = 0.5 * rho * water_.dragScale * f;
+      // Axial drag acts on the end caps only: give it to the two end samples.
+      const double axialShare = (s == 0 || s == kWaterSamples - 1) ? 0.5 : 0.0;
+      const Vec3 drag = vn * (-k * b.def.cdNormal * areaNormal * length(vn)) +
+                        va * (-k * b.def.cdAxial * areaAxial * axialShare * length(va));
+      const double buoyancy = rho * g * (b.volume / kWaterSamples) * f;
+      dBodyAddForceAtPos(b.id, drag.x, drag.y + buoyancy, drag.z, p.x, p.y, p.z);
+    }
+    if (submergedTotal > 0 && water_.angularDamping > 0) {
+      const double c = -water_.angularDamping * submergedTotal / kWaterSamples;
+      dBodyAddTorque(b.id, w.x * c, w.y * c, w.z * c);
+    }
+  }
+}
+
+void Simulation::updateMetrics(double dt) {
+  double* m = ctl_.metrics;
+  double energy = 0;
+  for (const Body& b : bodies_) {
+    const Vec3 v = toVec(dBodyGetLinearVel(b.id));
+    energy += 0.5 * b.def.mass * dot(v, v);
+  }
+  m[SIM_METRIC_MAX_ENERGY] = std::max(m[SIM_METRIC_MAX_ENERGY], energy);
+  if (!water_.enabled || ctl_.upperSubmerged) return;
+
+  auto lowest = [&](const Body& b) {
+    const Vec3 c = toVec(dBodyGetPosition(b.id));
+    const Vec3 a = rotate(bodyQuat(static_cast<int>(&b - bodies_.data())), b.localAxis);
+    return c.y - std::fabs(a.y) * (b.halfSpan) - b.radius;
+  };
+  auto highest = [&](const Body& b) {
+    const Vec3 c = toVec(dBodyGetPosition(b.id));
+    const Vec3 a = rotate(bodyQuat(static_cast<int>(&b - bodies_.data())), b.localAxis);
+    return c.y + std::fabs(a.y) * (b.halfSpan) + b.radius;
+  };
+  if (!ctl_.touchedWater) {
+    for (const Body& b : bodies_)
+      if (lowest(b) < water_.surfaceY) {
+        ctl_.touchedWater = 1;
+        break;
+      }
+  }
+  if (!ctl_.touchedWater) return;
+  const Vec3 from = (bodyPos(water_.axisFromA) + bodyPos(water_.axisFromB)) * 0.5;
+  Vec3 axis = bodyPos(water_.axisTo) - from;
+  const double len = length(axis);
+  const double angle = len > 0 ? std::acos(std::max(-1.0, std::min(1.0, -axis.y / len))) : 0;
+  if (m[SIM_METRIC_FIRST_WATER_TOUCH] < 0) {
+    m[SIM_METRIC_FIRST_WATER_TOUCH] = ctl_.time;
+    m[SIM_METRIC_ENTRY_ANGLE_TOUCH] = angle;
+  }
+  m[SIM_METRIC_ENTRY_COST] += angle * dt;
+  bool submerged = true;
+  for (int i : water_.upperBody)
+    if (highest(bodies_[i]) > water_.surfaceY) {
+      submerged = false;
+      break;
+    }
+  if (submerged) {
+    ctl_.upperSubmerged = 1;
+    m[SIM_METRIC_UPPER_SUBMERGED] = ctl_.time;
+    const double window = ctl_.time - m[SIM_METRIC_FIRST_WATER_TOUCH];
+    m[SIM_METRIC_ENTRY_ANGLE_MEAN] = window > 0 ? m[SIM_METRIC_ENTRY_COST] / window : angle;
+  }
+}
+
+bool Simulation::checkBlownUp() {
+  for (const Body& b : bodies_) {
+    const dReal* p = dBodyGetPosition(b.id);
+    const dReal* v = dBodyGetLinearVel(b.id);
+    const dReal* w = dBodyGetAngularVel(b.id);
+    for (int i = 0; i < 3; ++i)
+      if (!std::isfinite(p[i]) || !std::isfinite(v[i]) || !std::isfinite(w[i])) return true;
+    if (dot(toVec(v), toVec(v)) > maxSpeed_ * maxSpeed_) return true;
+    if (dot(toVec(w), toVec(w)) > 1e6) return true;  // 1000 rad/s: no body part spins that fast
+  }
+  return false;
+}
+
+void Simulation::nearCallback(void* data, dGeomID a, dGeomID b) {
+  Simulation* sim = static_cast<Simulation*>(data);
+  const intptr_t ia = reinterpret_cast<intptr_t>(dGeomGetData(a));
+  const intptr_t ib = reinterpret_cast<intptr_t>(dGeomGetData(b));
+  // Exactly one side is a character body (>= 0) and the other a static (< 0).
+  if ((ia >= 0) == (ib >= 0)) return;
+  const int body = static_cast<int>(ia >= 0 ? ia : ib);
+  const int stat = static_cast<int>(-1 - (ia >= 0 ? ib : ia));
+  dContactGeom geoms[kMaxContactsPerPair];
+  const int n = dCollide(a, b, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
+  if (n <= 0) return;
+  sim->bodies_[body].touching = true;
+  const dBodyID bodyId = sim->bodies_[body].id;
+  for (int i = 0; i < n; ++i) {
+    dContact c;
+    std::memset(&c, 0, sizeof(c));
+    c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    c.surface.mu = sim->statics_[stat].mu;
+    c.surface.soft_erp = sim->contactErp_;
+    c.surface.soft_cfm = sim->contactCfm_;
+    c.geom = geoms[i];
+    dJointID joint = dJointCreateContact(sim->world_, sim->contacts_, &c);
+    dJointAttach(joint, ia >= 0 ? bodyId : nullptr, ia >= 0 ? nullptr : bodyId);
+  }
+}
+
+int Simulation::step(int count) {
+  if (!finalized_) return SIM_STATUS_NOT_READY;
+  for (int s = 0; s < count && ctl_.status == SIM_STATUS_OK; ++s) {
+    for (Body& b : bodies_) b.touching = false;
+    applyJointServos();
+    if (water_.enabled) applyWater();
+    dSpaceCollide(space_, this, &Simulation::nearCallback);
+    if (solverIterations_ > 0) dWorldQuickStep(world_, dt_);
+    else dWorldStep(world_, dt_);
+    dJointGroupEmpty(contacts_);
+    for (Dof& d : dofs_)
+      if (d.elapsed < d.duration) d.elapsed = std::min(d.duration, d.elapsed + dt_);
+    ctl_.steps += 1;
+    ctl_.time = ctl_.steps * dt_;  // from the count, so time never accumulates rounding
+    if (checkBlownUp()) {
+      ctl_.status = SIM_STATUS_BLOWN_UP;
+      lastError = "the simulation blew up at t = " + std::to_string(ctl_.time) +
+                  " s (NaN or runaway speed); stepping stopped";
+      break;
+    }
+    updateMetrics(dt_);
+  }
+  return ctl_.status;
+}
+
+void Simulation::writeFrame() {
+  float* f = frame_.data();
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const dReal* p = dBodyGetPosition(bodies_[i].id);
+    const dReal* q = dBodyGetQuaternion(bodies_[i].id);
+    float* o = f + i * SIM_FRAME_FLOATS_PER_BODY;
+    o[0] = static_cast<float>(p[0]);
+    o[1] = static_cast<float>(p[1]);
+    o[2] = static_cast<float>(p[2]);
+    o[3] = static_cast<float>(q[1]);
+    o[4] = static_cast<float>(q[2]);
+    o[5] = static_cast<float>(q[3]);
+    o[6] = static_cast<float>(q[0]);
+  }
+}
+
+void Simulation::writeState() {
+  double* s = state_.data();
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const dBodyID id = bodies_[i].id;
+    const dReal* p = dBodyGetPosition(id);
+    const dReal* q = dBodyGetQuaternion(id);
+    const dReal* v = dBodyGetLinearVel(id);
+    const dReal* w = dBodyGetAngularVel(id);
+    double* o = s + i * SIM_STATE_DOUBLES_PER_BODY;
+    o[0] = p[0]; o[1] = p[1]; o[2] = p[2];
+    o[3] = q[1]; o[4] = q[2]; o[5] = q[3]; o[6] = q[0];
+    o[7] = v[0]; o[8] = v[1]; o[9] = v[2];
+    o[10] = w[0]; o[11] = w[1]; o[12] = w[2];
+    touch_[i] = bodies_[i].touching ? 1 : 0;
+  }
+}
+
+void Simulation::writeDofAngles() {
+  for (const Joint& j : joints_) jointAngles(j, dofAngles_.data() + j.firstDof);
+  for (size_t i = 0; i < dofs_.size(); ++i) dofTargets_[i] = dofs_[i].current();
+}
+
+int Simulation::saveSnapshot() {
+  if (!finalized_) return fail("sim_finalize was not called");
+  size_t at = 0;
+  put(snapshot_, at, kSnapshotMagic);
+  put(snapshot_, at, static_cast<uint32_t>(bodies_.size()));
+  put(snapshot_, at, static_cast<uint32_t>(dofs_.size()));
+  put(snapshot_, at, static_cast<uint32_t>(dRandGetSeed()));
+  for (const Body& b : bodies_) {
+    const dxBody* body = b.id;
+    for (int i = 0; i < 3; ++i) put(snapshot_, at, body->posr.pos[i]);
+    for (int i = 0; i < 4; ++i) put(snapshot_, at, body->q[i]);
+    for (int i = 0; i < 12; ++i) put(snapshot_, at, body->posr.R[i]);
+    for (int i = 0; i < 3; ++i) put(snapshot_, at, body->lvel[i]);
+    for (int i = 0; i < 3; ++i) put(snapshot_, at, body->avel[i]);
+  }
+  for (const Dof& d : dofs_) {
+    put(snapshot_, at, d.from);
+    put(snapshot_, at, d.to);
+    put(snapshot_, at, d.elapsed);
+    put(snapshot_, at, d.duration);
+    put(snapshot_, at, d.gainScale);
+  }
+  // Touch flags are recomputed by the next step's collision pass, so they are not state.
+  put(snapshot_, at, ctl_);
+  return 0;
+}
+
+int Simulation::loadSnapshot() {
+  if (!finalized_) return fail("sim_finalize was not called");
+  size_t at = 0;
+  uint32_t magic, nb, nd, seed;
+  take(snapshot_, at, magic);
+  take(snapshot_, at, nb);
+  take(snapshot_, at, nd);
+  take(snapshot_, at, seed);
+  if (magic != kSnapshotMagic || nb != bodies_.size() || nd != dofs_.size())
+    return fail("the snapshot does not belong to this scene");
+  for (Body& b : bodies_) {
+    dReal pos[3], q[4], R[12], lv[3], av[3];
+    for (auto& x : pos) take(snapshot_, at, x);
+    for (auto& x : q) take(snapshot_, at, x);
+    for (auto& x : R) take(snapshot_, at, x);
+    for (auto& x : lv) take(snapshot_, at, x);
+    for (auto& x : av) take(snapshot_, at, x);
+    dBodySetPosition(b.id, pos[0], pos[1], pos[2]);  // also marks the body's geoms as moved
+    dxBody* body = b.id;
+    std::memcpy(body->q, q, sizeof(q));
+    std::memcpy(body->posr.R, R, sizeof(R));
+    dBodySetLinearVel(b.id, lv[0], lv[1], lv[2]);
+    dBodySetAngularVel(b.id, av[0], av[1], av[2]);
+    dBodySetForce(b.id, 0, 0, 0);
+    dBodySetTorque(b.id, 0, 0, 0);
+    b.touching = false;
+  }
+  for (Dof& d : dofs_) {
+    take(snapshot_, at, d.from);
+    take(snapshot_, at, d.to);
+    take(snapshot_, at, d.elapsed);
+    take(snapshot_, at, d.duration);
+    take(snapshot_, at, d.gainScale);
+  }
+  take(snapshot_, at, ctl_);
+  dRandSetSeed(seed);
+  return 0;
+}
+
+const char* Simulation::stateHash() {
+  saveSnapshot();
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : snapshot_) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  std::snprintf(hash_, sizeof(hash_), "%016llx", static_cast<unsigned long long>(h));
+  return hash_;
+}
+
+static_assert(sizeof(ControllerState) == 11 * sizeof(double) + 6 * sizeof(int32_t), "no padding");
+
+}  // namespace airtime

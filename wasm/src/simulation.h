@@ -1,0 +1,175 @@
+// The simulation: one ODE world holding one character, its static surroundings and optional water.
+// Everything that happens inside a step lives here: PD servos, pose interpolation, the balance
+// controller, contacts, water forces, the entry metric and blow-up detection.
+#pragma once
+#include <ode/ode.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vecmath.h"
+
+namespace airtime {
+
+struct BodyDef {
+  int shape = 0;
+  double dims[3] = {0, 0, 0};
+  double mass = 0;
+  Vec3 inertia;   // principal moments, body frame
+  Vec3 zeroPos;   // centre of mass in the zero pose (feet on y = 0, facing +Z)
+  bool collides = true;
+  double cdNormal = 1.0, cdAxial = 0.2;
+};
+
+struct Body {
+  BodyDef def;
+  dBodyID id = nullptr;
+  dGeomID geom = nullptr;
+  // Water sampling along the body's long axis (local frame).
+  Vec3 localAxis{0, 1, 0};
+  double halfSpan = 0;    // half the length sampled
+  double radius = 0;      // cross-section radius used for areas and partial submersion
+  double volume = 0;
+  bool touching = false;
+};
+
+struct Dof {
+  Vec3 axis;          // unit axis in the zero-pose frame (parent and child frames agree there)
+  int childAxis = 0;  // 0, 1, 2: which body-frame axis |axis| is
+  double lo = 0, hi = 0, kp = 0, kd = 0;
+  // Target interpolation state (part of snapshots).
+  double from = 0, to = 0, elapsed = 0, duration = 0;
+  double gainScale = 1;
+  double current() const {
+    if (duration <= 0 || elapsed >= duration) return to;
+    return from + (to - from) * (elapsed / duration);
+  }
+};
+
+struct Joint {
+  int kind = 0, parent = -1, child = -1;
+  int firstDof = 0, dofCount = 0;
+  double torqueLimit = 0;
+  Vec3 anchor;
+  dJointID id = nullptr;
+  dJointID motor = nullptr;  // user-mode AMotor: one row per dof, the PD servo
+};
+
+struct Static {
+  dGeomID geom = nullptr;
+  double mu = 1;
+};
+
+struct WaterConfig {
+  bool enabled = false;
+  double surfaceY = 0, density = 1000, dragScale = 1, angularDamping = 0;
+  int axisFromA = -1, axisFromB = -1, axisTo = -1;
+  std::vector<int> upperBody;
+};
+
+struct BalanceConfig {
+  bool configured = false;
+  int ankleDofL = -1, ankleDofR = -1;
+  double kp = 0, kd = 0, maxOffset = 0;
+  int headingBody = 0, supportL = -1, supportR = -1;
+};
+
+// Everything a snapshot holds beyond ODE's bodies.
+struct ControllerState {
+  // Doubles first, then an even number of int32s: no padding, so snapshot bytes are all defined.
+  double time = 0;
+  double balanceForward = 0, balanceLateral = 0;
+  double metrics[8] = {-1, -1, 0, 0, 0, 0, 0, 0};
+  int32_t steps = 0;
+  int32_t status = 0;
+  int32_t balanceEnabled = 0;
+  int32_t touchedWater = 0;
+  int32_t upperSubmerged = 0;
+  int32_t reserved = 0;
+};
+
+class Simulation {
+ public:
+  Simulation();
+  ~Simulation();
+
+  double io[512] = {};
+  std::string lastError;
+
+  int begin();
+  int addBody();
+  int addJoint();
+  int addStatic();
+  int setWater();
+  int setBalanceConfig();
+  int finalize();
+
+  int reset();
+  int setTargets();
+  int setBalance();
+  int setGainScale();
+  int step(int count);
+
+  void writeFrame();
+  void writeState();
+  void writeDofAngles();
+  int snapshotSize() const { return static_cast<int>(snapshot_.size()); }
+  unsigned char* snapshotPtr() { return snapshot_.data(); }
+  int saveSnapshot();
+  int loadSnapshot();
+  const char* stateHash();
+
+  bool ready() const { return finalized_; }
+  int status() const { return finalized_ ? ctl_.status : 2; }
+  double time() const { return ctl_.time; }
+  int stepCount() const { return ctl_.steps; }
+  int bodyCount() const { return static_cast<int>(bodies_.size()); }
+  int dofCount() const { return static_cast<int>(dofs_.size()); }
+
+  float* frame() { return frame_.data(); }
+  double* state() { return state_.data(); }
+  int* touch() { return touch_.data(); }
+  double* dofAngles() { return dofAngles_.data(); }
+  double* dofTargets() { return dofTargets_.data(); }
+  double* metrics() { return ctl_.metrics; }
+
+ private:
+  void destroyWorld();
+  int fail(const std::string& message);
+  void applyJointServos();
+  void applyWater();
+  void updateMetrics(double dt);
+  bool checkBlownUp();
+  double balanceOffset();
+  Quat bodyQuat(int index) const;
+  Vec3 bodyPos(int index) const;
+  Vec3 bodyAngVel(int index) const;
+  void jointAngles(const Joint& joint, double* out) const;
+  static void nearCallback(void* data, dGeomID a, dGeomID b);
+
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;
+  dJointGroupID contacts_ = nullptr;
+  double dt_ = 0.001, gravityY_ = -9.81, contactErp_ = 0.2, contactCfm_ = 1e-5, maxSpeed_ = 200;
+  int solverIterations_ = 0;  // 0: dWorldStep (direct); n: dWorldQuickStep with n iterations
+  bool finalized_ = false;
+  Vec3 zeroCom_;  // whole-body CoM offset in the zero pose; placement puts the feet, not the CoM
+
+  std::vector<Body> bodies_;
+  std::vector<Joint> joints_;
+  std::vector<Dof> dofs_;
+  std::vector<Static> statics_;
+  WaterConfig water_;
+  BalanceConfig balance_;
+  ControllerState ctl_;
+
+  std::vector<float> frame_;
+  std::vector<double> state_;
+  std::vector<int> touch_;
+  std::vector<double> dofAngles_, dofTargets_;
+  std::vector<unsigned char> snapshot_;
+  char hash_[17] = {};
+};
+
+}  // namespace airtime

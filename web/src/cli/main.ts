@@ -1,0 +1,154 @@
+// The `airtime` command: headless simulation of motion files on the same .wasm the page runs.
+//   airtime sim <motion.json> [--trajectory <out.json>]
+//   airtime bench
+import { readFile, writeFile } from 'node:fs/promises';
+import { performance } from 'node:perf_hooks';
+import { loadSceneBundle, type SceneBundle } from '../model/bundle';
+import { ModelError } from '../model/check';
+import { parseMotion, type Motion } from '../model/motion';
+import { nodeReader, MODELS_DIR } from '../model/nodeReader';
+import { loadModuleNode } from '../sim/loadModuleNode';
+import { runMotion, TRAJECTORY_DT, type RunResult } from '../sim/runMotion';
+import { SimCore } from '../sim/SimCore';
+
+const USAGE = `usage:
+  airtime sim <motion.json> [--trajectory <out.json>]   simulate a motion headlessly, print JSON
+  airtime bench                                           real-time factor of the preset dive`;
+
+class UsageError extends Error {}
+
+interface Options {
+  positional: string[];
+  flags: Map<string, string>;
+}
+
+function parseArgs(args: string[], valued: string[]): Options {
+  const positional: string[] = [];
+  const flags = new Map<string, string>();
+  for (let i = 0; i < args.length; i++) {
+    const a = args[i];
+    if (a.startsWith('--')) {
+      const name = a.slice(2);
+      if (!valued.includes(name)) throw new UsageError(`unknown option ${a}`);
+      const value = args[++i];
+      if (value === undefined) throw new UsageError(`${a} needs a value`);
+      flags.set(name, value);
+    } else positional.push(a);
+  }
+  return { positional, flags };
+}
+
+async function readMotionArg(arg: string): Promise<{ motion: Motion; source: string }> {
+  let text: string;
+  try {
+    text = await readFile(arg, 'utf8');
+  } catch {
+    throw new ModelError(arg, '', 'cannot read the file');
+  }
+  return { motion: parseMotion(arg, text), source: arg };
+}
+
+async function simulate(bundle: SceneBundle, motion: Motion, source: string, trajectory: boolean) {
+  const core = new SimCore(await loadModuleNode(), bundle);
+  const t0 = performance.now();
+  const result = runMotion(core, motion, { trajectory, source });
+  const wallTime = (performance.now() - t0) / 1000;
+  return { core, result, wallTime };
+}
+
+function summary(result: RunResult, wallTime: number) {
+  const out: Record<string, unknown> = {
+    simTime: Number(result.simTime.toFixed(6)),
+    wallTime: Number(wallTime.toFixed(4)),
+    realtimeFactor: Number((result.simTime / wallTime).toFixed(2)),
+    steps: result.steps,
+    stateHash: result.stateHash,
+  };
+  if (result.entry) {
+    out.entryCost = Number(result.entry.cost.toFixed(6));
+    out.entry = {
+      firstTouch: result.entry.firstTouch ?? null,
+      submerged: result.entry.submerged ?? null,
+      angleAtTouchDeg: result.entry.angleAtTouchDeg === undefined ? null : Number(result.entry.angleAtTouchDeg.toFixed(3)),
+      meanAngleDeg: result.entry.meanAngleDeg === undefined ? null : Number(result.entry.meanAngleDeg.toFixed(3)),
+    };
+  }
+  if (result.blownUp) out.error = result.error;
+  return out;
+}
+
+function trajectoryJson(bundle: SceneBundle, result: RunResult): string {
+  const { character, scene } = bundle;
+  const doc = {
+    format: 'airtime-trajectory',
+    version: 1,
+    dt: TRAJECTORY_DT,
+    gravity: [0, scene.physics.gravity, 0],
+    waterSurfaceY: scene.water ? scene.water.surfaceY : null,
+    bodies: character.bodies.map((b) => ({ name: b.name, mass: b.mass, inertia: [...b.inertia, 0, 0, 0] })),
+    frames: result.trajectory,
+  };
+  return JSON.stringify(doc);
+}
+
+async function cmdSim(args: string[]): Promise<number> {
+  const { positional, flags } = parseArgs(args, ['trajectory']);
+  if (positional.length !== 1) throw new UsageError('sim takes one motion file');
+  const { motion, source } = await readMotionArg(positional[0]);
+  const bundle = await loadSceneBundle(nodeReader, motion.scene);
+  const trajectoryOut = flags.get('trajectory');
+  const { result, wallTime } = await simulate(bundle, motion, source, trajectoryOut !== undefined);
+  if (trajectoryOut) await writeFile(trajectoryOut, trajectoryJson(bundle, result));
+  process.stdout.write(JSON.stringify(summary(result, wallTime)) + '\n');
+  return result.blownUp ? 3 : 0;
+}
+
+async function cmdBench(): Promise<number> {
+  const file = MODELS_DIR + 'motions/dive-101b.json';
+  const motion = parseMotion(file, await readFile(file, 'utf8'));
+  const bundle = await loadSceneBundle(nodeReader, motion.scene);
+  const core = new SimCore(await loadModuleNode(), bundle);
+  runMotion(core, motion); // warm-up: lets the engine tier up the wasm
+  const runs: number[] = [];
+  let simTime = 0;
+  for (let i = 0; i < 5; i++) {
+    const t0 = performance.now();
+    const r = runMotion(core, motion);
+    runs.push((performance.now() - t0) / 1000);
+    simTime = r.simTime;
+  }
+  runs.sort((a, b) => a - b);
+  const median = runs[2];
+  const out = {
+    benchmark: 'preset dive 101B, headless, one core',
+    simTime: Number(simTime.toFixed(3)),
+    steps: Math.round(simTime / core.dt),
+    wallTimeMedian: Number(median.toFixed(4)),
+    realtimeFactor: Number((simTime / median).toFixed(1)),
+    microsecondsPerStep: Number(((median / (simTime / core.dt)) * 1e6).toFixed(2)),
+    target: 'realtimeFactor >= 50',
+  };
+  process.stdout.write(JSON.stringify(out, null, 2) + '\n');
+  return 0;
+}
+
+export async function main(argv: string[]): Promise<number> {
+  const [command, ...rest] = argv;
+  try {
+    if (command === 'sim') return await cmdSim(rest);
+    if (command === 'bench') return await cmdBench();
+    if (command === undefined || command === 'help' || command === '--help') {
+      process.stdout.write(USAGE + '\n');
+      return command === undefined ? 2 : 0;
+    }
+    throw new UsageError(`unknown command "${command}"`);
+  } catch (e) {
+    if (e instanceof UsageError) {
+      process.stderr.write(`airtime: ${e.message}\n${USAGE}\n`);
+      return 2;
+    }
+    // Every expected failure (bad file, bad model, simulation error) is one line, no stack.
+    process.stderr.write(`airtime: ${(e as Error).message}\n`);
+    return 1;
+  }
+}

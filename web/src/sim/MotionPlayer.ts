@@ -1,0 +1,94 @@
+// Plays a motion's palette events on a SimCore with the timing rule of model/motion.ts: the event
+// at time t applies before the step that starts at round(t / dt) * dt. The online page, the CLI and
+// the tests all run motions through this one class, so they agree to the bit.
+import type { MotionEvent } from '../model/motion';
+import { resolveAction } from '../model/palette';
+import type { SimCore } from './SimCore';
+
+export class MotionPlayer {
+  private events: MotionEvent[] = [];
+  /** Index of the first event not yet applied. */
+  private next = 0;
+
+  constructor(readonly core: SimCore) {}
+
+  stepOf(t: number): number {
+    return Math.round(t / this.core.dt);
+  }
+
+  /** Replaces the event list; events before the current step are taken as already applied. */
+  setEvents(events: readonly MotionEvent[]): void {
+    this.events = events.map((e) => ({ ...e }));
+    const now = this.core.stepCount;
+    this.next = this.events.findIndex((e) => this.stepOf(e.t) >= now);
+    if (this.next < 0) this.next = this.events.length;
+  }
+
+  /** Adds an event at the current step (online authoring); it applies before the next step. */
+  press(action: string, x: number, y: number): MotionEvent {
+    const event = { t: this.core.stepCount * this.core.dt, action, x, y };
+    this.events.splice(this.next, 0, event);
+    return event;
+  }
+
+  get eventList(): readonly MotionEvent[] {
+    return this.events;
+  }
+
+  private applyDue(): void {
+    const now = this.core.stepCount;
+    const { palette, character } = this.core.bundle;
+    while (this.next < this.events.length && this.stepOf(this.events[this.next].t) <= now) {
+      const e = this.events[this.next++];
+      const action = palette.action(e.action);
+      if (!action) throw new Error(`event ${this.next - 1}: unknown action "${e.action}"`);
+      this.core.apply(resolveAction(action, e.x, e.y, character));
+    }
+  }
+
+  /** Advances n steps, applying events as their steps come. Returns the simulation status. */
+  advance(n: number): number {
+    const core = this.core;
+    const end = core.stepCount + n;
+    let status = core.status;
+    while (core.stepCount < end && status === 0) {
+      this.applyDue();
+      const nextStep = this.next < this.events.length ? this.stepOf(this.events[this.next].t) : Infinity;
+      const chunk = Math.min(end, Math.max(nextStep, core.stepCount + 1)) - core.stepCount;
+      status = core.step(chunk);
+    }
+    // Events due at the final step wait for the next advance: a snapshot taken now is a state
+    // "before this step's events", which is what restoring assumes.
+    return status;
+  }
+
+  /**
+   * The step a run of `durationSteps` ends at: its duration, or stopAfterSubmerged after the upper
+   * body went under water, whichever comes first. Exact to the step whatever chunks the caller
+   * advances in, so a page and the CLI end on the same state.
+   */
+  endStep(durationSteps: number): number {
+    const water = this.core.bundle.scene.water;
+    const submerged = water ? this.core.entryMetrics().submerged : undefined;
+    if (submerged === undefined) return durationSteps;
+    return Math.min(durationSteps, Math.round(submerged / this.core.dt) + Math.round(water!.stopAfterSubmerged / this.core.dt));
+  }
+
+  finished(durationSteps: number): boolean {
+    return this.core.blownUp || this.core.stepCount >= this.endStep(durationSteps);
+  }
+
+  /** Advances toward the end of the run, at most n steps, never past endStep. */
+  advanceRun(n: number, durationSteps: number): number {
+    const water = this.core.bundle.scene.water;
+    // Chunks no longer than the after-entry margin: the end cannot be passed before it is known.
+    const margin = water ? Math.max(1, Math.round(water.stopAfterSubmerged / this.core.dt)) : Infinity;
+    let left = n;
+    while (left > 0 && !this.finished(durationSteps)) {
+      const chunk = Math.min(left, margin, this.endStep(durationSteps) - this.core.stepCount);
+      this.advance(chunk);
+      left -= chunk;
+    }
+    return this.core.status;
+  }
+}

@@ -1,0 +1,212 @@
+// The TypeScript face of one simulation module instance: builds a validated scene into the C++
+// core and exposes stepping, frames, states, metrics and snapshots. Worker-free, so Node (CLI,
+// tests) and the browser worker run the very same code.
+import type { SceneBundle } from '../model/bundle';
+import type { ResolvedAction } from '../model/palette';
+import {
+  FRAME_FLOATS_PER_BODY, JOINT, METRIC, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
+  type AirtimeModule,
+} from './abi';
+
+export interface EntryMetrics {
+  /** Simulated time of the first water contact; undefined before it. */
+  firstTouch?: number;
+  /** Simulated time the upper body was all under water (the cost window closes). */
+  submerged?: number;
+  /** Integral of the body axis' angle from head-down vertical over the window, rad*s. */
+  cost: number;
+  angleAtTouchDeg?: number;
+  meanAngleDeg?: number;
+}
+
+export class SimError extends Error {
+  override name = 'SimError';
+}
+
+const RAD_TO_DEG = 180 / Math.PI;
+
+export class SimCore {
+  readonly bodyCount: number;
+  readonly dofCount: number;
+  readonly dt: number;
+  private readonly io: Float64Array;
+  private readonly frameView: Float32Array;
+  private readonly stateView: Float64Array;
+  private readonly touchView: Int32Array;
+  private readonly metricsView: Float64Array;
+  private readonly snapshotView: Uint8Array;
+  private readonly angleView: Float64Array;
+  private readonly targetView: Float64Array;
+
+  constructor(
+    private readonly m: AirtimeModule,
+    readonly bundle: SceneBundle,
+  ) {
+    if (m._sim_abi_version() !== SIM_ABI_VERSION)
+      throw new SimError(`the simulation module speaks ABI ${m._sim_abi_version()}, this page ${SIM_ABI_VERSION}: rebuild it`);
+    this.io = new Float64Array(m.HEAPF64.buffer, m._sim_io_ptr(), 512);
+    this.dt = bundle.scene.physics.dt;
+    this.build();
+    this.bodyCount = m._sim_body_count();
+    this.dofCount = m._sim_dof_count();
+    // The module's heap is fixed in size, so these views stay valid until the next build.
+    const heap = m.HEAPU8.buffer;
+    this.frameView = new Float32Array(heap, m._sim_frame_ptr(), this.bodyCount * FRAME_FLOATS_PER_BODY);
+    this.stateView = new Float64Array(heap, m._sim_state_ptr(), this.bodyCount * STATE_DOUBLES_PER_BODY);
+    this.touchView = new Int32Array(heap, m._sim_touch_ptr(), this.bodyCount);
+    this.metricsView = new Float64Array(heap, m._sim_metrics_ptr(), METRIC.count);
+    this.snapshotView = new Uint8Array(heap, m._sim_snapshot_ptr(), m._sim_snapshot_size());
+    this.angleView = new Float64Array(heap, m._sim_dof_angle_ptr(), this.dofCount);
+    this.targetView = new Float64Array(heap, m._sim_dof_target_ptr(), this.dofCount);
+    this.reset();
+  }
+
+  private check(result: number, what: string): number {
+    if (result < 0) throw new SimError(`${what}: ${this.lastError()}`);
+    return result;
+  }
+
+  lastError(): string {
+    return this.m.UTF8ToString(this.m._sim_last_error());
+  }
+
+  private put(values: ArrayLike<number>, at = 0): void {
+    for (let i = 0; i < values.length; i++) this.io[at + i] = values[i];
+  }
+
+  private build(): void {
+    const { scene, character } = this.bundle;
+    const m = this.m;
+    const p = scene.physics;
+    this.put([p.dt, p.gravity, p.contactErp, p.contactCfm, p.maxSpeed, p.solverIterations]);
+    this.check(m._sim_begin(), 'begin');
+    for (const b of character.bodies) {
+      const s = b.shape;
+      const dims = s.type === 'box' ? s.size : s.type === 'capsule' ? [s.radius, s.length, 0] : [s.radius, 0, 0];
+      this.put([SHAPE[s.type], ...dims, b.mass, ...b.inertia, ...b.com, b.collides ? 1 : 0, b.drag.normal, b.drag.axial]);
+      this.check(m._sim_add_body(), `body ${b.name}`);
+    }
+    for (const j of character.joints) {
+      const head = [JOINT[j.type], character.bodyIndex(j.parent), character.bodyIndex(j.child), ...j.anchor, j.dofs.length];
+      const dofs = j.dofs.flatMap((d) => [...d.axis, d.range[0], d.range[1], d.kp, d.kd]);
+      this.put([...head, ...dofs, j.torqueLimit]);
+      this.check(m._sim_add_joint(), `joint ${j.name}`);
+    }
+    for (const s of scene.statics) {
+      if (s.shape === 'box') this.put([SHAPE.box, ...s.size, 0, ...s.center, s.friction]);
+      else this.put([SHAPE.plane, ...s.normal, s.offset, 0, 0, 0, s.friction]);
+      this.check(m._sim_add_static(), `static ${s.name}`);
+    }
+    if (scene.water) {
+      const w = scene.water;
+      const upper = w.upperBody.map((n) => character.bodyIndex(n));
+      this.put([w.surfaceY, w.density, w.dragScale, w.angularDamping, character.bodyIndex(w.axisFrom[0]),
+        character.bodyIndex(w.axisFrom[1]), character.bodyIndex(w.axisTo), upper.length, ...upper]);
+      this.check(m._sim_set_water(), 'water');
+    }
+    if (character.balance) {
+      const b = character.balance;
+      this.put([character.dofIndex(b.ankles[0]), character.dofIndex(b.ankles[1]), b.kp, b.kd, b.maxOffset,
+        character.bodyIndex(b.heading), character.bodyIndex(b.support[0]), character.bodyIndex(b.support[1])]);
+      this.check(m._sim_set_balance_config(), 'balance');
+    }
+    this.check(m._sim_finalize(), 'finalize');
+  }
+
+  /** Back to time 0: the zero pose at a scene placement, at rest. */
+  reset(placement = this.bundle.scene.defaultPlacement): void {
+    const pl = this.bundle.scene.placements[placement];
+    if (!pl) throw new SimError(`scene ${this.bundle.scene.id} has no placement "${placement}"`);
+    this.put([...pl.position, pl.yaw]);
+    this.check(this.m._sim_reset(), 'reset');
+  }
+
+  /** Tells the controllers about an action, effective from the current step. */
+  apply(action: ResolvedAction): void {
+    if (action.placement && this.stepCount === 0) this.reset(action.placement);
+    this.io[0] = action.duration;
+    this.put(action.targets, 1);
+    this.check(this.m._sim_set_targets(), 'set targets');
+    if (action.balance) {
+      this.put([action.balance.enabled ? 1 : 0, action.balance.forward, action.balance.lateral]);
+      this.check(this.m._sim_set_balance(), 'set balance');
+    }
+    if (action.gainScale) {
+      this.put(action.gainScale);
+      this.check(this.m._sim_set_gain_scale(), 'set gain scale');
+    }
+  }
+
+  /** Steps n fixed steps; returns the status (STATUS.blownUp stops all further stepping). */
+  step(n: number): number {
+    return this.m._sim_step(n);
+  }
+
+  get status(): number {
+    return this.m._sim_status();
+  }
+  get blownUp(): boolean {
+    return this.status === STATUS.blownUp;
+  }
+  get time(): number {
+    return this.m._sim_time();
+  }
+  get stepCount(): number {
+    return this.m._sim_step_count();
+  }
+
+  /** Copies the render frame (7 floats per body) into out. */
+  readFrame(out: Float32Array): void {
+    this.m._sim_write_frame();
+    out.set(this.frameView);
+  }
+
+  /** Copies the full body state (13 doubles per body) into out and the touch flags into touching. */
+  readState(out: Float64Array, touching?: Int32Array): void {
+    this.m._sim_write_state();
+    out.set(this.stateView);
+    touching?.set(this.touchView);
+  }
+
+  /** Current joint angle and interpolated target per dof (radians). */
+  readDofs(angles: Float64Array, targets?: Float64Array): void {
+    this.m._sim_write_dof_angles();
+    angles.set(this.angleView);
+    targets?.set(this.targetView);
+  }
+
+  entryMetrics(): EntryMetrics {
+    const v = this.metricsView;
+    const touched = v[METRIC.firstWaterTouch] >= 0;
+    const submerged = v[METRIC.upperSubmerged] >= 0;
+    return {
+      firstTouch: touched ? v[METRIC.firstWaterTouch] : undefined,
+      submerged: submerged ? v[METRIC.upperSubmerged] : undefined,
+      cost: v[METRIC.entryCost],
+      angleAtTouchDeg: touched ? v[METRIC.entryAngleTouch] * RAD_TO_DEG : undefined,
+      meanAngleDeg: submerged ? v[METRIC.entryAngleMean] * RAD_TO_DEG : undefined,
+    };
+  }
+
+  get snapshotSize(): number {
+    return this.snapshotView.length;
+  }
+
+  /** The whole state as bytes (a copy; into out when given). */
+  saveSnapshot(out = new Uint8Array(this.snapshotView.length)): Uint8Array {
+    this.check(this.m._sim_snapshot_save(), 'snapshot');
+    out.set(this.snapshotView);
+    return out;
+  }
+
+  loadSnapshot(bytes: Uint8Array): void {
+    if (bytes.length !== this.snapshotView.length) throw new SimError(`snapshot is ${bytes.length} bytes, this scene's are ${this.snapshotView.length}`);
+    this.snapshotView.set(bytes);
+    this.check(this.m._sim_snapshot_load(), 'restore');
+  }
+
+  /** 64-bit FNV-1a of the whole state, 16 hex digits. */
+  stateHash(): string {
+    return this.m.UTF8ToString(this.m._sim_state_hash());
+  }
+}

@@ -1,0 +1,74 @@
+// Mirrors wasm/include/airtime_sim.h: constants and the module's exported functions.
+// tests/abi.test.ts checks these against the built module.
+
+export const SIM_ABI_VERSION = 1;
+export const SIM_IO_DOUBLES = 512;
+export const FRAME_FLOATS_PER_BODY = 7; // px py pz qx qy qz qw
+export const STATE_DOUBLES_PER_BODY = 13; // px py pz qx qy qz qw vx vy vz wx wy wz
+
+export const SHAPE = { capsule: 0, box: 1, sphere: 2, plane: 3 } as const;
+export const JOINT = { ball: 0, hinge: 1, universal: 2 } as const;
+export const STATUS = { ok: 0, blownUp: 1, notReady: 2 } as const;
+
+export const METRIC = {
+  firstWaterTouch: 0,
+  upperSubmerged: 1,
+  entryCost: 2,
+  entryAngleTouch: 3,
+  entryAngleMean: 4,
+  maxEnergy: 5,
+  count: 8,
+} as const;
+
+/** The raw Emscripten module: heap views and the C exports of airtime_sim.h. */
+export interface AirtimeModule {
+  HEAPF64: Float64Array;
+  HEAPF32: Float32Array;
+  HEAP32: Int32Array;
+  HEAPU8: Uint8Array;
+  UTF8ToString(ptr: number): string;
+  _sim_abi_version(): number;
+  _sim_io_ptr(): number;
+  _sim_last_error(): number;
+  _sim_begin(): number;
+  _sim_add_body(): number;
+  _sim_add_joint(): number;
+  _sim_add_static(): number;
+  _sim_set_water(): number;
+  _sim_set_balance_config(): number;
+  _sim_finalize(): number;
+  _sim_reset(): number;
+  _sim_set_targets(): number;
+  _sim_set_balance(): number;
+  _sim_set_gain_scale(): number;
+  _sim_step(steps: number): number;
+  _sim_status(): number;
+  _sim_time(): number;
+  _sim_step_count(): number;
+  _sim_body_count(): number;
+  _sim_dof_count(): number;
+  _sim_frame_ptr(): number;
+  _sim_write_frame(): void;
+  _sim_state_ptr(): number;
+  _sim_write_state(): void;
+  _sim_touch_ptr(): number;
+  _sim_dof_angle_ptr(): number;
+  _sim_write_dof_angles(): void;
+  _sim_dof_target_ptr(): number;
+  _sim_metrics_ptr(): number;
+  _sim_snapshot_size(): number;
+  _sim_snapshot_ptr(): number;
+  _sim_snapshot_save(): number;
+  _sim_snapshot_load(): number;
+  _sim_state_hash(): number;
+}
+
+export interface ModuleOptions {
+  wasmBinary?: ArrayBuffer | Uint8Array;
+  locateFile?: (path: string) => string;
+  onAbort?: (what: unknown) => void;
+  print?: (text: string) => void;
+  printErr?: (text: string) => void;
+}
+
+export type ModuleFactory = (options: ModuleOptions) => Promise<AirtimeModule>;

@@ -1,0 +1,64 @@
+// Runs a whole motion from time 0 on a SimCore: the one definition of "simulating a motion file"
+// that the CLI, the tests and the page's final-state hash share.
+import type { Motion } from '../model/motion';
+import { checkMotionActions } from '../model/motion';
+import { STATE_DOUBLES_PER_BODY } from './abi';
+import { MotionPlayer } from './MotionPlayer';
+import type { EntryMetrics, SimCore } from './SimCore';
+
+export const TRAJECTORY_DT = 0.01;
+
+export interface TrajectoryFrame {
+  t: number;
+  touching: number[];
+  bodies: number[][];
+}
+
+export interface RunResult {
+  simTime: number;
+  steps: number;
+  stateHash: string;
+  blownUp: boolean;
+  error?: string;
+  entry?: EntryMetrics;
+  trajectory?: TrajectoryFrame[];
+}
+
+export function durationSteps(core: SimCore, motion: Motion): number {
+  return Math.round((motion.duration ?? core.bundle.scene.duration) / core.dt);
+}
+
+export function runMotion(core: SimCore, motion: Motion, options: { trajectory?: boolean; source?: string } = {}): RunResult {
+  checkMotionActions(options.source ?? 'motion', motion, core.bundle.palette);
+  core.reset();
+  const player = new MotionPlayer(core);
+  player.setEvents(motion.events);
+  const total = durationSteps(core, motion);
+  const sampleEvery = Math.max(1, Math.round(TRAJECTORY_DT / core.dt));
+  const trajectory: TrajectoryFrame[] | undefined = options.trajectory ? [] : undefined;
+  const state = new Float64Array(core.bodyCount * STATE_DOUBLES_PER_BODY);
+  const touch = new Int32Array(core.bodyCount);
+  const sample = () => {
+    core.readState(state, touch);
+    const bodies: number[][] = [];
+    for (let b = 0; b < core.bodyCount; b++) bodies.push(Array.from(state.subarray(b * 13, b * 13 + 13)));
+    const touching: number[] = [];
+    touch.forEach((v, i) => v && touching.push(i));
+    trajectory!.push({ t: Number((core.stepCount * core.dt).toFixed(6)), touching, bodies });
+  };
+  if (trajectory) sample();
+  while (!player.finished(total)) {
+    player.advanceRun(trajectory ? sampleEvery : 1000, total);
+    if (trajectory && core.stepCount % sampleEvery === 0) sample();
+  }
+  const result: RunResult = {
+    simTime: core.time,
+    steps: core.stepCount,
+    stateHash: core.stateHash(),
+    blownUp: core.blownUp,
+    trajectory,
+  };
+  if (core.blownUp) result.error = core.lastError();
+  if (core.bundle.scene.water) result.entry = core.entryMetrics();
+  return result;
+}
