@@ -1,0 +1,112 @@
+// The page's handle on the simulation worker: typed sends, one listener, request/reply promises for
+// snapshot and hash, and the ping-pong pose buffers (the last two frames, for interpolation).
+import type { Motion } from '../model/motion';
+import type { FrameMsg, FromWorker, ToWorker } from '../worker/protocol';
+
+export interface SimClientHandlers {
+  onMessage(msg: FromWorker): void;
+  /** The worker script itself failed (did not load, threw at top level). */
+  onWorkerError(message: string): void;
+}
+
+export class SimClient {
+  private worker: Worker;
+  private nextId = 1;
+  private pending = new Map<number, (msg: FromWorker) => void>();
+  /** A pose buffer the page is done with, returned to the worker with the next step. */
+  private spare: Float32Array[] = [];
+  /** A step request is in flight (one at a time). */
+  inFlight = false;
+
+  constructor(private readonly handlers: SimClientHandlers) {
+    this.worker = this.spawn();
+  }
+
+  private spawn(): Worker {
+    const w = new Worker(new URL('../worker/sim.worker.ts', import.meta.url), { type: 'module', name: 'airtime-sim' });
+    w.addEventListener('message', (ev: MessageEvent<FromWorker>) => this.receive(ev.data));
+    w.addEventListener('error', (ev) => {
+      ev.preventDefault();
+      this.inFlight = false;
+      this.handlers.onWorkerError(ev.message || 'the simulation worker failed to start');
+    });
+    w.addEventListener('messageerror', () => this.handlers.onWorkerError('a message from the simulation worker could not be read'));
+    return w;
+  }
+
+  /** Replaces a dead worker with a fresh one (after a wasm abort). */
+  restart(): void {
+    this.worker.terminate();
+    this.pending.clear();
+    this.spare.length = 0;
+    this.inFlight = false;
+    this.worker = this.spawn();
+  }
+
+  private receive(msg: FromWorker): void {
+    if (msg.op === 'frame' && msg.cause === 'step') this.inFlight = false;
+    if (msg.op === 'error') this.inFlight = false;
+    if ((msg.op === 'snapshot' || msg.op === 'hash') && this.pending.has(msg.id)) {
+      const resolve = this.pending.get(msg.id)!;
+      this.pending.delete(msg.id);
+      resolve(msg);
+    }
+    this.handlers.onMessage(msg);
+  }
+
+  private send(msg: ToWorker, transfer: Transferable[] = []): void {
+    this.worker.postMessage(msg, transfer);
+  }
+
+  load(sceneId: string, modelsBase: string, motion?: Motion, source?: string): void {
+    this.inFlight = false;
+    this.send({ op: 'load', sceneId, modelsBase, motion, source });
+  }
+
+  /** Gives a pose buffer the page no longer reads back to the worker's pool. */
+  recycle(buffer: Float32Array): void {
+    if (this.spare.length < 2) this.spare.push(buffer);
+  }
+
+  step(steps: number): void {
+    const buffer = this.spare.pop();
+    this.inFlight = true;
+    if (buffer) this.send({ op: 'step', steps, buffer }, [buffer.buffer]);
+    else this.send({ op: 'step', steps });
+  }
+
+  setAction(action: string, x: number, y: number): void {
+    this.send({ op: 'setAction', action, x, y });
+  }
+
+  reset(): void {
+    this.send({ op: 'reset' });
+  }
+
+  clearEvents(): void {
+    this.send({ op: 'clearEvents' });
+  }
+
+  snapshot(): Promise<{ bytes: Uint8Array; time: number; stepCount: number }> {
+    const id = this.nextId++;
+    return new Promise((resolve) => {
+      this.pending.set(id, (m) => m.op === 'snapshot' && resolve(m));
+      this.send({ op: 'snapshot', id });
+    });
+  }
+
+  restore(bytes: Uint8Array): void {
+    const copy = bytes.slice();
+    this.send({ op: 'restore', bytes: copy }, [copy.buffer]);
+  }
+
+  hash(): Promise<{ stateHash: string; time: number; stepCount: number }> {
+    const id = this.nextId++;
+    return new Promise((resolve) => {
+      this.pending.set(id, (m) => m.op === 'hash' && resolve(m));
+      this.send({ op: 'hash', id });
+    });
+  }
+}
+
+export type { FrameMsg };

@@ -1,0 +1,316 @@
+// The 3D view: the character's segments built from the character file's shapes, the scene's
+// statics, scenery and water, sky and sun, and a camera that follows one body at the scene's offset
+// while the user orbits it. Poses are interpolated between the last two frames from the worker
+// with preallocated scratch objects: nothing is allocated per rendered frame.
+import {
+  ACESFilmicToneMapping, BackSide, BoxGeometry, CapsuleGeometry, Color, DirectionalLight, DoubleSide,
+  Fog, FogExp2, HemisphereLight, Mesh, MeshStandardMaterial, PCFSoftShadowMap, PerspectiveCamera,
+  PlaneGeometry, Quaternion, Scene, ShaderMaterial, SphereGeometry, SRGBColorSpace, Vector3, WebGLRenderer,
+  type BufferGeometry, type Material,
+} from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import type { SceneBundle } from '../model/bundle';
+import type { BodyDef } from '../model/character';
+import { FRAME_FLOATS_PER_BODY } from '../sim/abi';
+
+export class WebGLUnavailableError extends Error {
+  override name = 'WebGLUnavailableError';
+}
+
+const SKIN = '#e2b08c';
+const SUIT = '#d6453d';
+const SKY_TOP = '#5f9fd6';
+const SKY_HORIZON = '#dbe8f2';
+
+/** Segments dressed in the swimsuit colour; the rest is skin. */
+const SUIT_BODIES = /pelvis|torso|trunk|chest|abdomen|hips/i;
+
+export interface ScreenPoint {
+  x: number;
+  y: number;
+  /** In front of the camera and inside the view. */
+  visible: boolean;
+}
+
+export class SceneView {
+  readonly renderer: WebGLRenderer;
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(40, 1, 0.05, 2000);
+  readonly controls: OrbitControls;
+  /** One mesh per character body, in body order. */
+  segments: Mesh[] = [];
+  framesRendered = 0;
+
+  private world: (Mesh | HemisphereLight | DirectionalLight)[] = [];
+  private sun = new DirectionalLight('#fff3df', 2.4);
+  private hemi = new HemisphereLight('#dcecff', '#6d604f', 1.1);
+  private followIndex = 0;
+  private offset = new Vector3(6, 1.5, 2);
+  private surfaceY = -Infinity;
+  private airFog = new Fog(SKY_HORIZON, 80, 420);
+  private waterFog = new FogExp2('#1d5f86', 0.09);
+  private airBackground = new Color(SKY_HORIZON);
+  private waterBackground = new Color('#134c6e');
+  private sky: Mesh;
+  private placed = false;
+  private readonly resizeObserver: ResizeObserver;
+  // Scratch objects for interpolation and following.
+  private readonly p0 = new Vector3();
+  private readonly p1 = new Vector3();
+  private readonly q0 = new Quaternion();
+  private readonly q1 = new Quaternion();
+  private readonly target = new Vector3();
+  private readonly delta = new Vector3();
+  private readonly projected = new Vector3();
+
+  constructor(
+    private readonly host: HTMLElement,
+    onContextLost: (lost: boolean) => void,
+  ) {
+    try {
+      this.renderer = new WebGLRenderer({ antialias: true, powerPreference: 'high-performance' });
+    } catch (err) {
+      throw new WebGLUnavailableError(err instanceof Error ? err.message : String(err));
+    }
+    const r = this.renderer;
+    r.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    r.outputColorSpace = SRGBColorSpace;
+    r.toneMapping = ACESFilmicToneMapping;
+    r.toneMappingExposure = 1.0;
+    r.shadowMap.enabled = true;
+    r.shadowMap.type = PCFSoftShadowMap;
+    r.domElement.classList.add('view-canvas');
+    r.domElement.addEventListener('webglcontextlost', (ev) => {
+      ev.preventDefault();
+      onContextLost(true);
+    });
+    r.domElement.addEventListener('webglcontextrestored', () => onContextLost(false));
+    host.appendChild(r.domElement);
+
+    this.controls = new OrbitControls(this.camera, r.domElement);
+    this.controls.enableDamping = true;
+    this.controls.dampingFactor = 0.12;
+    this.controls.minDistance = 1.2;
+    this.controls.maxDistance = 60;
+    this.controls.enablePan = false; // the target is the followed body
+
+    this.sun.castShadow = true;
+    this.sun.shadow.mapSize.set(1024, 1024);
+    const sc = this.sun.shadow.camera;
+    sc.left = -4; sc.right = 4; sc.top = 4; sc.bottom = -4; sc.near = 0.5; sc.far = 40;
+    this.sun.shadow.bias = -0.0005;
+    this.sun.shadow.normalBias = 0.02;
+    this.scene.add(this.sun, this.sun.target, this.hemi);
+
+    this.sky = makeSky();
+    this.scene.add(this.sky);
+    this.scene.fog = this.airFog;
+    this.scene.background = this.airBackground;
+
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(host);
+    this.resize();
+  }
+
+  get canvas(): HTMLCanvasElement {
+    return this.renderer.domElement;
+  }
+
+  private resize(): void {
+    const w = Math.max(1, this.host.clientWidth);
+    const h = Math.max(1, this.host.clientHeight);
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+  }
+
+  /** Builds everything a scene shows; replaces what an earlier build made. */
+  build(bundle: SceneBundle): void {
+    for (const o of this.world) {
+      this.scene.remove(o);
+      if (o instanceof Mesh) {
+        (o.geometry as BufferGeometry).dispose();
+        (o.material as Material).dispose();
+      }
+    }
+    for (const m of this.segments) {
+      this.scene.remove(m);
+      m.geometry.dispose();
+    }
+    this.world = [];
+    const { scene, character } = bundle;
+
+    for (const s of scene.statics) {
+      const mat = new MeshStandardMaterial({ color: s.color, roughness: 0.85, metalness: 0 });
+      let mesh: Mesh;
+      if (s.shape === 'box') {
+        mesh = new Mesh(new BoxGeometry(...s.size), mat);
+        mesh.position.set(...s.center);
+      } else {
+        mesh = new Mesh(new PlaneGeometry(400, 400), mat);
+        const n = this.p0.set(...s.normal);
+        mesh.quaternion.setFromUnitVectors(this.p1.set(0, 0, 1), n);
+        mesh.position.copy(n).multiplyScalar(s.offset);
+      }
+      mesh.name = `static:${s.name}`;
+      mesh.receiveShadow = true;
+      mesh.castShadow = s.shape === 'box';
+      this.add(mesh);
+    }
+    for (const s of scene.scenery) {
+      const mat = new MeshStandardMaterial({
+        color: s.color, roughness: 0.9, metalness: 0, transparent: s.opacity < 1, opacity: s.opacity,
+      });
+      const mesh = new Mesh(new BoxGeometry(...s.size), mat);
+      mesh.position.set(...s.center);
+      mesh.name = `scenery:${s.name}`;
+      mesh.receiveShadow = true;
+      mesh.castShadow = s.opacity >= 1;
+      this.add(mesh);
+    }
+    this.surfaceY = -Infinity;
+    if (scene.water) {
+      const w = scene.water;
+      this.surfaceY = w.surfaceY;
+      const surface = new Mesh(
+        new PlaneGeometry(800, 800),
+        new MeshStandardMaterial({
+          color: w.color, roughness: 0.12, metalness: 0.05, transparent: true, opacity: 0.62, side: DoubleSide,
+          depthWrite: false, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+        }),
+      );
+      surface.rotation.x = -Math.PI / 2;
+      surface.position.y = w.surfaceY;
+      surface.name = 'water';
+      surface.renderOrder = 2;
+      this.add(surface);
+      this.waterFog.color.set(w.color).multiplyScalar(0.55);
+      this.waterBackground.set(w.color).multiplyScalar(0.45);
+    }
+
+    const skin = new MeshStandardMaterial({ color: SKIN, roughness: 0.55, metalness: 0 });
+    const suit = new MeshStandardMaterial({ color: SUIT, roughness: 0.45, metalness: 0.02 });
+    this.segments = character.bodies.map((b) => {
+      const mesh = new Mesh(segmentGeometry(b), SUIT_BODIES.test(b.name) ? suit : skin);
+      mesh.name = `segment:${b.name}`;
+      mesh.userData.segment = b.name;
+      mesh.castShadow = true;
+      mesh.receiveShadow = true;
+      mesh.position.set(...b.com);
+      this.scene.add(mesh);
+      return mesh;
+    });
+
+    this.followIndex = Math.max(0, character.bodies.findIndex((b) => b.name === scene.camera.follow));
+    this.offset.set(...scene.camera.offset);
+    this.placed = false;
+  }
+
+  private add(mesh: Mesh): void {
+    this.world.push(mesh);
+    this.scene.add(mesh);
+  }
+
+  /** Poses the segments between two frames: alpha 0 shows `prev`, 1 shows `curr`. */
+  setPoses(prev: Float32Array, curr: Float32Array, alpha: number): void {
+    const n = Math.min(this.segments.length, Math.floor(curr.length / FRAME_FLOATS_PER_BODY));
+    const a = alpha < 0 ? 0 : alpha > 1 ? 1 : alpha;
+    for (let i = 0; i < n; i++) {
+      const o = i * FRAME_FLOATS_PER_BODY;
+      const m = this.segments[i];
+      this.p0.fromArray(prev, o);
+      this.p1.fromArray(curr, o);
+      m.position.lerpVectors(this.p0, this.p1, a);
+      this.q0.fromArray(prev, o + 3);
+      this.q1.fromArray(curr, o + 3);
+      m.quaternion.slerpQuaternions(this.q0, this.q1, a);
+    }
+  }
+
+  /** Puts the camera back at the scene's offset from the followed body. */
+  recenter(): void {
+    this.placed = false;
+  }
+
+  render(): void {
+    const follow = this.segments[this.followIndex];
+    if (follow) {
+      this.target.copy(follow.position);
+      if (!this.placed) {
+        this.camera.position.copy(this.target).add(this.offset);
+        this.controls.target.copy(this.target);
+        this.placed = true;
+      } else {
+        // Orbiting keeps following: move the camera with the target, keep the user's orbit.
+        this.delta.subVectors(this.target, this.controls.target);
+        this.camera.position.add(this.delta);
+        this.controls.target.copy(this.target);
+      }
+      this.sun.target.position.copy(this.target);
+      this.sun.position.set(this.target.x + 6, this.target.y + 12, this.target.z + 4);
+    }
+    this.controls.update();
+    const under = this.camera.position.y < this.surfaceY;
+    this.scene.fog = under ? this.waterFog : this.airFog;
+    this.scene.background = under ? this.waterBackground : this.airBackground;
+    this.sky.visible = !under;
+    this.sky.position.copy(this.camera.position);
+    this.renderer.render(this.scene, this.camera);
+    this.framesRendered++;
+  }
+
+  /** Where a body's centre appears, in CSS pixels from the canvas's top-left corner. */
+  project(bodyIndex: number): ScreenPoint {
+    const m = this.segments[bodyIndex];
+    if (!m) return { x: NaN, y: NaN, visible: false };
+    const v = this.projected.copy(m.position).project(this.camera);
+    const rect = this.canvas.getBoundingClientRect();
+    return {
+      x: ((v.x + 1) / 2) * rect.width,
+      y: ((1 - v.y) / 2) * rect.height,
+      visible: v.z > -1 && v.z < 1 && Math.abs(v.x) <= 1 && Math.abs(v.y) <= 1,
+    };
+  }
+
+  dispose(): void {
+    this.resizeObserver.disconnect();
+    this.controls.dispose();
+    this.renderer.dispose();
+  }
+}
+
+function segmentGeometry(b: BodyDef): BufferGeometry {
+  const s = b.shape;
+  if (s.type === 'capsule') return new CapsuleGeometry(s.radius, s.length, 6, 18);
+  if (s.type === 'box') return new BoxGeometry(...s.size);
+  return new SphereGeometry(s.radius, 28, 18);
+}
+
+function makeSky(): Mesh {
+  const mat = new ShaderMaterial({
+    side: BackSide,
+    depthWrite: false,
+    fog: false,
+    uniforms: { top: { value: new Color(SKY_TOP) }, horizon: { value: new Color(SKY_HORIZON) } },
+    vertexShader: /* glsl */ `
+      varying vec3 vDir;
+      void main() {
+        vDir = normalize(position);
+        gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+      }`,
+    fragmentShader: /* glsl */ `
+      uniform vec3 top;
+      uniform vec3 horizon;
+      varying vec3 vDir;
+      void main() {
+        float h = clamp(vDir.y, 0.0, 1.0);
+        gl_FragColor = vec4(mix(horizon, top, pow(h, 0.6)), 1.0);
+        #include <colorspace_fragment>
+      }`,
+  });
+  const sky = new Mesh(new SphereGeometry(900, 32, 16), mat);
+  sky.name = 'sky';
+  sky.renderOrder = -1;
+  sky.frustumCulled = false;
+  return sky;
+}

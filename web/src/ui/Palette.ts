@@ -1,0 +1,195 @@
+// The action palette (Zhao & van de Panne 2005, section 3.1): one virtual button per action,
+// `columns` to a row. Where a button is pressed sets the action's two parameters:
+//
+//   x = (pointer x - button left) / button width     0 at the LEFT edge,   1 at the right edge
+//   y = (button bottom - pointer y) / button height  0 at the BOTTOM edge, 1 at the top edge
+//
+// so the x-parameter's label runs along the bottom edge and the y-parameter's along the left edge.
+// Red cross-hairs show (x, y) of the selected event (the latest press, or a marker clicked on the
+// timeline) inside its action's button. Everything is built with createElementNS/textContent.
+import type { MotionEvent } from '../model/motion';
+import type { ActionDef, PaletteDef } from '../model/palette';
+import { actionColor, svg, svgText, wrapText } from './svg';
+
+const BW = 124; // button width, SVG units (about CSS px at the panel's usual width)
+const BH = 96;
+const GAP = 8;
+const LEFT_STRIP = 15; // room for the y-parameter label
+const BOTTOM_STRIP = 15; // room for the x-parameter label
+
+export type PressHandler = (action: string, x: number, y: number) => void;
+
+interface Button {
+  action: ActionDef;
+  group: SVGGElement;
+  pad: SVGRectElement;
+}
+
+export class Palette {
+  readonly svg: SVGSVGElement;
+  private buttons = new Map<string, Button>();
+  private cross: SVGGElement;
+  private crossH: SVGLineElement;
+  private crossV: SVGLineElement;
+  private crossDot: SVGCircleElement;
+  private hover: SVGGElement;
+  private hoverH: SVGLineElement;
+  private hoverV: SVGLineElement;
+  private readout: HTMLElement;
+  private enabled = true;
+
+  constructor(
+    host: HTMLElement,
+    private readonly onPress: PressHandler,
+    private readonly onRefused: () => void,
+  ) {
+    this.svg = svg('svg', { class: 'palette-svg', role: 'group', 'aria-label': 'Action palette' });
+    host.appendChild(this.svg);
+    this.readout = document.createElement('div');
+    this.readout.className = 'palette-readout';
+    this.readout.setAttribute('aria-live', 'off');
+    host.appendChild(this.readout);
+
+    this.cross = svg('g', { class: 'crosshair', 'pointer-events': 'none' });
+    this.crossH = svg('line', { class: 'crosshair-line' }, this.cross);
+    this.crossV = svg('line', { class: 'crosshair-line' }, this.cross);
+    this.crossDot = svg('circle', { class: 'crosshair-dot', r: 4 }, this.cross);
+    this.hover = svg('g', { class: 'hover-guide', 'pointer-events': 'none' });
+    this.hoverH = svg('line', {}, this.hover);
+    this.hoverV = svg('line', {}, this.hover);
+  }
+
+  build(palette: PaletteDef): void {
+    this.svg.replaceChildren();
+    this.buttons.clear();
+    const cols = Math.max(1, Math.min(palette.columns, palette.actions.length));
+    const rows = Math.ceil(palette.actions.length / cols);
+    const width = cols * BW + (cols - 1) * GAP;
+    const height = rows * BH + (rows - 1) * GAP;
+    this.svg.setAttribute('viewBox', `0 0 ${width} ${height}`);
+    this.svg.setAttribute('data-columns', String(cols));
+
+    palette.actions.forEach((action, i) => {
+      const col = i % cols;
+      const row = Math.floor(i / cols);
+      const g = svg('g', {
+        class: 'pbutton', transform: `translate(${col * (BW + GAP)} ${row * (BH + GAP)})`,
+        'data-action': action.id, tabindex: 0, role: 'button',
+        'aria-label': `${action.label}${action.note ? ': ' + action.note : ''}. x: ${action.x.label}; y: ${action.y.label}`,
+      }, this.svg);
+      const pad = svg('rect', { class: 'pbutton-face', width: BW, height: BH, rx: 7, 'data-action': action.id }, g);
+      // Faint quarter guides inside the parameter area.
+      for (const f of [0.25, 0.5, 0.75]) {
+        svg('line', { class: 'pbutton-guide', x1: f * BW, x2: f * BW, y1: 4, y2: BH - 4 }, g);
+        svg('line', { class: 'pbutton-guide', y1: (1 - f) * BH, y2: (1 - f) * BH, x1: 4, x2: BW - 4 }, g);
+      }
+      svg('circle', { class: 'pbutton-swatch', cx: BW - 11, cy: 12, r: 4, fill: actionColor(i) }, g);
+      const label = wrapText(action.label, 15, 2);
+      label.forEach((line, k) => svgText(line, { class: 'pbutton-label', x: LEFT_STRIP + 4, y: 19 + k * 14 }, g));
+      const noteTop = 19 + label.length * 14 + 1;
+      wrapText(action.note, 23, 3).forEach((line, k) =>
+        svgText(line, { class: 'pbutton-note', x: LEFT_STRIP + 4, y: noteTop + k * 11 }, g));
+      // x-parameter along the bottom edge, y-parameter up the left edge.
+      svgText(axisText(action.x, 24), { class: 'pbutton-axis', x: LEFT_STRIP + (BW - LEFT_STRIP) / 2, y: BH - 5, 'text-anchor': 'middle' }, g);
+      svgText(axisText(action.y, 17), {
+        class: 'pbutton-axis', x: 0, y: 0, 'text-anchor': 'middle',
+        transform: `translate(10 ${(BH - BOTTOM_STRIP) / 2 + 4}) rotate(-90)`,
+      }, g);
+      svg('title', {}, g).textContent =
+        `${action.label}${action.note ? ' — ' + action.note : ''}\nx (left → right): ${action.x.label}\ny (bottom → top): ${action.y.label}`;
+
+      g.addEventListener('pointerdown', (ev) => {
+        if (ev.button !== 0) return;
+        ev.preventDefault();
+        const { x, y } = this.pressPosition(pad, ev.clientX, ev.clientY);
+        this.fire(action.id, x, y, g);
+      });
+      g.addEventListener('pointermove', (ev) => this.showHover(pad, g, ev.clientX, ev.clientY));
+      g.addEventListener('pointerleave', () => {
+        this.hover.remove();
+        this.readout.textContent = '';
+      });
+      g.addEventListener('keydown', (ev) => {
+        if (ev.key === 'Enter') {
+          ev.preventDefault();
+          this.fire(action.id, 0.5, 0.5, g);
+        }
+      });
+      this.buttons.set(action.id, { action, group: g, pad });
+    });
+  }
+
+  /** (x, y) in [0,1]^2 of a pointer inside a button: x = 0 left, y = 0 bottom. */
+  private pressPosition(pad: SVGRectElement, clientX: number, clientY: number): { x: number; y: number } {
+    const r = pad.getBoundingClientRect();
+    const clamp = (v: number) => (v < 0 ? 0 : v > 1 ? 1 : v);
+    return { x: clamp((clientX - r.left) / r.width), y: clamp((r.bottom - clientY) / r.height) };
+  }
+
+  private fire(id: string, x: number, y: number, g: SVGGElement): void {
+    if (!this.enabled) {
+      this.onRefused();
+      return;
+    }
+    this.ripple(g, x, y);
+    this.onPress(id, x, y);
+  }
+
+  private ripple(g: SVGGElement, x: number, y: number): void {
+    const c = svg('circle', { class: 'press-ripple', cx: x * BW, cy: (1 - y) * BH, r: 3 }, g);
+    c.addEventListener('animationend', () => c.remove());
+    setTimeout(() => c.remove(), 800);
+  }
+
+  private showHover(pad: SVGRectElement, g: SVGGElement, clientX: number, clientY: number): void {
+    const { x, y } = this.pressPosition(pad, clientX, clientY);
+    const px = x * BW;
+    const py = (1 - y) * BH;
+    setLine(this.hoverH, 2, py, BW - 2, py);
+    setLine(this.hoverV, px, 2, px, BH - 2);
+    if (this.hover.parentNode !== g) g.appendChild(this.hover);
+    this.readout.textContent = `x ${x.toFixed(2)}   y ${y.toFixed(2)}`;
+  }
+
+  /** Shows the cross-hairs of an event (or hides them). */
+  select(event: MotionEvent | undefined): void {
+    const b = event && this.buttons.get(event.action);
+    for (const btn of this.buttons.values()) btn.group.classList.toggle('selected', btn === b);
+    if (!b || !event) {
+      this.cross.remove();
+      return;
+    }
+    const px = event.x * BW;
+    const py = (1 - event.y) * BH;
+    setLine(this.crossH, 1, py, BW - 1, py);
+    setLine(this.crossV, px, 1, px, BH - 1);
+    this.crossDot.setAttribute('cx', String(px));
+    this.crossDot.setAttribute('cy', String(py));
+    b.group.appendChild(this.cross);
+    this.cross.setAttribute('data-x', String(event.x));
+    this.cross.setAttribute('data-y', String(event.y));
+    this.cross.setAttribute('data-action', event.action);
+  }
+
+  setEnabled(enabled: boolean): void {
+    this.enabled = enabled;
+    this.svg.classList.toggle('disabled', !enabled);
+  }
+}
+
+function setLine(l: SVGLineElement, x1: number, y1: number, x2: number, y2: number): void {
+  l.setAttribute('x1', String(x1));
+  l.setAttribute('y1', String(y1));
+  l.setAttribute('x2', String(x2));
+  l.setAttribute('y2', String(y2));
+}
+
+/** An axis label with an arrow toward increasing values; an axis without effects gets none. */
+function axisText(axis: ActionDef['x'], n: number): string {
+  const label = clip(axis.label, n);
+  return axis.effects.length ? `${label} →` : label;
+}
+
+function clip(s: string, n: number): string {
+  return s.length > n ? s.slice(0, n - 1) + '…' : s;
+}
