@@ -76,7 +76,7 @@ int sim_add_joint(void);
 // io: [0] shape (box or plane=3), [1..3] box size or plane normal, [4] plane offset or unused,
 //     [5..7] centre, [8] friction mu.  Returns the static's index, or -1.
 int sim_add_static(void);
-// io: [0] surface y, [1] density, [2] linear drag scale, [3] angular damping while submerged,
+// io: [0] surface y, [1] density, [2] linear drag scale, [3] angular decay rate while submerged (1/s),
 //     [4] axis-from body a, [5] axis-from body b, [6] axis-to body, [7] upper-body count k,
 //     [8..8+k) body indices of the upper body.
 int sim_set_water(void);

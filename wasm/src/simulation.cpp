@@ -557,8 +557,13 @@ void Simulation::applyWater() {
       dBodyAddForceAtPos(b.id, drag.x, drag.y + buoyancy, drag.z, p.x, p.y, p.z);
     }
     if (submergedTotal > 0 && water_.angularDamping > 0) {
+      // Rotational drag as a decay rate (1/s) on each body axis, scaled by that axis' inertia so
+      // light segments are not over-damped (an explicit torque c*w would be unstable on them).
       const double c = -water_.angularDamping * submergedTotal / kWaterSamples;
-      dBodyAddTorque(b.id, w.x * c, w.y * c, w.z * c);
+      const Vec3 wb = rotateInverse(q, w);
+      const Vec3 tb{c * b.def.inertia.x * wb.x, c * b.def.inertia.y * wb.y, c * b.def.inertia.z * wb.z};
+      const Vec3 tw = rotate(q, tb);
+      dBodyAddTorque(b.id, tw.x, tw.y, tw.z);
     }
   }
 }

@@ -22,8 +22,9 @@ export interface ModelIndex {
 export const INDEX_FILE = 'index.json';
 
 export async function loadIndex(read: ModelReader): Promise<ModelIndex> {
-  const root = parseJson(INDEX_FILE, await read(INDEX_FILE)).object(['format', 'version', 'scenes', 'motions']);
+  const root = parseJson(INDEX_FILE, await read(INDEX_FILE));
   root.header('airtime-index', 1);
+  root.object(['format', 'version', 'scenes', 'motions']);
   const scenes = root.get('scenes').array(1).map((f) => {
     f.object(['id', 'file', 'name']);
     return { id: f.get('id').string(), file: f.get('file').string(), name: f.get('name').string() };

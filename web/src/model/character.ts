@@ -68,8 +68,9 @@ const DOF_COUNT: Record<JointType, number> = { ball: 3, hinge: 1, universal: 2 }
 const DEG = Math.PI / 180;
 
 export function parseCharacter(file: string, text: string): CharacterDef {
-  const root = parseJson(file, text).object(['format', 'version', 'name', 'description', 'bodies', 'joints', 'balance']);
-  root.header('airtime-character', 1);
+  const root = parseJson(file, text);
+  root.header('airtime-character', 1); // before the field check: a wrong kind of file should say so
+  root.object(['format', 'version', 'name', 'description', 'bodies', 'joints', 'balance']);
   const name = root.get('name').string();
 
   const bodies = root.get('bodies').array(1, 24).map(parseBody);

@@ -32,8 +32,8 @@ export function parseMotion(source: string, text: string): Motion {
 }
 
 export function readMotion(root: Field): Motion {
-  root.object(['format', 'version', 'scene', 'name', 'events', 'duration', 'judge', 'notes']);
   root.header(MOTION_FORMAT, MOTION_VERSION);
+  root.object(['format', 'version', 'scene', 'name', 'events', 'duration', 'judge', 'notes']);
   const scene = root.get('scene').string(64);
   if (!/^[a-z0-9][a-z0-9-]*$/.test(scene)) root.get('scene').fail('scene ids are lower-case letters, digits and dashes');
   const events = root.get('events').array(0, MAX_EVENTS).map((f): MotionEvent => {

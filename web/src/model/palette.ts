@@ -54,8 +54,9 @@ export interface ResolvedAction {
 const DEG = Math.PI / 180;
 
 export function parsePalette(file: string, text: string, character: CharacterDef): PaletteDef {
-  const root = parseJson(file, text).object(['format', 'version', 'id', 'sport', 'description', 'columns', 'actions']);
-  root.header('airtime-palette', 1);
+  const root = parseJson(file, text);
+  root.header('airtime-palette', 1); // before the field check: a wrong kind of file should say so
+  root.object(['format', 'version', 'id', 'sport', 'description', 'columns', 'actions']);
   const dofIds = new Set(character.dofs.map((d) => d.id));
   const dofRef = (f: Field, id: string) => {
     if (!dofIds.has(id)) f.fail(`no dof "${id}" in character "${character.name}"`);

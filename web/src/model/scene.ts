@@ -64,11 +64,12 @@ function color(f: Field | undefined, fallback: string): string {
 }
 
 export function parseScene(file: string, text: string): SceneDef {
-  const root = parseJson(file, text).object([
+  const root = parseJson(file, text);
+  root.header('airtime-scene', 1); // before the field check: a wrong kind of file should say so
+  root.object([
     'format', 'version', 'id', 'name', 'sport', 'description', 'character', 'palette', 'physics', 'duration',
     'placements', 'defaultPlacement', 'statics', 'scenery', 'water', 'camera',
   ]);
-  root.header('airtime-scene', 1);
   const pf = root.get('physics').object(['dt', 'gravity', 'contactErp', 'contactCfm', 'maxSpeed', 'solverIterations']);
   const physics = {
     dt: pf.get('dt').number(1e-5, 0.01),

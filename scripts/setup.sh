@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Sets up everything Airtime needs on a Debian/Ubuntu machine, idempotently:
+#   system packages (Emscripten, CMake, g++; Chromium with --browser), npm packages,
+#   ODE 0.16.2's source (from Debian's source package, checksum-verified) and the wasm build.
+# Usage: bash scripts/setup.sh [--browser]
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$root"
+
+want_browser=0
+[ "${1:-}" = "--browser" ] && want_browser=1
+
+as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+
+missing=()
+command -v emcmake >/dev/null || missing+=(emscripten)
+command -v cmake >/dev/null || missing+=(cmake)
+command -v g++ >/dev/null || missing+=(g++)
+command -v make >/dev/null || missing+=(make)
+command -v node >/dev/null || missing+=(nodejs npm)
+[ "$want_browser" = 1 ] && ! command -v chromium >/dev/null && missing+=(chromium)
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  as_root apt-get update -q >/dev/null
+  DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -q "${missing[@]}" >/dev/null
+fi
+
+node_major="$(node -p 'process.versions.node.split(".")[0]')"
+if [ "$node_major" -lt 20 ]; then
+  echo "setup: Node $(node --version) is too old: Airtime's tools (Vite 8, Vitest 4) need Node 20 or newer." >&2
+  exit 1
+fi
+
+if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+  echo "setup: npm ci"
+  npm ci --no-audit --no-fund >/dev/null
+fi
+
+if [ ! -f web/src/sim/generated/airtime_sim.wasm ] || [ -n "$(find wasm/src wasm/include wasm/CMakeLists.txt -newer web/src/sim/generated/airtime_sim.wasm 2>/dev/null)" ]; then
+  echo "setup: building the simulation core (ODE + Airtime) for WebAssembly"
+  # apt-get source needs root to add a deb-src entry the first time
+  if [ "$(id -u)" -ne 0 ] && [ ! -f wasm/third_party/ode-0.16.2/CMakeLists.txt ]; then sudo true; fi
+  bash wasm/build.sh | tail -n 1
+fi
