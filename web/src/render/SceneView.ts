@@ -4,7 +4,7 @@
 // with preallocated scratch objects: nothing is allocated per rendered frame.
 import {
   ACESFilmicToneMapping, BackSide, BoxGeometry, CapsuleGeometry, Color, DirectionalLight, DoubleSide,
-  Fog, FogExp2, HemisphereLight, Mesh, MeshStandardMaterial, PCFSoftShadowMap, PerspectiveCamera,
+  Fog, FogExp2, HemisphereLight, Mesh, MeshStandardMaterial, PCFShadowMap, PerspectiveCamera,
   PlaneGeometry, Quaternion, Scene, ShaderMaterial, SphereGeometry, SRGBColorSpace, Vector3, WebGLRenderer,
   type BufferGeometry, type Material,
 } from 'three';
@@ -78,7 +78,7 @@ export class SceneView {
     r.toneMapping = ACESFilmicToneMapping;
     r.toneMappingExposure = 1.0;
     r.shadowMap.enabled = true;
-    r.shadowMap.type = PCFSoftShadowMap;
+    r.shadowMap.type = PCFShadowMap;
     r.domElement.classList.add('view-canvas');
     r.domElement.addEventListener('webglcontextlost', (ev) => {
       ev.preventDefault();

@@ -12,7 +12,7 @@ import type { ActionDef, PaletteDef } from '../model/palette';
 import { actionColor, svg, svgText, wrapText } from './svg';
 
 const BW = 124; // button width, SVG units (about CSS px at the panel's usual width)
-const BH = 96;
+const BH = 100;
 const GAP = 8;
 const LEFT_STRIP = 15; // room for the y-parameter label
 const BOTTOM_STRIP = 15; // room for the x-parameter label
@@ -83,15 +83,16 @@ export class Palette {
         svg('line', { class: 'pbutton-guide', x1: f * BW, x2: f * BW, y1: 4, y2: BH - 4 }, g);
         svg('line', { class: 'pbutton-guide', y1: (1 - f) * BH, y2: (1 - f) * BH, x1: 4, x2: BW - 4 }, g);
       }
-      svg('circle', { class: 'pbutton-swatch', cx: BW - 11, cy: 12, r: 4, fill: actionColor(i) }, g);
-      const label = wrapText(action.label, 15, 2);
+      // The action's colour (its markers on the timeline have it too) as a stripe on the top edge.
+      svg('rect', { class: 'pbutton-swatch', x: 8, y: 0, width: BW - 16, height: 2.5, rx: 1.25, fill: actionColor(i) }, g);
+      const label = wrapText(action.label, 14, 2);
       label.forEach((line, k) => svgText(line, { class: 'pbutton-label', x: LEFT_STRIP + 4, y: 19 + k * 14 }, g));
       const noteTop = 19 + label.length * 14 + 1;
-      wrapText(action.note, 23, 3).forEach((line, k) =>
+      wrapText(action.note, 21, 3).forEach((line, k) =>
         svgText(line, { class: 'pbutton-note', x: LEFT_STRIP + 4, y: noteTop + k * 11 }, g));
       // x-parameter along the bottom edge, y-parameter up the left edge.
       svgText(axisText(action.x, 24), { class: 'pbutton-axis', x: LEFT_STRIP + (BW - LEFT_STRIP) / 2, y: BH - 5, 'text-anchor': 'middle' }, g);
-      svgText(axisText(action.y, 17), {
+      svgText(axisText(action.y, 20), {
         class: 'pbutton-axis', x: 0, y: 0, 'text-anchor': 'middle',
         transform: `translate(10 ${(BH - BOTTOM_STRIP) / 2 + 4}) rotate(-90)`,
       }, g);

@@ -95,9 +95,8 @@ export class Timeline {
       const x = this.xOf(t);
       const isMajor = Math.abs(t / major - Math.round(t / major)) < 1e-6;
       svg('line', { class: isMajor ? 'tick major' : 'tick', x1: x, x2: x, y1: AXIS_Y, y2: AXIS_Y + (isMajor ? 7 : 4) }, this.axis);
-      if (isMajor) svgText(String(Number(t.toFixed(2))), { class: 'tick-label', x, y: AXIS_Y + 18, 'text-anchor': 'middle' }, this.axis);
+      if (isMajor) svgText(`${Number(t.toFixed(2))}${k === 0 ? ' s' : ''}`, { class: 'tick-label', x, y: AXIS_Y + 18, 'text-anchor': 'middle' }, this.axis);
     }
-    svgText('s', { class: 'tick-unit', x: this.width - PAD_R, y: AXIS_Y + 18, 'text-anchor': 'end' }, this.axis);
   }
 
   private drawMarkers(): void {
