@@ -61,6 +61,8 @@ else()
   target_include_directories(airtime_core PUBLIC include PRIVATE ${ODE_DIR}/ode/src ${CMAKE_CURRENT_BINARY_DIR}/ode/ode/src)
   add_executable(airtime_native_check native/native_check.cpp)
   target_link_libraries(airtime_native_check PRIVATE airtime_core)
+  add_executable(airtime_replay native/replay.cpp)
+  target_link_libraries(airtime_replay PRIVATE airtime_core)
 endif()
 
 if(EMSCRIPTEN)

@@ -18,8 +18,8 @@ fi
 
 if [ "${1:-wasm}" = "native" ]; then
   cmake -S "$here" -B "$here/build/native" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$here/build/native" -j "$jobs" --target airtime_native_check
-  echo "native build: $here/build/native/airtime_native_check"
+  cmake --build "$here/build/native" -j "$jobs" --target airtime_native_check airtime_replay
+  echo "native build: $here/build/native/{airtime_native_check,airtime_replay}"
   exit 0
 fi
 

@@ -1,0 +1,103 @@
+// The airtime command as a user runs it: real files in, JSON out, one-line errors.
+import { execFile } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { promisify } from 'node:util';
+import { describe, expect, it } from 'vitest';
+import { MODELS_DIR } from '../web/src/model/nodeReader';
+
+const run = promisify(execFile);
+const BIN = new URL('../bin/airtime.mjs', import.meta.url).pathname;
+const PRESET = MODELS_DIR + 'motions/dive-101b.json';
+
+async function airtime(...args: string[]) {
+  try {
+    const { stdout, stderr } = await run('node', [BIN, ...args]);
+    return { code: 0, stdout, stderr };
+  } catch (e) {
+    const err = e as { code: number; stdout: string; stderr: string };
+    return { code: err.code, stdout: err.stdout, stderr: err.stderr };
+  }
+}
+
+describe('airtime sim', () => {
+  it('prints one JSON object with the run\'s figures', async () => {
+    const { code, stdout } = await airtime('sim', PRESET);
+    expect(code).toBe(0);
+    expect(stdout.trim().split('\n')).toHaveLength(1);
+    const out = JSON.parse(stdout);
+    expect(out.simTime).toBeGreaterThan(2);
+    expect(out.steps).toBeGreaterThan(1000);
+    expect(out.wallTime).toBeGreaterThan(0);
+    expect(out.realtimeFactor).toBeCloseTo(out.simTime / out.wallTime, 0);
+    expect(out.stateHash).toMatch(/^[0-9a-f]{16}$/);
+    expect(out.entryCost).toBeGreaterThan(0);
+  });
+
+  it('writes the trajectory export in the documented form', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'airtime-'));
+    const file = join(dir, 'trajectory.json');
+    const { code, stdout } = await airtime('sim', PRESET, '--trajectory', file);
+    expect(code).toBe(0);
+    const summary = JSON.parse(stdout);
+    const t = JSON.parse(readFileSync(file, 'utf8'));
+    expect(t.format).toBe('airtime-trajectory');
+    expect(t.version).toBe(1);
+    expect(t.dt).toBe(0.01);
+    expect(t.gravity).toEqual([0, -9.81, 0]);
+    expect(t.waterSurfaceY).toBe(0);
+    expect(t.bodies.map((b: { name: string }) => b.name)).toEqual([
+      'pelvis', 'torso', 'head', 'upper_arm_l', 'upper_arm_r', 'forearm_l', 'forearm_r',
+      'thigh_l', 'thigh_r', 'shank_l', 'shank_r', 'foot_l', 'foot_r',
+    ]);
+    for (const b of t.bodies) expect(b.inertia).toHaveLength(6);
+    expect(t.frames[0].t).toBe(0);
+    expect(t.frames[1].t).toBeCloseTo(0.01, 9);
+    // Frames stay on the 10 ms grid up to the end of the run.
+    expect(t.frames.at(-1).t).toBeLessThanOrEqual(summary.simTime);
+    expect(t.frames.at(-1).t).toBeGreaterThan(summary.simTime - 0.01);
+    // Standing at t = 0: both feet on the platform; each body row is p(3) q(4) v(3) w(3).
+    expect(t.frames[1].touching.sort()).toEqual([11, 12]);
+    for (const row of t.frames[0].bodies) {
+      expect(row).toHaveLength(13);
+      expect(Math.hypot(row[3], row[4], row[5], row[6])).toBeCloseTo(1, 9);
+    }
+    // The last frame is under water.
+    expect(t.frames.at(-1).bodies[2][1]).toBeLessThan(0);
+  });
+
+  it('rejects a broken motion file with one line that names the problem', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'airtime-'));
+    const bad = join(dir, 'bad.json');
+    const doc = JSON.parse(readFileSync(PRESET, 'utf8'));
+    doc.events[1].y = 'high';
+    writeFileSync(bad, JSON.stringify(doc));
+    const r = await airtime('sim', bad);
+    expect(r.code).toBe(1);
+    expect(r.stdout).toBe('');
+    expect(r.stderr).toBe(`airtime: ${bad}: events[1].y: expected a finite number, got the string "high"\n`);
+
+    writeFileSync(bad, '{"format": "airtime-motion", "version": 1, "scene": "platform-5m", "events": [');
+    const truncated = await airtime('sim', bad);
+    expect(truncated.code).toBe(1);
+    expect(truncated.stderr).toMatch(/^airtime: .*bad\.json: not valid JSON/);
+    expect(truncated.stderr.trim().split('\n')).toHaveLength(1);
+
+    const missing = await airtime('sim', join(dir, 'nope.json'));
+    expect(missing.code).toBe(1);
+    expect(missing.stderr).toMatch(/nope\.json: cannot read the file/);
+  });
+
+  it('names an unknown scene and an unknown command', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'airtime-'));
+    const f = join(dir, 'm.json');
+    writeFileSync(f, JSON.stringify({ format: 'airtime-motion', version: 1, scene: 'moon-base', events: [] }));
+    const r = await airtime('sim', f);
+    expect(r.code).toBe(1);
+    expect(r.stderr).toMatch(/^airtime: index\.json: scenes: no scene "moon-base"/);
+    const u = await airtime('fly');
+    expect(u.code).toBe(2);
+    expect(u.stderr).toMatch(/unknown command "fly"/);
+  });
+});
