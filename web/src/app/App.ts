@@ -84,6 +84,9 @@ export class App {
   private metrics: EntryMetrics | null = null;
   private takeName = 'untitled take';
   private motionDuration: number | undefined;
+  /** Name and duration of the take being loaded, adopted when the worker is ready. */
+  private pendingTake: { name: string; duration?: number } | null = null;
+  private motionChoice = '';
   private lastError: string | null = null;
   private fatal = false;
   /** The worker holds a loaded simulation (a failed load leaves the previous one in place). */
@@ -158,9 +161,7 @@ export class App {
       this.showError(errText(err), false);
       return;
     }
-    this.takeName = motion?.name ?? 'untitled take';
-    this.motionDuration = motion?.duration;
-    this.el.takeName.textContent = this.takeName;
+    this.pendingTake = { name: motion?.name ?? 'untitled take', duration: motion?.duration };
     this.autoplay = autoplay;
     this.resetRunState();
     this.view?.recenter();
@@ -199,6 +200,13 @@ export class App {
         this.durationSteps = msg.durationSteps;
         this.timeline.setDuration(msg.durationSteps * msg.dt);
         this.setEvents(msg.events, -1);
+        if (this.pendingTake) {
+          this.takeName = this.pendingTake.name;
+          this.motionDuration = this.pendingTake.duration;
+          this.el.takeName.textContent = this.takeName;
+          this.pendingTake = null;
+        }
+        this.motionChoice = this.el.motions.value;
         this.hideError();
         this.playing = this.autoplay;
         this.autoplay = false;
@@ -269,6 +277,9 @@ export class App {
         if (msg.kind === 'model' && !this.ready) {
           // The worker kept its previous simulation, if it had one: carry on with it.
           this.ready = this.workerHasSim;
+          this.pendingTake = null;
+          this.autoplay = false;
+          this.el.motions.value = this.motionChoice;
           this.say(this.ready ? 'That motion could not be loaded; the previous take is still here.' : 'The scene could not be loaded.');
         }
         this.updateButtons();
