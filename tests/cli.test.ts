@@ -101,3 +101,41 @@ describe('airtime sim', () => {
     expect(u.stderr).toMatch(/unknown command "fly"/);
   });
 });
+
+describe('airtime link and optimize', () => {
+  it('prints a link that sim accepts in place of the file, with the same final state', async () => {
+    const link = await airtime('link', PRESET, '--base', 'https://airtime.example/app/');
+    expect(link.code).toBe(0);
+    expect(link.stdout).toMatch(/^https:\/\/airtime\.example\/app\/#motion=[A-Za-z0-9_-]+\n$/);
+    const fromLink = JSON.parse((await airtime('sim', link.stdout.trim())).stdout);
+    const fromFile = JSON.parse((await airtime('sim', PRESET)).stdout);
+    expect(fromLink.stateHash).toBe(fromFile.stateHash);
+    const broken = await airtime('sim', link.stdout.trim().slice(0, -15));
+    expect(broken.code).toBe(1);
+    expect(broken.stderr).toMatch(/^airtime: share link: the motion data is/);
+  });
+
+  it('optimizes an event\'s time, prints every sample and writes the improved motion', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'airtime-'));
+    const worse = join(dir, 'worse.json');
+    const doc = JSON.parse(readFileSync(PRESET, 'utf8'));
+    doc.events[4].t = Number((doc.events[4].t - 0.12).toFixed(3));
+    writeFileSync(worse, JSON.stringify(doc));
+    const out = join(dir, 'better.json');
+    const r = await airtime('optimize', worse, '--event', '4', '--range', '0.2', '--samples', '9', '--out', out);
+    expect(r.code).toBe(0);
+    const res = JSON.parse(r.stdout);
+    expect(res.samples).toHaveLength(9);
+    expect(res.best.cost).toBeLessThan(res.previous.cost);
+    const costs = res.samples.filter((s: { cost: number | null }) => s.cost !== null).map((s: { cost: number }) => s.cost);
+    expect(res.best.cost).toBe(Math.min(...costs));
+    const better = JSON.parse(readFileSync(out, 'utf8'));
+    expect(better.events[4].t).toBe(res.best.t);
+    const sim = JSON.parse((await airtime('sim', out)).stdout);
+    expect(sim.entryCost).toBeCloseTo(res.best.cost, 6);
+    const bad = await airtime('optimize', worse, '--event', '7');
+    expect(bad.code).toBe(2);
+    expect(bad.stderr).toMatch(/there is no event 7/);
+  });
+});
+

@@ -1,19 +1,31 @@
 // The `airtime` command: headless simulation of motion files on the same .wasm the page runs.
-//   airtime sim <motion.json> [--trajectory <out.json>]
+//   airtime sim <motion.json | link> [--trajectory <out.json>]
+//   airtime link <motion.json> [--base <url>]
+//   airtime optimize <motion.json> --event <i> [--range s] [--samples n] [--out <file>]
 //   airtime bench
 import { readFile, writeFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
 import { loadSceneBundle, type SceneBundle } from '../model/bundle';
 import { ModelError } from '../model/check';
-import { parseMotion, type Motion } from '../model/motion';
+import { motionFromLink, motionToLink } from '../model/link';
+import { parseMotion, serializeMotion, type Motion } from '../model/motion';
 import { nodeReader, MODELS_DIR } from '../model/nodeReader';
 import { loadModuleNode } from '../sim/loadModuleNode';
 import { runMotion, TRAJECTORY_DT, type RunResult } from '../sim/runMotion';
 import { SimCore } from '../sim/SimCore';
+import { evaluateTiming, firstAffectedStep, pickBest, planTiming, DEFAULT_RANGE, DEFAULT_SAMPLES } from '../sim/optimizeTiming';
+import { MotionPlayer } from '../sim/MotionPlayer';
+import { durationSteps } from '../sim/runMotion';
+import { checkMotionActions } from '../model/motion';
 
 const USAGE = `usage:
-  airtime sim <motion.json> [--trajectory <out.json>]   simulate a motion headlessly, print JSON
-  airtime bench                                           real-time factor of the preset dive`;
+  airtime sim <motion.json | link> [--trajectory <out.json>]   simulate a motion headlessly, print JSON
+  airtime link <motion.json> [--base <url>]                    print a share link holding the motion
+  airtime optimize <motion.json> --event <index from 0> [--range <s>] [--samples <n>] [--out <file>]
+                                                               search the best time for one event
+  airtime bench                                                real-time factor and optimization time`;
+
+const DEFAULT_BASE = 'http://127.0.0.1:4173/';
 
 class UsageError extends Error {}
 
@@ -39,6 +51,11 @@ function parseArgs(args: string[], valued: string[]): Options {
 }
 
 async function readMotionArg(arg: string): Promise<{ motion: Motion; source: string }> {
+  if (/^https?:\/\//.test(arg) || arg.includes('#motion=')) {
+    const motion = motionFromLink(arg);
+    if (!motion) throw new ModelError('share link', '', 'the link holds no motion (no #motion=... part)');
+    return { motion, source: 'share link' };
+  }
   let text: string;
   try {
     text = await readFile(arg, 'utf8');
@@ -103,6 +120,70 @@ async function cmdSim(args: string[]): Promise<number> {
   return result.blownUp ? 3 : 0;
 }
 
+async function cmdLink(args: string[]): Promise<number> {
+  const { positional, flags } = parseArgs(args, ['base']);
+  if (positional.length !== 1) throw new UsageError('link takes one motion file');
+  const { motion } = await readMotionArg(positional[0]);
+  await loadSceneBundle(nodeReader, motion.scene); // a link to a scene that does not exist helps nobody
+  process.stdout.write(motionToLink(motion, flags.get('base') ?? DEFAULT_BASE) + '\n');
+  return 0;
+}
+
+function numberFlag(flags: Map<string, string>, name: string, fallback: number): number {
+  const raw = flags.get(name);
+  if (raw === undefined) return fallback;
+  const v = Number(raw);
+  if (!Number.isFinite(v)) throw new UsageError(`--${name} needs a number, got "${raw}"`);
+  return v;
+}
+
+/** Runs the timing optimization headlessly; returns the result and the wall time of the search. */
+export async function optimizeMotion(core: SimCore, motion: Motion, eventIndex: number, range: number, samples: number) {
+  let plan;
+  try {
+    plan = planTiming(motion.events, eventIndex, core.dt, range, samples);
+  } catch (e) {
+    throw new UsageError((e as Error).message);
+  }
+  const t0 = performance.now();
+  // The saved state at the earliest affected step: simulate the unchanged prefix once.
+  const startStep = firstAffectedStep(plan, motion.events, core.dt);
+  core.reset();
+  const player = new MotionPlayer(core);
+  player.setEvents(motion.events);
+  player.advance(startStep);
+  const start = { step: startStep, bytes: core.saveSnapshot() };
+  const costs = evaluateTiming(core, motion.events, eventIndex, plan.times.map((t, i) => (plan.valid[i] ? t : NaN)), start, durationSteps(core, motion));
+  const result = pickBest(plan, costs.map((c, i) => (plan.valid[i] ? c : null)), motion.events[eventIndex].t);
+  return { result, wallTime: (performance.now() - t0) / 1000 };
+}
+
+async function cmdOptimize(args: string[]): Promise<number> {
+  const { positional, flags } = parseArgs(args, ['event', 'range', 'samples', 'out']);
+  if (positional.length !== 1) throw new UsageError('optimize takes one motion file');
+  if (!flags.has('event')) throw new UsageError('optimize needs --event <index from 0>');
+  const { motion, source } = await readMotionArg(positional[0]);
+  const bundle = await loadSceneBundle(nodeReader, motion.scene);
+  checkMotionActions(source, motion, bundle.palette);
+  const core = new SimCore(await loadModuleNode(), bundle);
+  const eventIndex = numberFlag(flags, 'event', 0);
+  const { result, wallTime } = await optimizeMotion(core, motion, eventIndex, numberFlag(flags, 'range', DEFAULT_RANGE), numberFlag(flags, 'samples', DEFAULT_SAMPLES));
+  const out = flags.get('out');
+  const improved = structuredClone(motion);
+  if (result.best) improved.events[eventIndex].t = result.best.t;
+  if (out) await writeFile(out, serializeMotion(improved));
+  process.stdout.write(JSON.stringify({
+    event: eventIndex,
+    action: motion.events[eventIndex].action,
+    samples: result.samples,
+    previous: result.previous,
+    best: result.best ?? null,
+    wallTime: Number(wallTime.toFixed(4)),
+    out: out ?? null,
+  }) + '\n');
+  return result.best ? 0 : 3;
+}
+
 async function cmdBench(): Promise<number> {
   const file = MODELS_DIR + 'motions/dive-101b.json';
   const motion = parseMotion(file, await readFile(file, 'utf8'));
@@ -119,6 +200,10 @@ async function cmdBench(): Promise<number> {
   }
   runs.sort((a, b) => a - b);
   const median = runs[2];
+  const last = motion.events.length - 1;
+  const optimizations: number[] = [];
+  for (let i = 0; i < 3; i++) optimizations.push((await optimizeMotion(core, motion, last, DEFAULT_RANGE, DEFAULT_SAMPLES)).wallTime);
+  optimizations.sort((a, b) => a - b);
   const out = {
     benchmark: 'preset dive 101B, headless, one core',
     simTime: Number(simTime.toFixed(3)),
@@ -126,7 +211,10 @@ async function cmdBench(): Promise<number> {
     wallTimeMedian: Number(median.toFixed(4)),
     realtimeFactor: Number((simTime / median).toFixed(1)),
     microsecondsPerStep: Number(((median / (simTime / core.dt)) * 1e6).toFixed(2)),
-    target: 'realtimeFactor >= 50',
+    optimizationSamples: DEFAULT_SAMPLES,
+    optimizationEvent: `${last} (${motion.events[last].action})`,
+    optimizationWallTime: Number(optimizations[1].toFixed(4)),
+    targets: 'realtimeFactor >= 50; optimizationWallTime < 1 s',
   };
   process.stdout.write(JSON.stringify(out, null, 2) + '\n');
   return 0;
@@ -136,6 +224,8 @@ export async function main(argv: string[]): Promise<number> {
   const [command, ...rest] = argv;
   try {
     if (command === 'sim') return await cmdSim(rest);
+    if (command === 'link') return await cmdLink(rest);
+    if (command === 'optimize') return await cmdOptimize(rest);
     if (command === 'bench') return await cmdBench();
     if (command === undefined || command === 'help' || command === '--help') {
       process.stdout.write(USAGE + '\n');

@@ -69,8 +69,8 @@ export class MotionPlayer {
    */
   endStep(durationSteps: number): number {
     const water = this.core.bundle.scene.water;
-    const submerged = water ? this.core.entryMetrics().submerged : undefined;
-    if (submerged === undefined) return durationSteps;
+    const submerged = water ? this.core.submergedTime : -1;
+    if (submerged < 0) return durationSteps;
     return Math.min(durationSteps, Math.round(submerged / this.core.dt) + Math.round(water!.stopAfterSubmerged / this.core.dt));
   }
 

@@ -175,6 +175,11 @@ export class SimCore {
     targets?.set(this.targetView);
   }
 
+  /** Time the cost window closed (upper body under water), or -1: no allocation, for per-step use. */
+  get submergedTime(): number {
+    return this.metricsView[METRIC.upperSubmerged];
+  }
+
   entryMetrics(): EntryMetrics {
     const v = this.metricsView;
     const touched = v[METRIC.firstWaterTouch] >= 0;

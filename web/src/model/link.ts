@@ -1,0 +1,81 @@
+// Share links: the whole motion, deflated and base64url-encoded, in the URL fragment
+// (`#motion=...`), so it never reaches a server. Decoding is defensive: a hand-edited, truncated
+// or hostile link gets a message that says what is wrong, and inflation stops at the size cap.
+import { Inflate, deflateSync, strToU8, strFromU8 } from 'fflate';
+import { ModelError } from './check';
+import { MAX_MOTION_BYTES, parseMotion, serializeMotion, type Motion } from './motion';
+
+export const LINK_KEY = 'motion';
+const LINK_SOURCE = 'share link';
+const MAX_FRAGMENT = 64 * 1024;
+
+function toBase64Url(bytes: Uint8Array): string {
+  let s = '';
+  for (let i = 0; i < bytes.length; i++) s += String.fromCharCode(bytes[i]);
+  return btoa(s).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+function fromBase64Url(text: string): Uint8Array {
+  if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new ModelError(LINK_SOURCE, '', 'the motion data has characters a link cannot contain (was it cut or edited?)');
+  const b64 = text.replace(/-/g, '+').replace(/_/g, '/') + '==='.slice((text.length + 3) % 4);
+  let bin: string;
+  try {
+    bin = atob(b64);
+  } catch {
+    throw new ModelError(LINK_SOURCE, '', 'the motion data is not valid base64 (was the link cut short?)');
+  }
+  const out = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
+  return out;
+}
+
+/** The fragment (without '#') that carries a motion. */
+export function motionToFragment(motion: Motion): string {
+  const json = JSON.stringify(JSON.parse(serializeMotion(motion)));
+  return `${LINK_KEY}=${toBase64Url(deflateSync(strToU8(json), { level: 9 }))}`;
+}
+
+export function motionToLink(motion: Motion, base: string): string {
+  return `${base.split('#')[0]}#${motionToFragment(motion)}`;
+}
+
+/** The motion in a link or fragment; undefined when it carries none; ModelError when it is broken. */
+export function motionFromLink(link: string): Motion | undefined {
+  const hash = link.includes('#') ? link.slice(link.indexOf('#') + 1) : link;
+  if (hash.length > MAX_FRAGMENT) throw new ModelError(LINK_SOURCE, '', `the link is longer than ${MAX_FRAGMENT / 1024} KiB: not an Airtime motion link`);
+  const params = new URLSearchParams(hash);
+  const data = params.get(LINK_KEY);
+  if (data === null) return undefined;
+  if (data.length === 0) throw new ModelError(LINK_SOURCE, '', 'the link holds no motion data');
+  const packed = fromBase64Url(data);
+  const chunks: Uint8Array[] = [];
+  let size = 0;
+  const tooLarge = new ModelError(LINK_SOURCE, '', `the motion unpacks to more than ${MAX_MOTION_BYTES / 1024} KiB: not an Airtime motion`);
+  let ended = false;
+  const inflater = new Inflate((chunk, final) => {
+    size += chunk.length;
+    if (size > MAX_MOTION_BYTES) throw tooLarge; // stops a deflate bomb at the cap
+    chunks.push(chunk);
+    if (final) ended = true;
+  });
+  try {
+    inflater.push(packed, true);
+  } catch (e) {
+    if (e === tooLarge) throw e;
+    ended = false;
+  }
+  if (!ended) throw new ModelError(LINK_SOURCE, '', 'the motion data is damaged (it does not unpack): was the link cut short or edited?');
+  const bytes = new Uint8Array(size);
+  let at = 0;
+  for (const c of chunks) {
+    bytes.set(c, at);
+    at += c.length;
+  }
+  let text: string;
+  try {
+    text = strFromU8(bytes);
+  } catch {
+    throw new ModelError(LINK_SOURCE, '', 'the motion data is not text');
+  }
+  return parseMotion(LINK_SOURCE, text);
+}
