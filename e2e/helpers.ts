@@ -32,7 +32,9 @@ export async function openApp(page: Page): Promise<void> {
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto('/');
   await page.waitForFunction(() => window.__airtime?.ready === true, null, { timeout: 30_000 });
-  await page.waitForFunction(() => (window.__airtime?.framesRendered ?? 0) > 3, null, { timeout: 30_000 });
+  await page.waitForFunction(() => (window.__airtime?.framesReceived ?? 0) >= 1 && window.__airtime!.framesRendered >= 1, null, { timeout: 30_000 });
+  // Two animation frames later the received poses have been drawn (the view redraws only on change).
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   expect(errors, 'uncaught page errors').toEqual([]);
 }
 

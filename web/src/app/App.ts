@@ -103,6 +103,8 @@ export class App {
   private acc = 0;
   private lastTick = -1;
   private shownTime = '';
+  /** A frame arrived, or the last pose drawn was still between two frames. */
+  private posesStale = true;
 
   constructor(private readonly el: AppElements) {
     this.modelsBase = new URL('models/', document.baseURI).href;
@@ -219,6 +221,7 @@ export class App {
         this.prev = this.curr;
         this.curr = msg.poses;
         this.framesReceived++;
+        this.posesStale = true;
         if (msg.cause !== 'step' || !this.prev || this.prev.length !== this.curr.length) {
           // A jump (load/reset/restore): no interpolation across it.
           if (this.prev && this.prev.length === this.curr.length) this.prev.set(this.curr);
@@ -313,10 +316,14 @@ export class App {
     if (this.currArrival > this.prevArrival) alpha = Math.min(1, (now - this.currArrival) / (this.currArrival - this.prevArrival));
     if (alpha < 0) alpha = 0;
     const shown = this.prevT + (this.currT - this.prevT) * alpha;
-    if (this.view && this.curr) {
-      this.view.setPoses(this.prev ?? this.curr, this.curr, alpha);
+    if (this.view) {
+      // Only re-pose (and so redraw) when something moved; an idle paused view costs nothing.
+      if (this.curr && this.posesStale) {
+        this.view.setPoses(this.prev ?? this.curr, this.curr, alpha);
+        this.posesStale = alpha < 1;
+      }
       this.view.render();
-    } else if (this.view) this.view.render();
+    }
     this.timeline.setTime(shown);
     const text = `${this.currT.toFixed(3)} s`;
     if (text !== this.shownTime) {

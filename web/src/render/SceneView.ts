@@ -53,6 +53,8 @@ export class SceneView {
   private waterBackground = new Color('#134c6e');
   private sky: Mesh;
   private placed = false;
+  /** Something changed since the last render (poses, size, scene, camera). */
+  private dirty = true;
   private readonly resizeObserver: ResizeObserver;
   // Scratch objects for interpolation and following.
   private readonly p0 = new Vector3();
@@ -84,7 +86,10 @@ export class SceneView {
       ev.preventDefault();
       onContextLost(true);
     });
-    r.domElement.addEventListener('webglcontextrestored', () => onContextLost(false));
+    r.domElement.addEventListener('webglcontextrestored', () => {
+      this.markDirty();
+      onContextLost(false);
+    });
     host.appendChild(r.domElement);
 
     this.controls = new OrbitControls(this.camera, r.domElement);
@@ -93,6 +98,7 @@ export class SceneView {
     this.controls.minDistance = 1.2;
     this.controls.maxDistance = 60;
     this.controls.enablePan = false; // the target is the followed body
+    this.controls.addEventListener('change', () => this.markDirty());
 
     this.sun.castShadow = true;
     this.sun.shadow.mapSize.set(1024, 1024);
@@ -122,6 +128,11 @@ export class SceneView {
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    this.markDirty();
+  }
+
+  markDirty(): void {
+    this.dirty = true;
   }
 
   /** Builds everything a scene shows; replaces what an earlier build made. */
@@ -204,6 +215,7 @@ export class SceneView {
     this.followIndex = Math.max(0, character.bodies.findIndex((b) => b.name === scene.camera.follow));
     this.offset.set(...scene.camera.offset);
     this.placed = false;
+    this.markDirty();
   }
 
   private add(mesh: Mesh): void {
@@ -225,14 +237,17 @@ export class SceneView {
       this.q1.fromArray(curr, o + 3);
       m.quaternion.slerpQuaternions(this.q0, this.q1, a);
     }
+    this.dirty = true;
   }
 
   /** Puts the camera back at the scene's offset from the followed body. */
   recenter(): void {
     this.placed = false;
+    this.markDirty();
   }
 
-  render(): void {
+  /** Draws the scene if anything changed since the last draw; returns whether it drew. */
+  render(): boolean {
     const follow = this.segments[this.followIndex];
     if (follow) {
       this.target.copy(follow.position);
@@ -249,7 +264,9 @@ export class SceneView {
       this.sun.target.position.copy(this.target);
       this.sun.position.set(this.target.x + 6, this.target.y + 12, this.target.z + 4);
     }
-    this.controls.update();
+    if (this.controls.update()) this.dirty = true;
+    if (!this.dirty) return false;
+    this.dirty = false;
     const under = this.camera.position.y < this.surfaceY;
     this.scene.fog = under ? this.waterFog : this.airFog;
     this.scene.background = under ? this.waterBackground : this.airBackground;
@@ -257,6 +274,7 @@ export class SceneView {
     this.sky.position.copy(this.camera.position);
     this.renderer.render(this.scene, this.camera);
     this.framesRendered++;
+    return true;
   }
 
   /** Where a body's centre appears, in CSS pixels from the canvas's top-left corner. */
