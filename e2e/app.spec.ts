@@ -190,3 +190,47 @@ test('a broken motion file is reported by file and field, and the take on screen
   await page.locator('#error-dismiss').click();
   await expect(banner).toBeHidden();
 });
+
+test('a simulation that blows up stops with a clear message; the take survives and reset recovers', async ({ page }) => {
+  test.setTimeout(120_000);
+  // A scene whose speed limit the fall from the platform must exceed: the core declares it blown up.
+  await page.route('**/models/scenes/platform-5m.json', async (route) => {
+    const scene = JSON.parse(readFileSync('public/models/scenes/platform-5m.json', 'utf8'));
+    scene.physics.maxSpeed = 1.5;
+    await route.fulfill({ contentType: 'application/json', body: JSON.stringify(scene) });
+  });
+  await openApp(page);
+  await choosePreset(page);
+  const banner = page.locator('#error-banner');
+  await expect(banner).toBeVisible({ timeout: 60_000 });
+  await expect(banner).toContainText('blew up');
+  await expect(banner).toContainText('events are kept');
+  const stoppedAt = (await info(page)).time;
+  expect(stoppedAt).toBeGreaterThan(0);
+  expect((await info(page)).playing).toBe(false);
+  await expect(page.locator('.marker')).toHaveCount(JSON.parse(readFileSync(PRESET, 'utf8')).events.length);
+  await page.keyboard.press('r');
+  await expect.poll(async () => (await info(page)).time).toBe(0);
+  await expect(banner).toBeHidden();
+  await expect(page.locator('.marker')).toHaveCount(JSON.parse(readFileSync(PRESET, 'utf8')).events.length);
+});
+
+test('without WebGL the page says so and the simulation, palette and timeline still work', async ({ page }) => {
+  await page.addInitScript(() => {
+    const original = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      if (/webgl/i.test(type)) return null;
+      return (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+    } as typeof original;
+  });
+  await page.goto('/');
+  await page.waitForFunction(() => window.__airtime?.ready === true, null, { timeout: 30_000 });
+  await expect(page.locator('#view-message')).toBeVisible();
+  await expect(page.locator('#view-message')).toContainText('WebGL');
+  expect((await info(page)).segmentCount).toBe(0);
+  const face = (await page.locator('.pbutton[data-action="tuck"] .pbutton-face').boundingBox())!;
+  await page.mouse.click(face.x + face.width / 2, face.y + face.height / 2);
+  await expect(page.locator('.marker[data-action="tuck"]')).toHaveCount(1);
+  await page.keyboard.press('Space');
+  await expect.poll(async () => (await info(page)).time, { timeout: 20_000 }).toBeGreaterThan(0.2);
+});

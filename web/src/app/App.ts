@@ -359,6 +359,7 @@ export class App {
     this.playing = false;
     this.resetRunState();
     this.client.reset();
+    if (!this.fatal) this.hideError();
     this.say('Back at t = 0. The take is kept: Play replays it.');
     this.updateButtons();
   }

@@ -24,6 +24,7 @@ export class Timeline {
   private playhead: SVGGElement;
   private progress: SVGRectElement;
   private time = 0;
+  private playheadX = NaN;
 
   constructor(
     private readonly host: HTMLElement,
@@ -63,7 +64,9 @@ export class Timeline {
 
   setTime(t: number): void {
     this.time = t;
-    const x = this.xOf(t);
+    const x = Math.round(this.xOf(t) * 10) / 10;
+    if (x === this.playheadX) return;
+    this.playheadX = x;
     this.playhead.setAttribute('transform', `translate(${x.toFixed(1)} 0)`);
     this.progress.setAttribute('width', Math.max(0, x - PAD_L).toFixed(1));
   }
@@ -79,6 +82,7 @@ export class Timeline {
     this.svg.setAttribute('width', String(this.width));
     this.drawAxis();
     this.drawMarkers();
+    this.playheadX = NaN;
     this.setTime(this.time);
   }
 

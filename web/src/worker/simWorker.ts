@@ -81,10 +81,11 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     const { core, player, totalSteps } = sim;
     if (core.blownUp && !blownUpSent) {
       blownUpSent = true;
+      const why = core.lastError() || `the simulation blew up at t = ${core.time.toFixed(3)} s`;
       fail(
         'blownUp',
-        `The simulation became unstable at t = ${core.time.toFixed(3)} s and stopped (${core.lastError() || 'blown up'}). ` +
-          'Your events are kept: reset (R) to replay the take, or clear it and try different actions.',
+        `${why.charAt(0).toUpperCase()}${why.slice(1)}. ` +
+          'Your events are kept: reset (R) to replay the take, or change it and try again.',
       );
     }
     if (!finishedSent && player.finished(totalSteps)) {
