@@ -33,6 +33,8 @@ export interface WaterDef {
   upperBody: string[];
   /** Simulated seconds kept after the cost window closes, so the entry can be watched. */
   stopAfterSubmerged: number;
+  /** Horizontal unit vector from the platform toward the water (the dive judge's "facing the water"). */
+  outward: [number, number, number];
   color: string;
 }
 
@@ -122,7 +124,9 @@ export function parseScene(file: string, text: string): SceneDef {
   let water: WaterDef | undefined;
   const wf = root.opt('water');
   if (wf) {
-    wf.object(['surfaceY', 'density', 'dragScale', 'angularDamping', 'bodyAxis', 'upperBody', 'stopAfterSubmerged', 'color']);
+    wf.object(['surfaceY', 'density', 'dragScale', 'angularDamping', 'bodyAxis', 'upperBody', 'stopAfterSubmerged', 'outward', 'color']);
+    const outward = wf.get('outward').vec(3) as [number, number, number];
+    if (outward[1] !== 0 || Math.abs(Math.hypot(...outward) - 1) > 1e-9) wf.get('outward').fail('must be a horizontal unit vector');
     const ax = wf.get('bodyAxis').object(['from', 'to']);
     water = {
       surfaceY: wf.get('surfaceY').number(),
@@ -133,6 +137,7 @@ export function parseScene(file: string, text: string): SceneDef {
       axisTo: ax.get('to').string(),
       upperBody: wf.get('upperBody').array(1).map((f) => f.string()),
       stopAfterSubmerged: wf.get('stopAfterSubmerged').number(0, 10),
+      outward,
       color: color(wf.opt('color'), '#2f7fb8'),
     };
   }

@@ -1,0 +1,142 @@
+// The dive judge on hand-made trajectories: rotations and poses built here, so its counting and
+// position rules are checked independently of the simulator.
+import { describe, expect, it } from 'vitest';
+import { degreeOfDifficulty5m, type Group, type Position } from '../web/src/judge/difficulty';
+import { diveCode, judgeDive, type JudgeBodies, type JudgeSample } from '../web/src/judge/diveJudge';
+
+type Q = [number, number, number, number]; // x y z w
+const axisAngle = (axis: [number, number, number], a: number): Q => [axis[0] * Math.sin(a / 2), axis[1] * Math.sin(a / 2), axis[2] * Math.sin(a / 2), Math.cos(a / 2)];
+function mul(a: Q, b: Q): Q {
+  const [ax, ay, az, aw] = a, [bx, by, bz, bw] = b;
+  return [aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz];
+}
+function rot(q: Q, v: [number, number, number]): [number, number, number] {
+  const p = mul(mul(q, [v[0], v[1], v[2], 0]), [-q[0], -q[1], -q[2], q[3]]);
+  return [p[0], p[1], p[2]];
+}
+const DEG = Math.PI / 180;
+const BODIES: JudgeBodies = { pelvis: 0, torso: 1, head: 2, thighs: [7, 8], shanks: [9, 10], feet: [11, 12] };
+
+interface Script {
+  facing: 'water' | 'platform';
+  somersaultDeg: number; // + forward (the way the diver faces)
+  twistDeg?: number;
+  /** Hip and knee bends (deg) held over [from, to] seconds of a 1.2 s flight. */
+  hold?: { hip: number; knee: number; from: number; to: number };
+}
+
+/** A dive sampled every 10 ms: 0.2 s on the platform, 1.2 s of flight, then the water. */
+function dive(s: Script): JudgeSample[] {
+  const samples: JudgeSample[] = [];
+  const yaw = axisAngle([0, 1, 0], s.facing === 'water' ? 0 : Math.PI);
+  for (let k = 0; k <= 150; k++) {
+    const t = k * 0.01;
+    const f = Math.min(1, Math.max(0, (t - 0.2) / 1.2));
+    const body = mul(mul(yaw, axisAngle([1, 0, 0], f * s.somersaultDeg * DEG)), axisAngle([0, 1, 0], f * (s.twistDeg ?? 0) * DEG));
+    const h = s.hold && t - 0.2 >= s.hold.from && t - 0.2 <= s.hold.to ? s.hold : { hip: 0, knee: 0 };
+    const thigh = mul(body, axisAngle([-1, 0, 0], h.hip * DEG));
+    const shank = mul(thigh, axisAngle([1, 0, 0], h.knee * DEG));
+    const com: [number, number, number] = [0, 6 - 4 * f * f, 2 * f];
+    const poses: [Q, [number, number, number]][] = [];
+    const put = (q: Q, offset: [number, number, number]) => {
+      const o = rot(body, offset);
+      poses.push([q, [com[0] + o[0], com[1] + o[1], com[2] + o[2]]]);
+    };
+    put(body, [0, 0, 0]); // pelvis
+    put(body, [0, 0.3, 0]); // torso
+    put(body, [0, 0.65, 0]); // head
+    for (let i = 0; i < 4; i++) put(body, [0, 0.3, 0]); // arms
+    put(thigh, [0.08, -0.2, 0]);
+    put(thigh, [-0.08, -0.2, 0]);
+    put(shank, [0.08, -0.6, 0]);
+    put(shank, [-0.08, -0.6, 0]);
+    put(body, [0.08, -0.9, 0]);
+    put(body, [-0.08, -0.9, 0]);
+    const flat: number[] = [];
+    for (const [q, p] of poses) flat.push(...p, ...q);
+    samples.push({ t, onPlatform: t < 0.2, inWater: t >= 1.4, bodies: flat });
+  }
+  return samples;
+}
+
+const judge = (s: Script) => judgeDive({ samples: dive(s), stride: 7, bodies: BODIES, outward: [0, 0, 1] })!;
+
+describe('the dive judge', () => {
+  it('names a forward dive straight, head first and vertical', () => {
+    const v = judge({ facing: 'water', somersaultDeg: 180 });
+    expect(v.code).toBe('101A');
+    expect(v.name).toBe('forward dive straight');
+    expect(v.dd).toBe(1.4);
+    expect(v.halfSomersaults).toBe(1);
+    expect(v.entry!.headFirst).toBe(true);
+    expect(v.entry!.angleDeg).toBeLessThan(0.5);
+  });
+
+  it('tells the four groups apart by facing and rotation', () => {
+    expect(judge({ facing: 'water', somersaultDeg: 540, hold: { hip: 120, knee: 10, from: 0.2, to: 0.9 } }).code).toBe('103B');
+    expect(judge({ facing: 'platform', somersaultDeg: -900, hold: { hip: 130, knee: 130, from: 0.1, to: 1.0 } }).code).toBe('205C');
+    expect(judge({ facing: 'water', somersaultDeg: -540, hold: { hip: 120, knee: 5, from: 0.2, to: 0.9 } }).code).toBe('303B');
+    const inward = judge({ facing: 'platform', somersaultDeg: 540, hold: { hip: 130, knee: 130, from: 0.2, to: 0.9 } });
+    expect(inward.code).toBe('403C');
+    expect(inward.name).toBe('inward 1½ somersaults tuck');
+    expect(inward.dd).toBe(2.2);
+  });
+
+  it('counts half somersaults by rounding the rotation', () => {
+    expect(judge({ facing: 'water', somersaultDeg: 180 + 70 }).halfSomersaults).toBe(1);
+    expect(judge({ facing: 'water', somersaultDeg: 180 + 100 }).halfSomersaults).toBe(2);
+    expect(judge({ facing: 'water', somersaultDeg: 1260, hold: { hip: 140, knee: 140, from: 0.1, to: 1.1 } }).code).toBe('107C');
+  });
+
+  it('counts twists and calls an untucked twisting dive free', () => {
+    const v = judge({ facing: 'water', somersaultDeg: 540, twistDeg: 360 });
+    expect(v.code).toBe('5132D');
+    expect(v.group).toBe('twisting');
+    expect(v.name).toBe('forward 1½ somersaults 1 twist free');
+    expect(v.dd).toBe(2.2);
+    expect(Math.abs(v.twistDeg)).toBeCloseTo(360, 0);
+    expect(judge({ facing: 'water', somersaultDeg: 540, twistDeg: 80 }).halfTwists).toBe(0);
+  });
+
+  it('needs a position held for 0.15 s: a brief pike is still straight', () => {
+    expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 120, knee: 0, from: 0.3, to: 0.4 } }).position).toBe('A');
+    expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 120, knee: 0, from: 0.3, to: 0.5 } }).position).toBe('B');
+    expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 120, knee: 120, from: 0.3, to: 0.5 } }).position).toBe('C');
+    // Knees bent but hips open is no tuck or pike.
+    expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 40, knee: 120, from: 0.2, to: 0.9 } }).position).toBe('A');
+  });
+
+  it('sees a feet-first entry', () => {
+    const v = judge({ facing: 'water', somersaultDeg: 360 });
+    expect(v.code).toBe('102A');
+    expect(v.entry!.headFirst).toBe(false);
+    expect(v.name).toBe('forward 1 somersault straight');
+  });
+
+  it('gives no verdict for a dive that never left the platform', () => {
+    const still = dive({ facing: 'water', somersaultDeg: 0 }).map((s) => ({ ...s, onPlatform: true, inWater: false }));
+    expect(judgeDive({ samples: still, stride: 7, bodies: BODIES, outward: [0, 0, 1] })).toBeNull();
+  });
+});
+
+describe('degree of difficulty on the 5 m platform', () => {
+  it('matches the pre-2009 table for every dive of the paper', () => {
+    const table: Record<string, number> = {
+      '101A': 1.4, '101B': 1.3, '101C': 1.2, '103B': 1.7, '103C': 1.6, '105B': 2.6, '107C': 3.0,
+      '201A': 1.6, '201B': 1.5, '201C': 1.4, '203B': 2.1, '203C': 1.8, '205C': 2.7,
+      '301A': 1.7, '301B': 1.6, '301C': 1.5, '303B': 2.2, '303C': 1.9, '305C': 2.7,
+      '401A': 1.8, '401B': 1.5, '401C': 1.4, '403B': 2.4, '403C': 2.2, '405B': 3.4, '405C': 3.1, '407C': 3.8,
+      '5132D': 2.2,
+    };
+    const groups: Group[] = ['forward', 'back', 'reverse', 'inward'];
+    for (const [code, dd] of Object.entries(table)) {
+      const twisting = code.length === 5;
+      const group = groups[Number(code[twisting ? 1 : 0]) - 1];
+      const half = Number(code[2]);
+      const twists = twisting ? Number(code[3]) : 0;
+      const position = code.at(-1) as Position;
+      expect(diveCode(group, half, twists, position)).toBe(code);
+      expect(degreeOfDifficulty5m(group, half, twists, position), code).toBe(dd);
+    }
+  });
+});

@@ -1,0 +1,216 @@
+// The dive judge: reads a simulated dive (body poses over time) and says what it was, as a diving
+// judge would: group, half somersaults, half twists, position, FINA number and letter, name, the
+// 5 m degree of difficulty and the entry. It needs only poses and platform contact, so it judges a
+// hand-made trajectory as readily as a simulated one.
+//
+// Rules (where FINA's words need numbers, these are the choices):
+// - Take-off is the last sample touching the platform before the flight; the flight ends at the
+//   first water touch (or the last sample).
+// - Facing: the pelvis' forward axis at take-off, against the scene's outward direction.
+// - Somersaults: the torso's long axis, unwrapped in the vertical plane through the outward
+//   direction, from take-off to entry; half somersaults = round(|rotation| / 180°). The rotation
+//   is forward when it turns the way the diver faces.
+// - Twists: the rotation about the torso's long axis, summed from pose to pose over the flight;
+//   half twists = round(|twist| / 180°).
+// - Position: held for at least 0.15 s in flight, tuck C when hips and knees are both bent past
+//   90°, pike B when the hips are bent past 90° with knees within 35° of straight, otherwise
+//   straight A. A twisting dive whose position is not a held tuck or pike is free, D.
+// - Entry: head first when the head is below the feet at the water; the angle is the body axis'
+//   (mid-feet to head) angle from vertical at first touch.
+import { degreeOfDifficulty5m, type Group, type Position } from './difficulty';
+
+export interface JudgeBodies {
+  pelvis: number;
+  torso: number;
+  head: number;
+  thighs: [number, number];
+  shanks: [number, number];
+  feet: [number, number];
+}
+
+/** One pose: body b's position at [b*stride .. +2] and quaternion (x,y,z,w) at [b*stride+3 .. +6]. */
+export interface JudgeSample {
+  t: number;
+  onPlatform: boolean;
+  inWater: boolean;
+  bodies: ArrayLike<number>;
+}
+
+export interface JudgeInput {
+  samples: JudgeSample[];
+  stride: number;
+  bodies: JudgeBodies;
+  /** Horizontal unit vector from the platform toward the water. */
+  outward: [number, number, number];
+  entryCost?: number;
+  /** The simulator's exact angle at first touch, when known (samples are coarser). */
+  entryAngleDeg?: number;
+}
+
+export interface DiveVerdict {
+  code: string;
+  name: string;
+  group: Group | 'twisting';
+  baseGroup: Group;
+  halfSomersaults: number;
+  halfTwists: number;
+  position: Position;
+  dd?: number;
+  entry: { headFirst: boolean; angleDeg: number; cost?: number } | null;
+  takeoffTime: number;
+  /** Somersault rotation in degrees (signed: + forward) and twist in degrees. */
+  rotationDeg: number;
+  twistDeg: number;
+  summary: string;
+}
+
+type V3 = [number, number, number];
+const DEG = 180 / Math.PI;
+
+function rotate(b: ArrayLike<number>, at: number, v: V3): V3 {
+  const x = b[at + 3], y = b[at + 4], z = b[at + 5], w = b[at + 6];
+  const tx = 2 * (y * v[2] - z * v[1]), ty = 2 * (z * v[0] - x * v[2]), tz = 2 * (x * v[1] - y * v[0]);
+  return [v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)];
+}
+const dot = (a: V3, b: V3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const angleBetween = (a: V3, b: V3) => Math.acos(Math.max(-1, Math.min(1, dot(a, b) / Math.sqrt(dot(a, a) * dot(b, b)))));
+const pos = (b: ArrayLike<number>, at: number): V3 => [b[at], b[at + 1], b[at + 2]];
+
+const HALF = '½';
+function somersaultWords(half: number): string {
+  if (half === 1) return 'dive';
+  const whole = Math.floor(half / 2);
+  const n = half % 2 ? (whole ? `${whole}${HALF}` : HALF) : `${whole}`;
+  return `${n} somersault${half === 2 ? '' : 's'}`;
+}
+function twistWords(half: number): string {
+  if (half === 0) return '';
+  const whole = Math.floor(half / 2);
+  const n = half % 2 ? (whole ? `${whole}${HALF}` : HALF) : `${whole}`;
+  return `${n} twist${half === 2 ? '' : 's'}`;
+}
+const POSITION_WORDS: Record<Position, string> = { A: 'straight', B: 'pike', C: 'tuck', D: 'free' };
+const GROUP_DIGIT: Record<Group, number> = { forward: 1, back: 2, reverse: 3, inward: 4 };
+
+export function diveName(group: Group, halfSomersaults: number, halfTwists: number, position: Position): string {
+  return [group, somersaultWords(halfSomersaults), twistWords(halfTwists), POSITION_WORDS[position]].filter(Boolean).join(' ');
+}
+
+export function diveCode(group: Group, halfSomersaults: number, halfTwists: number, position: Position): string {
+  return halfTwists > 0
+    ? `5${GROUP_DIGIT[group]}${halfSomersaults}${halfTwists}${position}`
+    : `${GROUP_DIGIT[group]}0${halfSomersaults}${position}`;
+}
+
+export function judgeDive(input: JudgeInput): DiveVerdict | null {
+  const { samples, stride, bodies: B, outward } = input;
+  const at = (b: number) => b * stride;
+  const firstWater = samples.findIndex((s) => s.inWater);
+  const end = firstWater < 0 ? samples.length - 1 : firstWater;
+  // Take-off: the last platform contact before the flight.
+  let takeoff = -1;
+  for (let i = end; i >= 0; i--)
+    if (samples[i].onPlatform) {
+      takeoff = i;
+      break;
+    }
+  if (takeoff < 0 || end - takeoff < 2) return null;
+  const up: V3 = [0, 1, 0];
+
+  // Facing at take-off.
+  const s0 = samples[takeoff].bodies;
+  const forward0 = rotate(s0, at(B.pelvis), [0, 0, 1]);
+  const facing = dot(forward0, outward) >= 0 ? 1 : -1;
+
+  // Somersault: unwrapped angle of the torso's long axis in the plane (up, outward).
+  const planeAngle = (b: ArrayLike<number>) => {
+    const axis = rotate(b, at(B.torso), [0, 1, 0]);
+    return Math.atan2(dot(axis, outward), dot(axis, up));
+  };
+  let rotation = 0;
+  let prev = planeAngle(s0);
+  let twist = 0;
+  let prevAxis = rotate(s0, at(B.torso), [0, 1, 0]);
+  let prevQ = [s0[at(B.torso) + 3], s0[at(B.torso) + 4], s0[at(B.torso) + 5], s0[at(B.torso) + 6]];
+  let pikeHeld = 0, tuckHeld = 0, pikeRun = 0, tuckRun = 0;
+  for (let i = takeoff + 1; i <= end; i++) {
+    const b = samples[i].bodies;
+    const a = planeAngle(b);
+    let d = a - prev;
+    if (d > Math.PI) d -= 2 * Math.PI;
+    if (d < -Math.PI) d += 2 * Math.PI;
+    rotation += d;
+    prev = a;
+    // Twist: the relative rotation between poses, projected on the long axis.
+    const q = [b[at(B.torso) + 3], b[at(B.torso) + 4], b[at(B.torso) + 5], b[at(B.torso) + 6]];
+    // r = q * conj(prevQ): the world-frame rotation from the previous pose.
+    const [x1, y1, z1, w1] = q, [x0, y0, z0, w0] = [-prevQ[0], -prevQ[1], -prevQ[2], prevQ[3]];
+    let rw = w1 * w0 - x1 * x0 - y1 * y0 - z1 * z0;
+    let rx = w1 * x0 + x1 * w0 + y1 * z0 - z1 * y0;
+    let ry = w1 * y0 - x1 * z0 + y1 * w0 + z1 * x0;
+    let rz = w1 * z0 + x1 * y0 - y1 * x0 + z1 * w0;
+    if (rw < 0) [rw, rx, ry, rz] = [-rw, -rx, -ry, -rz];
+    const s = Math.hypot(rx, ry, rz);
+    const angle = 2 * Math.atan2(s, rw);
+    const axis = rotate(b, at(B.torso), [0, 1, 0]);
+    const mid: V3 = [axis[0] + prevAxis[0], axis[1] + prevAxis[1], axis[2] + prevAxis[2]];
+    if (s > 1e-12) twist += (angle * dot([rx / s, ry / s, rz / s], mid)) / Math.hypot(...mid);
+    prevQ = q;
+    prevAxis = axis;
+    // Position: hip and knee bends.
+    const dtSample = samples[i].t - samples[i - 1].t;
+    let hip = 0, knee = 0;
+    for (let side = 0; side < 2; side++) {
+      const torsoDown = rotate(b, at(B.pelvis), [0, -1, 0]);
+      const thigh = rotate(b, at(B.thighs[side]), [0, -1, 0]);
+      const shank = rotate(b, at(B.shanks[side]), [0, -1, 0]);
+      hip += angleBetween(torsoDown, thigh) * DEG / 2;
+      knee += angleBetween(thigh, shank) * DEG / 2;
+    }
+    const tucked = hip > 90 && knee > 90;
+    const piked = hip > 90 && knee < 35;
+    tuckRun = tucked ? tuckRun + dtSample : 0;
+    pikeRun = piked ? pikeRun + dtSample : 0;
+    tuckHeld = Math.max(tuckHeld, tuckRun);
+    pikeHeld = Math.max(pikeHeld, pikeRun);
+  }
+
+  const halfSomersaults = Math.round(Math.abs(rotation) / Math.PI);
+  const halfTwists = Math.round(Math.abs(twist) / Math.PI);
+  const forwardRotation = rotation * facing >= 0;
+  const baseGroup: Group = facing > 0 ? (forwardRotation ? 'forward' : 'reverse') : forwardRotation ? 'inward' : 'back';
+  const HOLD = 0.15;
+  let position: Position = tuckHeld >= HOLD ? 'C' : pikeHeld >= HOLD ? 'B' : 'A';
+  if (halfTwists > 0 && tuckHeld < 0.3 && pikeHeld < 0.3) position = 'D';
+
+  let entry: DiveVerdict['entry'] = null;
+  if (firstWater >= 0) {
+    const b = samples[firstWater].bodies;
+    const head = pos(b, at(B.head));
+    const f0 = pos(b, at(B.feet[0])), f1 = pos(b, at(B.feet[1]));
+    const feet: V3 = [(f0[0] + f1[0]) / 2, (f0[1] + f1[1]) / 2, (f0[2] + f1[2]) / 2];
+    const axis: V3 = [head[0] - feet[0], head[1] - feet[1], head[2] - feet[2]];
+    const headFirst = axis[1] < 0;
+    const sampled = angleBetween(axis, headFirst ? [0, -1, 0] : [0, 1, 0]) * DEG;
+    entry = { headFirst, angleDeg: headFirst && input.entryAngleDeg !== undefined ? input.entryAngleDeg : sampled, cost: input.entryCost };
+  }
+  const code = diveCode(baseGroup, halfSomersaults, halfTwists, position);
+  const name = diveName(baseGroup, halfSomersaults, halfTwists, position);
+  const dd = degreeOfDifficulty5m(baseGroup, halfSomersaults, halfTwists, position);
+  const entryText = entry ? `, entry ${entry.headFirst ? 'head first' : 'feet first'} ${entry.angleDeg.toFixed(0)}° from vertical` : ', no entry';
+  return {
+    code,
+    name,
+    group: halfTwists > 0 ? 'twisting' : baseGroup,
+    baseGroup,
+    halfSomersaults,
+    halfTwists,
+    position,
+    dd,
+    entry,
+    takeoffTime: samples[takeoff].t,
+    rotationDeg: rotation * facing * DEG,
+    twistDeg: twist * DEG,
+    summary: `${code}, ${name}${dd !== undefined ? `, DD ${dd.toFixed(1)}` : ''}${entryText}`,
+  };
+}
