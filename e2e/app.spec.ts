@@ -94,6 +94,15 @@ test('(b) a press inside a palette button records (x, y) from its bottom-left co
   await marker.click();
   await expect(page.locator('.pbutton[data-action="crouch-forward"] .crosshair')).toHaveCount(1);
   await expect(page.locator('#event-detail')).toContainText('crouch forward');
+
+  // Shift+press in the selected event's button adjusts that event instead of adding one.
+  await page.keyboard.down('Shift');
+  await page.mouse.click(box.x + 0.6 * box.width, box.y + 0.6 * box.height);
+  await page.keyboard.up('Shift');
+  await expect(page.locator('.marker')).toHaveCount(2);
+  await expect.poll(async () => Number(await marker.getAttribute('data-x'))).toBeCloseTo(0.6, 1);
+  expect(Math.abs(Number(await marker.getAttribute('data-y')) - 0.4)).toBeLessThan(0.02);
+  expect(Math.abs(Number(await page.locator('.pbutton[data-action="crouch-forward"] .crosshair').getAttribute('data-x')) - 0.6)).toBeLessThan(0.02);
 });
 
 test('(c) playing the preset takes the diver into the water and shows the entry cost', async ({ page }) => {

@@ -166,6 +166,33 @@ test('snapshot and restore: the rest of the run is the same to the bit', async (
   h.close();
 });
 
+test('editEvent: changing an applied event goes back to t = 0 and resimulates the edited take', async () => {
+  const motion = preset();
+  const h = new Harness();
+  h.send({ op: 'load', sceneId: motion.scene, modelsBase: 'unused/', motion });
+  const ready = await h.next('ready');
+  await h.next('frame');
+  // Not yet applied (the event is in the future): edited in place, no rewind.
+  const last = motion.events.length - 1;
+  h.send({ op: 'editEvent', index: last, x: 0.2, y: 0.9 });
+  const e1 = await h.next('events');
+  expect(e1).toMatchObject({ edited: last, rewound: false });
+  expect(e1.events[last]).toMatchObject({ x: 0.2, y: 0.9, t: motion.events[last].t });
+  // Applied already: back to 0.
+  h.send({ op: 'step', steps: Math.round(motion.events[1].t / ready.dt) + 5 });
+  await h.next('frame');
+  h.send({ op: 'editEvent', index: 1, x: 0.45, y: 0.55 });
+  const e2 = await h.next('events');
+  expect(e2).toMatchObject({ edited: 1, rewound: true });
+  expect(await h.next('frame')).toMatchObject({ cause: 'reset', time: 0 });
+  const edited = { ...motion, events: e2.events };
+  expect(e2.events[1]).toMatchObject({ x: 0.45, y: 0.55 });
+  expect((await h.runToEnd(25)).stateHash).toBe(await reference(edited));
+  h.send({ op: 'editEvent', index: 99, x: 0, y: 0 });
+  expect((await h.next('error')).kind).toBe('protocol');
+  h.close();
+});
+
 test('errors: unknown scene and bad actions name what is wrong; a bad snapshot is refused', async () => {
   const h = new Harness();
   h.send({ op: 'step', steps: 10 });

@@ -121,8 +121,12 @@ export class App {
       const why = err instanceof WebGLUnavailableError ? err.message : String(err);
       this.viewMessage(`3D view unavailable: WebGL could not start (${why}). The simulation, palette and timeline still work.`);
     }
-    this.palette = new Palette(el.palette, (a, x, y) => this.press(a, x, y), () =>
-      this.say('The run is over. Reset (R) to go back to t = 0 and record more actions.'));
+    this.palette = new Palette(
+      el.palette,
+      (a, x, y) => this.press(a, x, y),
+      () => this.say('The run is over. Reset (R) to go back to t = 0 and record more actions.'),
+      (a, x, y) => this.adjust(a, x, y),
+    );
     this.timeline = new Timeline(el.timeline, (i) => this.select(i));
     this.wire();
     requestAnimationFrame((t) => this.tick(t));
@@ -250,8 +254,19 @@ export class App {
         break;
       }
       case 'events': {
-        const idx = msg.added ? findEvent(msg.events, msg.added) : -1;
+        const idx = msg.added ? findEvent(msg.events, msg.added) : msg.edited ?? -1;
         this.setEvents(msg.events, idx);
+        if (msg.edited !== undefined) {
+          const e = msg.events[msg.edited];
+          const a = e && this.bundle?.palette.action(e.action);
+          if (msg.rewound) {
+            this.playing = false;
+            this.resetRunState();
+          }
+          this.say(`Adjusted “${a?.label ?? e?.action}” to x ${e?.x.toFixed(2)}, y ${e?.y.toFixed(2)}` +
+            (msg.rewound ? ' — back at t = 0: Play resimulates the take.' : '.'));
+          this.updateButtons();
+        }
         if (msg.added) {
           const a = this.bundle?.palette.action(msg.added.action);
           this.say(`Recorded “${a?.label ?? msg.added.action}” at ${msg.added.t.toFixed(3)} s (x ${msg.added.x.toFixed(2)}, y ${msg.added.y.toFixed(2)}).`);
@@ -341,6 +356,17 @@ export class App {
       return;
     }
     this.client.setAction(action, x, y);
+  }
+
+  /** Shift+press: moves the selected event's (x, y) when the press is in its action's button. */
+  private adjust(action: string, x: number, y: number): void {
+    if (!this.ready || this.fatal) return;
+    const e = this.events[this.selected];
+    if (!e || e.action !== action) {
+      this.say('Shift+press adjusts the selected event: first click its marker on the timeline, then Shift+press in its button.');
+      return;
+    }
+    this.client.editEvent(this.selected, x, y);
   }
 
   togglePlay(): void {
@@ -531,7 +557,10 @@ export class App {
     const a = this.bundle?.palette.action(e.action);
     const strong = document.createElement('strong');
     strong.textContent = a?.label ?? e.action;
-    d.append(strong, ` at ${e.t.toFixed(3)} s · x ${e.x.toFixed(2)} (${a?.x.label ?? 'x'}) · y ${e.y.toFixed(2)} (${a?.y.label ?? 'y'})`);
+    const hint = document.createElement('span');
+    hint.className = 'hint';
+    hint.textContent = 'Shift+press in its button to adjust';
+    d.append(strong, ` at ${e.t.toFixed(3)} s · x ${e.x.toFixed(2)} (${a?.x.label ?? 'x'}) · y ${e.y.toFixed(2)} (${a?.y.label ?? 'y'})`, hint);
   }
 
   private say(text: string): void {

@@ -79,6 +79,10 @@ export class SimClient {
     this.send({ op: 'setAction', action, x, y });
   }
 
+  editEvent(index: number, x: number, y: number): void {
+    this.send({ op: 'editEvent', index, x, y });
+  }
+
   reset(): void {
     this.send({ op: 'reset' });
   }

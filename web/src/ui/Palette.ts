@@ -6,7 +6,9 @@
 //
 // so the x-parameter's label runs along the bottom edge and the y-parameter's along the left edge.
 // Red cross-hairs show (x, y) of the selected event (the latest press, or a marker clicked on the
-// timeline) inside its action's button. Everything is built with createElementNS/textContent.
+// timeline) inside its action's button. Shift+press inside the selected event's button adjusts that
+// event's (x, y) instead of recording a new one (paper, section 3.2: offline adjustment).
+// Everything is built with createElementNS/textContent.
 import type { MotionEvent } from '../model/motion';
 import type { ActionDef, PaletteDef } from '../model/palette';
 import { actionColor, svg, svgText, wrapText } from './svg';
@@ -18,6 +20,7 @@ const LEFT_STRIP = 15; // room for the y-parameter label
 const BOTTOM_STRIP = 15; // room for the x-parameter label
 
 export type PressHandler = (action: string, x: number, y: number) => void;
+export type AdjustHandler = (action: string, x: number, y: number) => void;
 
 interface Button {
   action: ActionDef;
@@ -42,6 +45,7 @@ export class Palette {
     host: HTMLElement,
     private readonly onPress: PressHandler,
     private readonly onRefused: () => void,
+    private readonly onAdjust: AdjustHandler,
   ) {
     this.svg = svg('svg', { class: 'palette-svg', role: 'group', 'aria-label': 'Action palette' });
     host.appendChild(this.svg);
@@ -103,7 +107,10 @@ export class Palette {
         if (ev.button !== 0) return;
         ev.preventDefault();
         const { x, y } = this.pressPosition(pad, ev.clientX, ev.clientY);
-        this.fire(action.id, x, y, g);
+        if (ev.shiftKey) {
+          this.ripple(g, x, y);
+          this.onAdjust(action.id, x, y);
+        } else this.fire(action.id, x, y, g);
       });
       g.addEventListener('pointermove', (ev) => this.showHover(pad, g, ev.clientX, ev.clientY));
       g.addEventListener('pointerleave', () => {

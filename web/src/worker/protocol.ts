@@ -41,6 +41,17 @@ export interface SetActionMsg {
   y: number;
 }
 
+/**
+ * Changes the (x, y) of a recorded event (offline adjustment, paper section 3.2). If the event has
+ * already been applied, the run goes back to t = 0 so the take is resimulated with the new values.
+ */
+export interface EditEventMsg {
+  op: 'editEvent';
+  index: number;
+  x: number;
+  y: number;
+}
+
 /** Back to t = 0, keeping the recorded events so the take replays. */
 export interface ResetMsg {
   op: 'reset';
@@ -66,7 +77,7 @@ export interface HashMsg {
   id: number;
 }
 
-export type ToWorker = LoadMsg | StepMsg | SetActionMsg | ResetMsg | ClearEventsMsg | SnapshotMsg | RestoreMsg | HashMsg;
+export type ToWorker = LoadMsg | StepMsg | SetActionMsg | EditEventMsg | ResetMsg | ClearEventsMsg | SnapshotMsg | RestoreMsg | HashMsg;
 
 // ---------------------------------------------------------------- worker -> page
 
@@ -101,6 +112,10 @@ export interface EventsMsg {
   events: MotionEvent[];
   /** The event a setAction just recorded. */
   added?: MotionEvent;
+  /** The index an editEvent just changed. */
+  edited?: number;
+  /** The edit went back to t = 0 (a reset frame follows). */
+  rewound?: boolean;
 }
 
 export interface FinishedMsg {

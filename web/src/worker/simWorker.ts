@@ -97,7 +97,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     }
   };
 
-  const rewound = () => {
+  const clearRunFlags = () => {
     finishedSent = false;
     blownUpSent = false;
     lastMetrics = undefined;
@@ -118,7 +118,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     const totalSteps = durationSteps(core, motion ?? { scene: msg.sceneId, name: '', events: [] });
     sim = { core, player, sceneId: msg.sceneId, totalSteps };
     pool.length = 0;
-    rewound();
+    clearRunFlags();
     post({
       op: 'ready', protocol: PROTOCOL_VERSION, sceneId: msg.sceneId, bodyCount: core.bodyCount, dt: core.dt,
       durationSteps: totalSteps, events: copyEvents(player.eventList),
@@ -150,16 +150,34 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         const { core, player, totalSteps } = need();
         if (player.finished(totalSteps)) throw new ProtocolError('the run is over: reset to t = 0 to record more events');
         if (!core.bundle.palette.action(msg.action)) throw new ProtocolError(`"${msg.action}" is not a button of this palette`);
-        const clamp = (v: number) => (Number.isFinite(v) ? Math.min(1, Math.max(0, v)) : 0.5);
-        const added = player.press(msg.action, clamp(msg.x), clamp(msg.y));
+        const added = player.press(msg.action, clamp01(msg.x), clamp01(msg.y));
         post({ op: 'events', events: copyEvents(player.eventList), added: { ...added } });
+        return;
+      }
+      case 'editEvent': {
+        const { core, player } = need();
+        const events = copyEvents(player.eventList);
+        const i = msg.index;
+        if (!Number.isInteger(i) || i < 0 || i >= events.length) throw new ProtocolError(`no event ${i} (the take has ${events.length})`);
+        events[i].x = clamp01(msg.x);
+        events[i].y = clamp01(msg.y);
+        // Events due at the current step have not been applied yet (MotionPlayer applies them
+        // before the next step); earlier ones have, so changing one means resimulating from 0.
+        const rewound = player.stepOf(events[i].t) < core.stepCount;
+        if (rewound) core.reset();
+        player.setEvents(events);
+        post({ op: 'events', events: copyEvents(player.eventList), edited: i, rewound });
+        if (rewound) {
+          clearRunFlags();
+          sendFrame('reset');
+        }
         return;
       }
       case 'reset': {
         const { core, player } = need();
         core.reset();
         player.setEvents(player.eventList);
-        rewound();
+        clearRunFlags();
         sendFrame('reset');
         return;
       }
@@ -179,7 +197,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         const { core, player } = need();
         core.loadSnapshot(msg.bytes);
         player.setEvents(player.eventList);
-        rewound();
+        clearRunFlags();
         sendFrame('restore');
         checkEnd();
         return;
@@ -217,6 +235,10 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
       }
     });
   });
+}
+
+function clamp01(v: number): number {
+  return Number.isFinite(v) ? Math.min(1, Math.max(0, v)) : 0.5;
 }
 
 class ProtocolError extends Error {
