@@ -243,3 +243,31 @@ test('without WebGL the page says so and the simulation, palette and timeline st
   await page.keyboard.press('Space');
   await expect.poll(async () => (await info(page)).time, { timeout: 20_000 }).toBeGreaterThan(0.2);
 });
+
+test('a take authored live, exported as a motion file, replays in the CLI to the page\'s final hash', async ({ page }, testInfo) => {
+  test.setTimeout(180_000);
+  await openApp(page);
+  const pressAt = async (action: string, fx: number, fy: number) => {
+    const b = (await page.locator(`.pbutton[data-action="${action}"] .pbutton-face`).boundingBox())!;
+    await page.mouse.click(b.x + fx * b.width, b.y + (1 - fy) * b.height);
+  };
+  await pressAt('stand-forward', 0.55, 0.1);
+  await page.keyboard.press('2'); // half speed: presses land mid-run at whatever times they land
+  await page.keyboard.press('Space');
+  await expect.poll(async () => (await info(page)).time, { timeout: 30_000 }).toBeGreaterThan(0.3);
+  await pressAt('crouch-forward', 0.5, 0.5);
+  await expect.poll(async () => (await info(page)).time, { timeout: 30_000 }).toBeGreaterThan(0.8);
+  await pressAt('takeoff-forward', 0.3, 0.7);
+  await expect(page.locator('.marker')).toHaveCount(3);
+  const events = (await info(page)).events;
+  expect(events[1].t).toBeGreaterThan(0);
+  const hash = await waitForHash(page, 150_000);
+
+  const download = page.waitForEvent('download');
+  await page.locator('#btn-export').click();
+  const file = testInfo.outputPath('take.json');
+  await (await download).saveAs(file);
+  const saved = JSON.parse(readFileSync(file, 'utf8'));
+  expect(saved.events).toEqual(events);
+  expect(cliSim(file).stateHash).toBe(hash);
+});
