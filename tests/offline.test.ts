@@ -46,6 +46,29 @@ describe('resimulation from saved states', () => {
   });
 });
 
+describe('live takes', () => {
+  it('record presses at the current step and replay them to the same bits', async () => {
+    const motion = loadMotion(PRESET_DIVE);
+    const core = await newCore();
+    const take = new Take(core, durationSteps(core, motion));
+    take.rewind([], true);
+    // Press each preset event at its step while stepping in uneven chunks, as a page would.
+    let next = 0;
+    const chunks = [7, 33, 1, 60, 16];
+    for (let i = 0; !take.finished; i++) {
+      while (next < motion.events.length && Math.round(motion.events[next].t / core.dt) === core.stepCount) {
+        const e = motion.events[next++];
+        take.press(e.action, e.x, e.y);
+      }
+      const due = next < motion.events.length ? Math.round(motion.events[next].t / core.dt) - core.stepCount : Infinity;
+      take.advance(Math.min(chunks[i % chunks.length], due));
+    }
+    expect(take.eventList.map((e) => e.action)).toEqual(motion.events.map((e) => e.action));
+    expect(take.last!.stateHash).toBe(runMotion(await newCore(), motion).stateHash);
+    expect(take.judge()!.code).toBe('101B');
+  });
+});
+
 describe('timing optimization', () => {
   it('samples 21 points over +-0.3 s, never worsens the cost and picks the minimum', async () => {
     const motion = loadMotion(PRESET_DIVE);

@@ -111,6 +111,7 @@ void sim_write_frame(void);
 double* sim_state_ptr(void);     // SIM_STATE_DOUBLES_PER_BODY * body count; filled by sim_write_state
 void sim_write_state(void);
 int* sim_touch_ptr(void);        // per body 1 if touching a static this step; filled by sim_write_state
+int sim_touching_count(void);    // bodies that touched a static in the last step (no copy)
 double* sim_dof_angle_ptr(void); // current joint angle per dof; filled by sim_write_dof_angles
 void sim_write_dof_angles(void);
 double* sim_dof_target_ptr(void);// current interpolated target per dof; filled by sim_write_dof_angles

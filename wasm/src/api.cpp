@@ -40,6 +40,7 @@ void sim_write_frame(void) { sim().writeFrame(); }
 double* sim_state_ptr(void) { return sim().state(); }
 void sim_write_state(void) { sim().writeState(); }
 int* sim_touch_ptr(void) { return sim().touch(); }
+int sim_touching_count(void) { return sim().touchingCount(); }
 double* sim_dof_angle_ptr(void) { return sim().dofAngles(); }
 void sim_write_dof_angles(void) { sim().writeDofAngles(); }
 double* sim_dof_target_ptr(void) { return sim().dofTargets(); }

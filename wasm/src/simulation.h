@@ -130,6 +130,11 @@ class Simulation {
   float* frame() { return frame_.data(); }
   double* state() { return state_.data(); }
   int* touch() { return touch_.data(); }
+  int touchingCount() const {
+    int n = 0;
+    for (const Body& b : bodies_) n += b.touching ? 1 : 0;
+    return n;
+  }
   double* dofAngles() { return dofAngles_.data(); }
   double* dofTargets() { return dofTargets_.data(); }
   double* metrics() { return ctl_.metrics; }

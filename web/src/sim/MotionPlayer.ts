@@ -26,7 +26,8 @@ export class MotionPlayer {
 
   /** Adds an event at the current step (online authoring); it applies before the next step. */
   press(action: string, x: number, y: number): MotionEvent {
-    const event = { t: this.core.stepCount * this.core.dt, action, x, y };
+    // Rounded for tidy files; round(t / dt) is still this step.
+    const event = { t: Number((this.core.stepCount * this.core.dt).toFixed(6)), action, x, y };
     this.events.splice(this.next, 0, event);
     return event;
   }

@@ -168,6 +168,11 @@ export class SimCore {
     touching?.set(this.touchView);
   }
 
+  /** Bodies that touched the surroundings in the last step. */
+  get touchingCount(): number {
+    return this.m._sim_touching_count();
+  }
+
   /** Current joint angle and interpolated target per dof (radians). */
   readDofs(angles: Float64Array, targets?: Float64Array): void {
     this.m._sim_write_dof_angles();

@@ -1,8 +1,13 @@
-// A take: one simulated run of a motion, kept as saved states every `snapshotEvery` steps and a
-// render frame for every step, so that an edit resimulates from the nearest saved state before
-// its first changed event instead of from zero, and the playhead can scrub the whole run.
-// Snapshots are states "before the events of their step" (MotionPlayer's rule), so resuming
-// from one and replaying the edited events gives the same bits as a run from zero.
+// A take: one simulated run of a motion, kept as saved states every `snapshotEvery` steps, a
+// render frame and a contact flag for every step. An edit resimulates from the nearest saved state
+// before its first changed event instead of from zero; the playhead can scrub the whole run; the
+// dive judge reads the recorded poses. A take is also played live (online authoring): `advance`
+// steps it a little at a time and `press` records an event at the current step.
+//
+// Snapshots are states "before the events of their step" (MotionPlayer's rule), so resuming from
+// one and replaying the edited events gives the same bits as a run from zero.
+import { judgeDive, type DiveVerdict, type JudgeSample } from '../judge/diveJudge';
+import { judgeBodies } from '../judge/judgeRun';
 import type { MotionEvent } from '../model/motion';
 import { FRAME_FLOATS_PER_BODY } from './abi';
 import { MotionPlayer } from './MotionPlayer';
@@ -18,13 +23,20 @@ export interface TakeResult {
   resumedFrom: number;
 }
 
+/** Poses the judge reads: every 10 ms of simulated time. */
+const JUDGE_SAMPLE_DT = 0.01;
+
 export class Take {
   private readonly snapshots = new Map<number, Uint8Array>();
-  /** frames[k] is the pose after k steps (frames[0]: before any step). */
-  private frames: Float32Array;
+  /** frames[k]: the pose after k steps (frames[0]: before any step). */
+  private readonly frames: Float32Array;
+  /** contacts[k]: 1 when a body touched the surroundings in step k. */
+  private readonly contacts: Uint8Array;
   private framesValid = 0;
+  /** Step the last rewind resumed from (0: the start). */
+  private resumedFrom = 0;
   readonly player: MotionPlayer;
-  events: MotionEvent[] = [];
+  private events: MotionEvent[] = [];
   last?: TakeResult;
 
   constructor(
@@ -34,18 +46,27 @@ export class Take {
   ) {
     this.player = new MotionPlayer(core);
     this.frames = new Float32Array((durationSteps + 1) * core.bodyCount * FRAME_FLOATS_PER_BODY);
+    this.contacts = new Uint8Array(durationSteps + 1);
   }
 
   get stride(): number {
     return this.core.bodyCount * FRAME_FLOATS_PER_BODY;
   }
 
-  /** Number of steps simulated in the current take. */
+  /** Steps simulated in the current take. */
   get length(): number {
     return Math.max(0, this.framesValid - 1);
   }
 
-  /** The pose after `step` steps (a view: copy it to keep it). */
+  get eventList(): readonly MotionEvent[] {
+    return this.events;
+  }
+
+  get finished(): boolean {
+    return this.player.finished(this.durationSteps);
+  }
+
+  /** The pose after `step` steps (a view into the take: copy it to keep it). */
   frame(step: number): Float32Array {
     const k = Math.max(0, Math.min(step, this.framesValid - 1));
     return this.frames.subarray(k * this.stride, (k + 1) * this.stride);
@@ -57,60 +78,111 @@ export class Take {
     for (let i = 0; i < n; i++) {
       const x = a[i], y = b[i];
       if (!x || !y || x.action !== y.action || x.x !== y.x || x.y !== y.y || x.t !== y.t) {
-        const steps = [x, y].filter(Boolean).map((e) => this.player.stepOf(e!.t));
-        return Math.min(...steps);
+        return Math.min(...[x, y].filter((e): e is MotionEvent => e !== undefined).map((e) => this.player.stepOf(e.t)));
       }
     }
     return Infinity;
   }
 
-  /** The latest saved state at or before `step`, if any. */
+  /** The latest saved state at or before `step`, or -1. */
   nearestSnapshot(step: number): number {
     let best = -1;
     for (const k of this.snapshots.keys()) if (k <= step && k > best) best = k;
     return best;
   }
 
+  /** The saved state to start a what-if run from (e.g. an optimization sample). */
+  stateBefore(step: number): { step: number; bytes: Uint8Array } | undefined {
+    const k = this.nearestSnapshot(step);
+    return k < 0 ? undefined : { step: k, bytes: this.snapshots.get(k)! };
+  }
+
   /**
-   * Simulates `events` to the end of the run, reusing the saved states of the previous take up to
-   * the first event that changed. Returns the run's figures.
+   * Rewinds to the latest saved state before the first difference between the take's events and
+   * `events` (to time 0 when there is none) and makes `events` the take's events. Returns the step.
    */
-  simulate(events: readonly MotionEvent[]): TakeResult {
-    const core = this.core;
-    const changed = this.last ? this.firstDifference(this.events, events) : 0;
-    if (this.last && changed === Infinity) return this.last;
-    const from = this.nearestSnapshot(Math.min(changed, this.durationSteps));
-    if (from > 0) core.loadSnapshot(this.snapshots.get(from)!);
-    else core.reset();
-    const resumedFrom = Math.max(0, from);
-    // States after the resume point belong to the old events.
-    for (const k of [...this.snapshots.keys()]) if (k > resumedFrom) this.snapshots.delete(k);
+  rewind(events: readonly MotionEvent[], toStart = false): number {
+    const changed = toStart || this.framesValid <= 1 ? 0 : this.firstDifference(this.events, events);
+    const from = Math.max(0, this.nearestSnapshot(Math.min(changed, this.framesValid - 1, this.durationSteps)));
+    if (from > 0) this.core.loadSnapshot(this.snapshots.get(from)!);
+    else this.core.reset();
+    for (const k of [...this.snapshots.keys()]) if (k > from) this.snapshots.delete(k);
     this.events = events.map((e) => ({ ...e }));
     this.player.setEvents(this.events);
-    this.framesValid = resumedFrom + 1;
-    core.readFrame(this.frames.subarray(resumedFrom * this.stride, (resumedFrom + 1) * this.stride));
-    const total = this.durationSteps;
-    while (!this.player.finished(total)) {
+    this.framesValid = from + 1;
+    this.core.readFrame(this.frames.subarray(from * this.stride, (from + 1) * this.stride));
+    this.last = undefined;
+    this.resumedFrom = from;
+    return from;
+  }
+
+  /** Steps up to n steps of the take (live play), recording frames, contacts and saved states. */
+  advance(n: number): void {
+    const core = this.core;
+    for (let i = 0; i < n && !this.player.finished(this.durationSteps); i++) {
       const step = core.stepCount;
       if (step % this.snapshotEvery === 0 && !this.snapshots.has(step)) this.snapshots.set(step, core.saveSnapshot());
-      this.player.advanceRun(1, total);
-      core.readFrame(this.frames.subarray(core.stepCount * this.stride, (core.stepCount + 1) * this.stride));
-      this.framesValid = core.stepCount + 1;
+      this.player.advanceRun(1, this.durationSteps);
+      const k = core.stepCount;
+      core.readFrame(this.frames.subarray(k * this.stride, (k + 1) * this.stride));
+      this.contacts[k] = core.touchingCount > 0 ? 1 : 0;
+      this.framesValid = k + 1;
     }
-    this.last = {
+    if (this.player.finished(this.durationSteps) && !this.last) this.last = this.summary();
+  }
+
+  /** Records a palette press at the current step (online authoring); it applies before the next step. */
+  press(action: string, x: number, y: number): MotionEvent {
+    const event = this.player.press(action, x, y);
+    this.events = this.player.eventList.map((e) => ({ ...e }));
+    this.last = undefined;
+    return event;
+  }
+
+  /** Simulates `events` to the end of the run, from the latest saved state that is still valid. */
+  simulate(events: readonly MotionEvent[]): TakeResult {
+    if (this.last && this.firstDifference(this.events, events) === Infinity) return this.last;
+    this.rewind(events);
+    this.advance(this.durationSteps);
+    return this.last ?? this.summary();
+  }
+
+  private summary(): TakeResult {
+    const core = this.core;
+    return {
       steps: core.stepCount,
       stateHash: core.stateHash(),
       blownUp: core.blownUp,
       error: core.blownUp ? core.lastError() : undefined,
       entry: core.bundle.scene.water ? core.entryMetrics() : undefined,
-      resumedFrom,
+      resumedFrom: this.resumedFrom,
     };
-    return this.last;
   }
 
-  /** The saved state to start a what-if run from (e.g. an optimization sample): bytes and step. */
-  stateBefore(step: number): { step: number; bytes: Uint8Array } | undefined {
-    const k = this.nearestSnapshot(step);
-    return k < 0 ? undefined : { step: k, bytes: this.snapshots.get(k)! };
+  /** The dive judge's verdict on the simulated part of the take (null outside diving scenes). */
+  judge(): DiveVerdict | null {
+    const { bundle } = this.core;
+    const water = bundle.scene.water;
+    if (!water) return null;
+    const entry = this.core.entryMetrics();
+    const every = Math.max(1, Math.round(JUDGE_SAMPLE_DT / this.core.dt));
+    const samples: JudgeSample[] = [];
+    for (let k = 0; k < this.framesValid; k += every) {
+      const t = k * this.core.dt;
+      samples.push({
+        t,
+        onPlatform: this.contacts.subarray(Math.max(1, k - every + 1), k + 1).some((c) => c === 1),
+        inWater: entry.firstTouch !== undefined && t >= entry.firstTouch,
+        bodies: this.frame(k),
+      });
+    }
+    return judgeDive({
+      samples,
+      stride: FRAME_FLOATS_PER_BODY,
+      bodies: judgeBodies(bundle),
+      outward: water.outward,
+      entryCost: entry.submerged !== undefined ? entry.cost : undefined,
+      entryAngleDeg: entry.angleAtTouchDeg,
+    });
   }
 }
