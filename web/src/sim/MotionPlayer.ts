@@ -24,11 +24,17 @@ export class MotionPlayer {
     if (this.next < 0) this.next = this.events.length;
   }
 
-  /** Adds an event at the current step (online authoring); it applies before the next step. */
+  /**
+   * Adds an event at the current step (online authoring); it applies before the next step, after
+   * any events already due at this step (a press overrides what was there, not the reverse).
+   */
   press(action: string, x: number, y: number): MotionEvent {
+    const now = this.core.stepCount;
     // Rounded for tidy files; round(t / dt) is still this step.
-    const event = { t: Number((this.core.stepCount * this.core.dt).toFixed(6)), action, x, y };
-    this.events.splice(this.next, 0, event);
+    const event = { t: Number((now * this.core.dt).toFixed(6)), action, x, y };
+    let at = this.next;
+    while (at < this.events.length && this.stepOf(this.events[at].t) <= now) at++;
+    this.events.splice(at, 0, event);
     return event;
   }
 
