@@ -140,3 +140,14 @@ describe('degree of difficulty on the 5 m platform', () => {
     }
   });
 });
+
+describe('dive codes', () => {
+  it('split into group, somersaults, twists and position', async () => {
+    const { parseDiveCode } = await import('../web/src/judge/difficulty');
+    expect(parseDiveCode('105B')).toEqual({ group: 'forward', halfSomersaults: 5, halfTwists: 0, position: 'B' });
+    expect(parseDiveCode('5132D')).toEqual({ group: 'forward', halfSomersaults: 3, halfTwists: 2, position: 'D' });
+    expect(parseDiveCode('407c')?.group).toBe('inward');
+    expect(parseDiveCode('105X')).toBeUndefined();
+    expect(parseDiveCode('<b>')).toBeUndefined();
+  });
+});

@@ -51,3 +51,21 @@ export function degreeOfDifficulty5m(group: Group, halfSomersaults: number, half
   const dd = SOMERSAULTS_5M[halfSomersaults] + b + twists(group, halfSomersaults, halfTwists) + approach(group, halfSomersaults);
   return Math.round(dd * 10) / 10;
 }
+
+export interface DiveCodeParts {
+  group: Group;
+  halfSomersaults: number;
+  halfTwists: number;
+  position: Position;
+}
+
+const GROUP_OF_DIGIT: Record<string, Group> = { '1': 'forward', '2': 'back', '3': 'reverse', '4': 'inward' };
+
+/** Splits a FINA dive number and letter ("105B", "5132D"); undefined when it is not one. */
+export function parseDiveCode(code: string): DiveCodeParts | undefined {
+  const m = /^(?:([1-4])0([1-9])|5([1-4])([1-9])([1-9]))([ABCD])$/.exec(code.toUpperCase());
+  if (!m) return undefined;
+  return m[1]
+    ? { group: GROUP_OF_DIGIT[m[1]], halfSomersaults: Number(m[2]), halfTwists: 0, position: m[6] as Position }
+    : { group: GROUP_OF_DIGIT[m[3]], halfSomersaults: Number(m[4]), halfTwists: Number(m[5]), position: m[6] as Position };
+}
