@@ -58,7 +58,9 @@ function score(events: MotionEvent[]) {
   if (Math.abs(verdict.twistDeg) / 180 - target.twists !== 0) value += Math.abs(Math.abs(verdict.twistDeg) / 180 - target.twists);
   if (retouch) value += 3;
   if (!verdict.entry.headFirst) value += 2;
-  if (verdict.code !== spec.code || retouch || !verdict.entry.headFirst) value = Math.max(value, 1);
+  // The presets must enter within 15 degrees of vertical: aim for 12 to leave a margin.
+  if (verdict.entry.angleDeg > 12) value += (verdict.entry.angleDeg - 12) / 10;
+  if (verdict.code !== spec.code || retouch || !verdict.entry.headFirst || verdict.entry.angleDeg > 12) value = Math.max(value, 1);
   else value = Math.min(0.99, result.entry.cost + verdict.entry.angleDeg / 1000);
   return { value, verdict, result };
 }
