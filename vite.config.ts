@@ -9,6 +9,8 @@ export default defineConfig({
     outDir: '../dist',
     emptyOutDir: true,
     target: 'es2022',
+    // three.js alone is ~500 kB minified; one chunk for the app is fine for a tool like this.
+    chunkSizeWarningLimit: 900,
   },
   // Module workers: the default 'iife' format cannot import the ES-module simulation glue.
   worker: { format: 'es' },

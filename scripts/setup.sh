@@ -40,5 +40,11 @@ if [ ! -f web/src/sim/generated/airtime_sim.wasm ] || [ -n "$(find wasm/src wasm
   echo "setup: building the simulation core (ODE + Airtime) for WebAssembly"
   # apt-get source needs root to add a deb-src entry the first time
   if [ "$(id -u)" -ne 0 ] && [ ! -f wasm/third_party/ode-0.16.2/CMakeLists.txt ]; then sudo true; fi
-  bash wasm/build.sh | tail -n 1
+  mkdir -p wasm/build
+  if ! bash wasm/build.sh > wasm/build/build.log 2>&1; then
+    tail -n 40 wasm/build/build.log >&2
+    echo "setup: the wasm build failed (full log: wasm/build/build.log)" >&2
+    exit 1
+  fi
+  tail -n 1 wasm/build/build.log
 fi
