@@ -133,13 +133,17 @@ test('(d) the final state hash equals the CLI\'s, and reset replays the take to 
   const cli = cliSim(PRESET);
   expect(hash).toBe(cli.stateHash);
 
-  // R: back to t = 0 with the events kept; Space replays them.
+  // Playback reaches the end of the take with that very state.
+  await expect.poll(async () => (await info(page)).finishedHash, { timeout: 60_000 }).toBe(cli.stateHash);
+
+  // R: playhead back to t = 0 with the events (and the take) kept; Space replays them to the end.
   await page.keyboard.press('r');
-  await expect(page.locator('#state-hash')).toHaveText('');
   await expect.poll(async () => (await info(page)).time).toBe(0);
+  expect((await info(page)).finishedHash).toBeNull();
   expect((await info(page)).events.length).toBeGreaterThan(0);
+  await expect(page.locator('#state-hash')).toHaveText(cli.stateHash);
   await page.keyboard.press('Space');
-  expect(await waitForHash(page)).toBe(cli.stateHash);
+  await expect.poll(async () => (await info(page)).finishedHash, { timeout: 60_000 }).toBe(cli.stateHash);
 });
 
 test('keyboard: speed keys select slow motion, Space plays and pauses, palette presses land at the current time', async ({ page }) => {

@@ -1,6 +1,6 @@
-// The worker's logic (attachSimWorker) driven over a real MessageChannel in Node, with the real
-// wasm module: the protocol, ping-pong buffers, snapshots and the determinism contract with the CLI's
-// runMotion. No browser needed.
+// The workers' logic (attachSimWorker, attachOptimizeWorker) driven over real MessageChannels in
+// Node, with the real wasm module: the protocol, ping-pong buffers, takes resimulated from saved
+// states, live presses, and the determinism contract with the CLI's runMotion. No browser needed.
 import { expect, test } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { MessageChannel } from 'node:worker_threads';
@@ -10,8 +10,10 @@ import { nodeReader } from '../web/src/model/nodeReader';
 import { loadModuleNode } from '../web/src/sim/loadModuleNode';
 import { runMotion } from '../web/src/sim/runMotion';
 import { SimCore } from '../web/src/sim/SimCore';
-import type { Endpoint, FromWorker, ToWorker } from '../web/src/worker/protocol';
+import type { Endpoint, FromPool, FromWorker, ToPool, ToWorker } from '../web/src/worker/protocol';
 import { attachSimWorker } from '../web/src/worker/simWorker';
+import { attachOptimizeWorker } from '../web/src/worker/optimizeWorker';
+import { evaluateTiming, firstAffectedStep, planTiming } from '../web/src/sim/optimizeTiming';
 import { PRESET } from './helpers';
 
 class Harness {
@@ -79,39 +81,50 @@ async function reference(motion: Motion): Promise<string> {
   return runMotion(new SimCore(await loadModuleNode(), bundle), motion).stateHash;
 }
 
-test('load, ping-pong steps to the end: same final hash as runMotion (the CLI)', async () => {
+test('load simulates the take at once; ping-pong replay to the end gives the same final hash as runMotion (the CLI)', async () => {
   const motion = preset();
   const h = new Harness();
-  h.send({ op: 'load', sceneId: motion.scene, modelsBase: 'unused/', motion, source: PRESET });
+  h.send({ op: 'load', sceneId: motion.scene, modelsBase: 'unused/', motion, source: PRESET, rev: 3 });
   const ready = await h.next('ready');
   expect(ready.bodyCount).toBe(13);
   expect(ready.events).toEqual(motion.events);
+  const take = await h.next('take');
+  const expected = await reference(motion);
+  expect(take).toMatchObject({ rev: 3, stateHash: expected, blownUp: false, resumedFrom: 0, ghostSteps: 0 });
+  expect(take.verdict?.code).toBe('101B');
+  expect(take.metrics.submerged).toBeGreaterThan(0);
   const first = await h.next('frame');
-  expect(first.cause).toBe('load');
-  expect(first.time).toBe(0);
+  expect(first).toMatchObject({ cause: 'load', time: 0, stepCount: 0, finished: false, replay: true, takeSteps: take.steps });
   expect(first.poses).toHaveLength(13 * 7);
-  expect(first.metrics).toBeDefined();
   const done = await h.runToEnd(17);
-  expect(done.stateHash).toBe(await reference(motion));
+  expect(done.stateHash).toBe(expected);
+  expect(done.stepCount).toBe(take.steps);
+  expect(done.verdict?.code).toBe('101B');
   // After the end, steps do nothing but still answer with a frame.
   h.send({ op: 'step', steps: 100 });
   const after = await h.next('frame');
   expect(after.finished).toBe(true);
   expect(after.stepCount).toBe(done.stepCount);
   h.send({ op: 'hash', id: 7 });
-  const hash = await h.next('hash');
-  expect(hash).toMatchObject({ id: 7, stateHash: done.stateHash });
+  expect(await h.next('hash')).toMatchObject({ id: 7, stateHash: expected });
+  // Scrubbing: a seek shows the recorded pose of that step; stepping on from there replays it.
+  h.send({ op: 'seek', step: 400 });
+  const s = await h.next('frame');
+  expect(s).toMatchObject({ cause: 'seek', stepCount: 400, finished: false, replay: true });
+  h.send({ op: 'seek', step: 1e9 });
+  expect((await h.next('frame')).stepCount).toBe(take.steps);
   h.close();
 });
 
-test('setAction records at the current time; reset replays the take; clearEvents empties it', async () => {
+test('live presses while playing cut the take and go on live: acting the preset out gives the CLI\'s hash', async () => {
   const motion = preset();
   const h = new Harness();
   h.send({ op: 'load', sceneId: motion.scene, modelsBase: 'unused/' });
   const ready = await h.next('ready');
   expect(ready.events).toEqual([]);
+  const empty = await h.next('take');
+  expect(empty.verdict).toBeNull();
   await h.next('frame');
-  // Act the preset out online, pressing each event at its step.
   let step = 0;
   for (const e of motion.events) {
     const target = Math.round(e.t / ready.dt);
@@ -121,79 +134,102 @@ test('setAction records at the current time; reset replays the take; clearEvents
       expect(f.stepCount).toBe(target);
       step = target;
     }
-    h.send({ op: 'setAction', action: e.action, x: e.x, y: e.y });
+    h.send({ op: 'press', action: e.action, x: e.x, y: e.y, live: true, rev: 1 });
     const ev = await h.next('events');
     expect(ev.added).toMatchObject({ action: e.action, x: e.x, y: e.y });
-    expect(Math.round(ev.added!.t / ready.dt)).toBe(target);
+    expect(Math.round(ev.added.t / ready.dt)).toBe(target);
+    const cut = await h.next('frame');
+    expect(cut).toMatchObject({ stepCount: target, takeSteps: target, replay: false });
   }
   const live = await h.runToEnd(50);
   const expected = await reference({ ...motion, duration: undefined });
   expect(live.stateHash).toBe(expected);
 
-  h.send({ op: 'setAction', action: 'pike', x: 0.5, y: 0.5 });
-  expect((await h.next('error')).kind).toBe('protocol'); // the run is over
+  h.send({ op: 'press', action: 'pike', x: 0.5, y: 0.5, live: true, rev: 2 });
+  expect((await h.next('error')).kind).toBe('protocol'); // the run is over at the end
 
-  h.send({ op: 'reset' });
-  const r = await h.next('frame');
-  expect(r).toMatchObject({ cause: 'reset', time: 0, finished: false });
+  h.send({ op: 'seek', step: 0 });
+  expect(await h.next('frame')).toMatchObject({ cause: 'seek', time: 0, finished: false });
   expect((await h.runToEnd(33)).stateHash).toBe(expected);
-
-  h.send({ op: 'clearEvents' });
-  expect((await h.next('events')).events).toEqual([]);
   h.close();
 });
 
-test('snapshot and restore: the rest of the run is the same to the bit', async () => {
+test('setEvents resimulates from the nearest saved state before the first change; a paused press inserts at the playhead', async () => {
   const motion = preset();
   const h = new Harness();
   h.send({ op: 'load', sceneId: motion.scene, modelsBase: 'unused/', motion });
   const ready = await h.next('ready');
+  const original = await h.next('take');
   await h.next('frame');
-  const mid = Math.round(1.3 / ready.dt);
-  h.send({ op: 'step', steps: mid });
-  expect((await h.next('frame')).stepCount).toBe(mid);
-  h.send({ op: 'snapshot', id: 1 });
-  const snap = await h.next('snapshot');
-  expect(snap.id).toBe(1);
-  expect(snap.stepCount).toBe(mid);
-  expect(snap.bytes.byteLength).toBeGreaterThan(0);
-  const bytes = snap.bytes.slice();
-  const end = await h.runToEnd(40);
-  h.send({ op: 'restore', bytes }, [bytes.buffer]);
-  const back = await h.next('frame');
-  expect(back).toMatchObject({ cause: 'restore', stepCount: mid, finished: false });
-  expect((await h.runToEnd(9)).stateHash).toBe(end.stateHash);
+  const edited = motion.events.map((e, i) => (i === 3 ? { ...e, x: 0.9, y: 0.4 } : e));
+  h.send({ op: 'setEvents', events: edited, rev: 9 });
+  const t1 = await h.next('take');
+  expect(t1.rev).toBe(9);
+  expect(t1.resumedFrom).toBeGreaterThan(0);
+  expect(t1.resumedFrom).toBeLessThanOrEqual(Math.round(edited[3].t / ready.dt));
+  expect(t1.stateHash).toBe(await reference({ ...motion, events: edited }));
+  expect(t1.stateHash).not.toBe(original.stateHash);
+  expect((await h.next('frame')).ghost).toBeUndefined();
+  // Back to the original events (an undo): the original hash, bit for bit.
+  h.send({ op: 'setEvents', events: motion.events, rev: 10, ghost: true });
+  const t2 = await h.next('take');
+  expect(t2.stateHash).toBe(original.stateHash);
+  expect(t2.ghostSteps).toBe(t1.steps);
+  const withGhost = await h.next('frame');
+  expect(withGhost.ghost).toHaveLength(13 * 7);
+
+  // Paused at 1.0 s: a press inserts there, after the events already due, and resimulates.
+  h.send({ op: 'seek', step: Math.round(1.0 / ready.dt) });
+  await h.next('frame');
+  h.send({ op: 'press', action: 'tuck', x: 0.3, y: 0.6, live: false, rev: 11 });
+  const t3 = await h.next('take');
+  const at = t3.events.findIndex((e) => e.action === 'tuck');
+  expect(t3.events[at]).toEqual({ t: 1, action: 'tuck', x: 0.3, y: 0.6 });
+  expect(t3.events[at - 1].t).toBeLessThanOrEqual(1);
+  expect(t3.events[at + 1].t).toBeGreaterThan(1);
+  expect(t3.stateHash).toBe(await reference({ ...motion, events: t3.events }));
+
+  // The saved state the optimizer starts from.
+  h.send({ op: 'stateBefore', id: 4, step: 900 });
+  const sb = await h.next('stateBefore');
+  expect(sb.id).toBe(4);
+  expect(sb.step).toBeLessThanOrEqual(900);
+  expect(sb.step).toBeGreaterThan(800);
+  expect(sb.bytes!.byteLength).toBeGreaterThan(0);
   h.close();
 });
 
-test('editEvent: changing an applied event goes back to t = 0 and resimulates the edited take', async () => {
+test('an optimization pool worker evaluates samples from the saved state exactly as evaluateTiming does', async () => {
   const motion = preset();
   const h = new Harness();
   h.send({ op: 'load', sceneId: motion.scene, modelsBase: 'unused/', motion });
   const ready = await h.next('ready');
-  await h.next('frame');
-  // Not yet applied (the event is in the future): edited in place, no rewind.
-  const last = motion.events.length - 1;
-  h.send({ op: 'editEvent', index: last, x: 0.2, y: 0.9 });
-  const e1 = await h.next('events');
-  expect(e1).toMatchObject({ edited: last, rewound: false });
-  expect(e1.events[last]).toMatchObject({ x: 0.2, y: 0.9, t: motion.events[last].t });
-  // Applied already: back to 0.
-  h.send({ op: 'step', steps: Math.round(motion.events[1].t / ready.dt) + 5 });
-  await h.next('frame');
-  h.send({ op: 'editEvent', index: 1, x: 0.45, y: 0.55 });
-  const e2 = await h.next('events');
-  expect(e2).toMatchObject({ edited: 1, rewound: true });
-  expect(await h.next('frame')).toMatchObject({ cause: 'reset', time: 0 });
-  const edited = { ...motion, events: e2.events };
-  expect(e2.events[1]).toMatchObject({ x: 0.45, y: 0.55 });
-  expect((await h.runToEnd(25)).stateHash).toBe(await reference(edited));
-  h.send({ op: 'editEvent', index: 99, x: 0, y: 0 });
-  expect((await h.next('error')).kind).toBe('protocol');
+  const take = await h.next('take');
+  const plan = planTiming(motion.events, 4, ready.dt, 0.1, 5);
+  h.send({ op: 'stateBefore', id: 1, step: firstAffectedStep(plan, motion.events, ready.dt) });
+  const start = await h.next('stateBefore');
+
+  const { port1, port2 } = new MessageChannel();
+  attachOptimizeWorker(port2 as unknown as Endpoint, { loadModule: () => loadModuleNode(), reader: () => nodeReader });
+  const got: FromPool[] = [];
+  port1.on('message', (m: FromPool) => got.push(m));
+  const send = (m: ToPool) => port1.postMessage(m);
+  send({ op: 'begin', run: 1, sceneId: motion.scene, modelsBase: 'unused/', events: motion.events, eventIndex: 4, startStep: start.step, bytes: start.bytes, durationSteps: ready.durationSteps });
+  plan.times.forEach((t, index) => send({ op: 'sample', run: 1, index, t }));
+  const deadline = Date.now() + 30_000;
+  while (got.filter((m) => m.op === 'cost').length < plan.times.length && Date.now() < deadline) await new Promise((r) => setTimeout(r, 20));
+  expect(got[0]).toEqual({ op: 'ready', run: 1 });
+  const costs = got.filter((m): m is Extract<FromPool, { op: 'cost' }> => m.op === 'cost').sort((a, b) => a.index - b.index).map((m) => m.cost);
+  const bundle = await loadSceneBundle(nodeReader, motion.scene);
+  const expected = evaluateTiming(new SimCore(await loadModuleNode(), bundle), motion.events, 4, plan.times, { step: 0 }, ready.durationSteps);
+  expect(costs).toEqual(expected);
+  // The current time's sample is the take's own entry cost.
+  expect(costs[plan.times.indexOf(motion.events[4].t)]).toBe(take.metrics.cost);
+  port1.close();
   h.close();
 });
 
-test('errors: unknown scene and bad actions name what is wrong; a bad snapshot is refused', async () => {
+test('errors: unknown scene and bad actions name what is wrong; bad events are refused', async () => {
   const h = new Harness();
   h.send({ op: 'step', steps: 10 });
   expect(await h.next('error')).toMatchObject({ kind: 'protocol', fatal: false });
@@ -210,9 +246,11 @@ test('errors: unknown scene and bad actions name what is wrong; a bad snapshot i
   expect(e2.message).toContain('events[0].action');
   h.send({ op: 'load', sceneId: motion.scene, modelsBase: 'unused/' });
   await h.next('ready');
-  h.send({ op: 'setAction', action: 'cannonball', x: 0.5, y: 0.5 });
+  h.send({ op: 'press', action: 'cannonball', x: 0.5, y: 0.5, live: false, rev: 1 });
   expect((await h.next('error')).message).toContain('cannonball');
-  h.send({ op: 'restore', bytes: new Uint8Array(10) });
-  expect((await h.next('error')).kind).toBe('sim');
+  h.send({ op: 'setEvents', events: [{ t: 1, action: 'pike', x: 0.5, y: 0.5 }, { t: 0.5, action: 'tuck', x: 0.5, y: 0.5 }], rev: 2 });
+  const e3 = await h.next('error');
+  expect(e3).toMatchObject({ kind: 'protocol', op2: 'setEvents' });
+  expect(e3.message).toContain('time order');
   h.close();
 });

@@ -1,6 +1,7 @@
 // The page's handle on the simulation worker: typed sends, one listener, request/reply promises for
-// snapshot and hash, and the ping-pong pose buffers (the last two frames, for interpolation).
-import type { Motion } from '../model/motion';
+// saved states and hashes, and the ping-pong pose buffers (the last two frames, for interpolation,
+// and the ghost's).
+import type { Motion, MotionEvent } from '../model/motion';
 import type { FrameMsg, FromWorker, ToWorker } from '../worker/protocol';
 
 export interface SimClientHandlers {
@@ -13,8 +14,9 @@ export class SimClient {
   private worker: Worker;
   private nextId = 1;
   private pending = new Map<number, (msg: FromWorker) => void>();
-  /** A pose buffer the page is done with, returned to the worker with the next step. */
+  /** Pose buffers the page is done with, returned to the worker with the next step. */
   private spare: Float32Array[] = [];
+  private spareGhost: Float32Array[] = [];
   /** A step request is in flight (one at a time). */
   inFlight = false;
 
@@ -39,14 +41,15 @@ export class SimClient {
     this.worker.terminate();
     this.pending.clear();
     this.spare.length = 0;
+    this.spareGhost.length = 0;
     this.inFlight = false;
     this.worker = this.spawn();
   }
 
   private receive(msg: FromWorker): void {
     if (msg.op === 'frame' && msg.cause === 'step') this.inFlight = false;
-    if (msg.op === 'error') this.inFlight = false;
-    if ((msg.op === 'snapshot' || msg.op === 'hash') && this.pending.has(msg.id)) {
+    if (msg.op === 'error' && (msg.op2 === 'step' || msg.op2 === undefined)) this.inFlight = false;
+    if ((msg.op === 'stateBefore' || msg.op === 'hash') && this.pending.has(msg.id)) {
       const resolve = this.pending.get(msg.id)!;
       this.pending.delete(msg.id);
       resolve(msg);
@@ -58,9 +61,9 @@ export class SimClient {
     this.worker.postMessage(msg, transfer);
   }
 
-  load(sceneId: string, modelsBase: string, motion?: Motion, source?: string): void {
+  load(sceneId: string, modelsBase: string, motion: Motion | undefined, source: string | undefined, rev: number): void {
     this.inFlight = false;
-    this.send({ op: 'load', sceneId, modelsBase, motion, source });
+    this.send({ op: 'load', sceneId, modelsBase, motion, source, rev });
   }
 
   /** Gives a pose buffer the page no longer reads back to the worker's pool. */
@@ -68,40 +71,42 @@ export class SimClient {
     if (this.spare.length < 2) this.spare.push(buffer);
   }
 
+  recycleGhost(buffer: Float32Array): void {
+    if (this.spareGhost.length < 2) this.spareGhost.push(buffer);
+  }
+
   step(steps: number): void {
     const buffer = this.spare.pop();
+    const ghostBuffer = this.spareGhost.pop();
+    const transfer: Transferable[] = [];
+    if (buffer) transfer.push(buffer.buffer);
+    if (ghostBuffer) transfer.push(ghostBuffer.buffer);
     this.inFlight = true;
-    if (buffer) this.send({ op: 'step', steps, buffer }, [buffer.buffer]);
-    else this.send({ op: 'step', steps });
+    this.send({ op: 'step', steps, buffer, ghostBuffer }, transfer);
   }
 
-  setAction(action: string, x: number, y: number): void {
-    this.send({ op: 'setAction', action, x, y });
+  seek(step: number): void {
+    this.send({ op: 'seek', step });
   }
 
-  editEvent(index: number, x: number, y: number): void {
-    this.send({ op: 'editEvent', index, x, y });
+  setEvents(events: MotionEvent[], rev: number, ghost = false): void {
+    this.send({ op: 'setEvents', events, rev, ghost });
   }
 
-  reset(): void {
-    this.send({ op: 'reset' });
+  press(action: string, x: number, y: number, live: boolean, rev: number): void {
+    this.send({ op: 'press', action, x, y, live, rev });
   }
 
-  clearEvents(): void {
-    this.send({ op: 'clearEvents' });
+  retime(events: MotionEvent[]): void {
+    this.send({ op: 'retime', events });
   }
 
-  snapshot(): Promise<{ bytes: Uint8Array; time: number; stepCount: number }> {
+  stateBefore(step: number): Promise<{ step: number; bytes?: Uint8Array }> {
     const id = this.nextId++;
     return new Promise((resolve) => {
-      this.pending.set(id, (m) => m.op === 'snapshot' && resolve(m));
-      this.send({ op: 'snapshot', id });
+      this.pending.set(id, (m) => m.op === 'stateBefore' && resolve({ step: m.step, bytes: m.bytes }));
+      this.send({ op: 'stateBefore', id, step });
     });
-  }
-
-  restore(bytes: Uint8Array): void {
-    const copy = bytes.slice();
-    this.send({ op: 'restore', bytes: copy }, [copy.buffer]);
   }
 
   hash(): Promise<{ stateHash: string; time: number; stepCount: number }> {

@@ -39,6 +39,15 @@ export class SceneView {
   readonly controls: OrbitControls;
   /** One mesh per character body, in body order. */
   segments: Mesh[] = [];
+  /** The ghost: the take before the last optimization, translucent, beside the character. */
+  ghostSegments: Mesh[] = [];
+  private ghostMaterial = new MeshStandardMaterial({
+    color: '#9fd0ff', roughness: 0.4, metalness: 0, transparent: true, opacity: 0.38, depthWrite: false,
+    emissive: new Color('#2a5f8f'), emissiveIntensity: 0.35,
+  });
+  /** World offset of the ghost from the character's path (sideways, so both stay visible). */
+  readonly ghostOffset = new Vector3(0.85, 0, 0);
+  private ghostShown = false;
   framesRendered = 0;
 
   private world: (Mesh | HemisphereLight | DirectionalLight)[] = [];
@@ -148,6 +157,10 @@ export class SceneView {
       this.scene.remove(m);
       m.geometry.dispose();
     }
+    for (const m of this.ghostSegments) {
+      this.scene.remove(m);
+      m.geometry.dispose();
+    }
     this.world = [];
     const { scene, character } = bundle;
 
@@ -212,6 +225,17 @@ export class SceneView {
       return mesh;
     });
 
+    this.ghostSegments = character.bodies.map((b) => {
+      const mesh = new Mesh(segmentGeometry(b), this.ghostMaterial);
+      mesh.name = `ghost:${b.name}`;
+      mesh.userData.ghost = b.name;
+      mesh.renderOrder = 3;
+      mesh.visible = false;
+      this.scene.add(mesh);
+      return mesh;
+    });
+    this.ghostShown = false;
+
     this.followIndex = Math.max(0, character.bodies.findIndex((b) => b.name === scene.camera.follow));
     this.offset.set(...scene.camera.offset);
     this.placed = false;
@@ -238,6 +262,43 @@ export class SceneView {
       m.quaternion.slerpQuaternions(this.q0, this.q1, a);
     }
     this.dirty = true;
+  }
+
+  /** Poses the ghost like setPoses, shifted by ghostOffset. */
+  setGhostPoses(prev: Float32Array, curr: Float32Array, alpha: number): void {
+    const n = Math.min(this.ghostSegments.length, Math.floor(curr.length / FRAME_FLOATS_PER_BODY));
+    const a = alpha < 0 ? 0 : alpha > 1 ? 1 : alpha;
+    for (let i = 0; i < n; i++) {
+      const o = i * FRAME_FLOATS_PER_BODY;
+      const m = this.ghostSegments[i];
+      this.p0.fromArray(prev, o);
+      this.p1.fromArray(curr, o);
+      m.position.lerpVectors(this.p0, this.p1, a).add(this.ghostOffset);
+      this.q0.fromArray(prev, o + 3);
+      this.q1.fromArray(curr, o + 3);
+      m.quaternion.slerpQuaternions(this.q0, this.q1, a);
+    }
+    this.dirty = true;
+  }
+
+  setGhostVisible(visible: boolean): void {
+    if (visible === this.ghostShown) return;
+    this.ghostShown = visible;
+    for (const m of this.ghostSegments) m.visible = visible;
+    this.dirty = true;
+  }
+
+  get ghostVisible(): boolean {
+    return this.ghostShown;
+  }
+
+  /** Where a ghost body's centre appears (see project). */
+  projectGhost(bodyIndex: number): ScreenPoint {
+    const m = this.ghostSegments[bodyIndex];
+    if (!m || !m.visible) return { x: NaN, y: NaN, visible: false };
+    const v = this.projected.copy(m.position).project(this.camera);
+    const rect = this.canvas.getBoundingClientRect();
+    return { x: ((v.x + 1) / 2) * rect.width, y: ((1 - v.y) / 2) * rect.height, visible: v.z > -1 && v.z < 1 && Math.abs(v.x) <= 1 && Math.abs(v.y) <= 1 };
   }
 
   /** Puts the camera back at the scene's offset from the followed body. */

@@ -6,8 +6,9 @@
 //
 // so the x-parameter's label runs along the bottom edge and the y-parameter's along the left edge.
 // Red cross-hairs show (x, y) of the selected event (the latest press, or a marker clicked on the
-// timeline) inside its action's button. Shift+press inside the selected event's button adjusts that
-// event's (x, y) instead of recording a new one (paper, section 3.2: offline adjustment).
+// timeline) inside its action's button. A press inside the button of an event selected on the
+// timeline (or a Shift+press) changes that event's (x, y) instead of recording a new one (paper,
+// section 3.2: offline adjustment); the App decides, the palette reports the Shift key.
 // Everything is built with createElementNS/textContent.
 import type { MotionEvent } from '../model/motion';
 import type { ActionDef, PaletteDef } from '../model/palette';
@@ -19,8 +20,7 @@ const GAP = 8;
 const LEFT_STRIP = 15; // room for the y-parameter label
 const BOTTOM_STRIP = 15; // room for the x-parameter label
 
-export type PressHandler = (action: string, x: number, y: number) => void;
-export type AdjustHandler = (action: string, x: number, y: number) => void;
+export type PressHandler = (action: string, x: number, y: number, shift: boolean) => void;
 
 interface Button {
   action: ActionDef;
@@ -45,7 +45,6 @@ export class Palette {
     host: HTMLElement,
     private readonly onPress: PressHandler,
     private readonly onRefused: () => void,
-    private readonly onAdjust: AdjustHandler,
   ) {
     this.svg = svg('svg', { class: 'palette-svg', role: 'group', 'aria-label': 'Action palette' });
     host.appendChild(this.svg);
@@ -107,10 +106,7 @@ export class Palette {
         if (ev.button !== 0) return;
         ev.preventDefault();
         const { x, y } = this.pressPosition(pad, ev.clientX, ev.clientY);
-        if (ev.shiftKey) {
-          this.ripple(g, x, y);
-          this.onAdjust(action.id, x, y);
-        } else this.fire(action.id, x, y, g);
+        this.fire(action.id, x, y, g, ev.shiftKey);
       });
       g.addEventListener('pointermove', (ev) => this.showHover(pad, g, ev.clientX, ev.clientY));
       g.addEventListener('pointerleave', () => {
@@ -120,7 +116,7 @@ export class Palette {
       g.addEventListener('keydown', (ev) => {
         if (ev.key === 'Enter') {
           ev.preventDefault();
-          this.fire(action.id, 0.5, 0.5, g);
+          this.fire(action.id, 0.5, 0.5, g, ev.shiftKey);
         }
       });
       this.buttons.set(action.id, { action, group: g, pad });
@@ -134,13 +130,13 @@ export class Palette {
     return { x: clamp((clientX - r.left) / r.width), y: clamp((r.bottom - clientY) / r.height) };
   }
 
-  private fire(id: string, x: number, y: number, g: SVGGElement): void {
+  private fire(id: string, x: number, y: number, g: SVGGElement, shift: boolean): void {
     if (!this.enabled) {
       this.onRefused();
       return;
     }
     this.ripple(g, x, y);
-    this.onPress(id, x, y);
+    this.onPress(id, x, y, shift);
   }
 
   private ripple(g: SVGGElement, x: number, y: number): void {
@@ -160,9 +156,13 @@ export class Palette {
   }
 
   /** Shows the cross-hairs of an event (or hides them). */
-  select(event: MotionEvent | undefined): void {
+  select(event: MotionEvent | undefined, armed = false): void {
     const b = event && this.buttons.get(event.action);
-    for (const btn of this.buttons.values()) btn.group.classList.toggle('selected', btn === b);
+    for (const btn of this.buttons.values()) {
+      btn.group.classList.toggle('selected', btn === b);
+      btn.group.classList.toggle('armed', btn === b && armed);
+    }
+    this.cross.classList.toggle('armed', armed);
     if (!b || !event) {
       this.cross.remove();
       return;

@@ -1,43 +1,93 @@
 // The timeline under the palette: a 0..duration axis with ticks, one marker per recorded event
-// (coloured per action, with a short label), and a playhead at the current simulation time.
-// Clicking a marker selects its event (the palette then shows that event's cross-hairs).
-// Each marker carries data-action, data-t, data-x, data-y (and data-index) for tools and tests.
+// (coloured per action, with a short label), a playhead at the current time, and the cost curve of
+// the last timing optimization (the paper's Figure 2: blue line segments over the sampled times).
+//
+// Pointer:
+//   - click a marker: selects its event (the palette then shows its cross-hairs);
+//   - drag a marker: moves its event in time, snapped to the simulation step. A marker cannot pass
+//     its neighbours (it stops at their time), so the order of the events never changes;
+//   - press or drag anywhere else: scrubs the playhead through the simulated take.
+// Keyboard on a focused marker: Enter selects, ←/→ nudge by one step (Shift: 10 steps).
+//
+// Each marker carries data-action, data-t, data-x, data-y (and data-index) for tools and tests;
+// each curve point data-t and data-cost (empty for an invalid sample) and the best one data-best.
 import type { MotionEvent } from '../model/motion';
 import type { PaletteDef } from '../model/palette';
 import { actionColor, shortLabel, svg, svgText } from './svg';
 
-const HEIGHT = 92;
+const HEIGHT = 104;
 const PAD_L = 14;
 const PAD_R = 14;
-const AXIS_Y = 70;
-const ROW_Y = [22, 40];
+const AXIS_Y = 82;
+const ROW_Y = [34, 54];
+const CURVE_TOP = 6;
+const CURVE_BOTTOM = AXIS_Y - 4;
+const DRAG_PX = 3;
+
+export interface TimelineHandlers {
+  select(index: number): void;
+  /** A marker was dragged to a new time (already snapped and clamped). */
+  move(index: number, t: number): void;
+  /** The playhead is being dragged; `done` on release. */
+  scrub(t: number, done: boolean): void;
+}
+
+export interface CurvePoint {
+  t: number;
+  cost: number | null;
+}
+
+type Drag =
+  | { kind: 'marker'; index: number; startX: number; moved: boolean; pointer: number; t: number }
+  | { kind: 'scrub'; pointer: number };
 
 export class Timeline {
   readonly svg: SVGSVGElement;
   private width = 480;
   private duration = 5;
+  private dt = 0.001;
   private events: MotionEvent[] = [];
   private selected = -1;
+  private armed = false;
   private palette?: PaletteDef;
   private axis: SVGGElement;
+  private curve: SVGGElement;
+  private stems: SVGGElement;
   private markers: SVGGElement;
   private playhead: SVGGElement;
   private progress: SVGRectElement;
+  private simulated: SVGRectElement;
+  private dragLabel: SVGTextElement;
   private time = 0;
   private playheadX = NaN;
+  private takeEnd = 0;
+  private curvePoints: CurvePoint[] | null = null;
+  private curveBest: number | undefined;
+  private curveEvent = -1;
+  private drag: Drag | null = null;
+  private enabled = true;
 
   constructor(
     private readonly host: HTMLElement,
-    private readonly onSelect: (index: number) => void,
+    private readonly on: TimelineHandlers,
   ) {
-    this.svg = svg('svg', { class: 'timeline-svg', height: HEIGHT, role: 'group', 'aria-label': 'Timeline of recorded events' });
+    this.svg = svg('svg', { class: 'timeline-svg', height: HEIGHT, role: 'group', 'aria-label': 'Timeline of recorded events: drag markers to retime them, drag elsewhere to scrub' });
+    svg('rect', { class: 'timeline-bg', x: 0, y: 0, width: '100%', height: HEIGHT }, this.svg);
+    this.simulated = svg('rect', { class: 'timeline-simulated', x: PAD_L, y: AXIS_Y - 1, height: 2, width: 0 }, this.svg);
     this.progress = svg('rect', { class: 'timeline-progress', x: PAD_L, y: AXIS_Y - 3, height: 6, width: 0, rx: 3 }, this.svg);
     this.axis = svg('g', { class: 'timeline-axis' }, this.svg);
+    this.curve = svg('g', { class: 'timeline-curve' }, this.svg);
+    this.stems = svg('g', { class: 'timeline-stems', 'pointer-events': 'none' }, this.svg);
     this.markers = svg('g', { class: 'timeline-markers' }, this.svg);
     this.playhead = svg('g', { class: 'timeline-playhead', 'pointer-events': 'none' }, this.svg);
-    svg('line', { x1: 0, x2: 0, y1: 8, y2: AXIS_Y + 6 }, this.playhead);
-    svg('path', { d: 'M -5 4 L 5 4 L 0 11 Z' }, this.playhead);
+    svg('line', { x1: 0, x2: 0, y1: 4, y2: AXIS_Y + 6 }, this.playhead);
+    svg('path', { d: 'M -5 0 L 5 0 L 0 7 Z' }, this.playhead);
+    this.dragLabel = svgText('', { class: 'timeline-drag-label', x: 0, y: 12, 'text-anchor': 'middle', 'pointer-events': 'none' }, this.svg);
     host.appendChild(this.svg);
+    this.svg.addEventListener('pointerdown', (ev) => this.pointerDown(ev));
+    this.svg.addEventListener('pointermove', (ev) => this.pointerMove(ev));
+    this.svg.addEventListener('pointerup', (ev) => this.pointerUp(ev, false));
+    this.svg.addEventListener('pointercancel', (ev) => this.pointerUp(ev, true));
     new ResizeObserver(() => this.layout()).observe(host);
     this.layout();
   }
@@ -46,20 +96,52 @@ export class Timeline {
     this.palette = palette;
   }
 
-  setDuration(seconds: number): void {
+  setDuration(seconds: number, dt: number): void {
     this.duration = Math.max(0.1, seconds);
+    this.dt = dt;
     this.layout();
   }
 
-  setEvents(events: readonly MotionEvent[], selected: number): void {
+  setEnabled(enabled: boolean): void {
+    this.enabled = enabled;
+    this.svg.classList.toggle('disabled', !enabled);
+  }
+
+  /** How far the take is simulated (s): the playhead can be scrubbed up to here. */
+  setTakeEnd(t: number): void {
+    if (t === this.takeEnd) return;
+    this.takeEnd = t;
+    this.simulated.setAttribute('width', Math.max(0, this.xOf(t) - PAD_L).toFixed(1));
+  }
+
+  setEvents(events: readonly MotionEvent[], selected: number, armed: boolean): void {
+    if (this.drag?.kind === 'marker') this.drag = null;
     this.events = events.map((e) => ({ ...e }));
     this.selected = selected;
+    this.armed = armed;
     this.drawMarkers();
   }
 
-  setSelected(index: number): void {
+  setSelected(index: number, armed: boolean): void {
     this.selected = index;
-    for (const m of this.markers.children) m.classList.toggle('selected', Number(m.getAttribute('data-index')) === index);
+    this.armed = armed;
+    for (const m of this.markers.children) {
+      const mine = Number(m.getAttribute('data-index')) === index;
+      m.classList.toggle('selected', mine);
+      m.classList.toggle('armed', mine && armed);
+    }
+  }
+
+  /** The optimization's samples as a curve over their times (null clears it). */
+  setCurve(points: CurvePoint[] | null, bestT?: number, eventIndex = -1): void {
+    this.curvePoints = points && points.map((p) => ({ ...p }));
+    this.curveBest = bestT;
+    this.curveEvent = eventIndex;
+    this.drawCurve();
+  }
+
+  get hasCurve(): boolean {
+    return this.curvePoints !== null;
   }
 
   setTime(t: number): void {
@@ -76,12 +158,34 @@ export class Timeline {
     return PAD_L + f * (this.width - PAD_L - PAD_R);
   }
 
+  private tOf(clientX: number): number {
+    const r = this.svg.getBoundingClientRect();
+    const x = ((clientX - r.left) / Math.max(1, r.width)) * this.width;
+    const f = (x - PAD_L) / (this.width - PAD_L - PAD_R);
+    return Math.min(1, Math.max(0, f)) * this.duration;
+  }
+
+  private snap(t: number): number {
+    return Number((Math.round(t / this.dt) * this.dt).toFixed(6));
+  }
+
+  /** Clamps a new time of event i between its neighbours' times (the order is kept). */
+  clampTime(i: number, t: number): number {
+    const lo = i > 0 ? this.events[i - 1].t : 0;
+    const hi = i + 1 < this.events.length ? this.events[i + 1].t : this.duration;
+    return Math.min(hi, Math.max(lo, this.snap(t)));
+  }
+
   private layout(): void {
     this.width = Math.max(200, this.host.clientWidth || 480);
     this.svg.setAttribute('viewBox', `0 0 ${this.width} ${HEIGHT}`);
     this.svg.setAttribute('width', String(this.width));
     this.drawAxis();
+    this.drawCurve();
     this.drawMarkers();
+    const end = this.takeEnd;
+    this.takeEnd = NaN;
+    this.setTakeEnd(end);
     this.playheadX = NaN;
     this.setTime(this.time);
   }
@@ -103,39 +207,142 @@ export class Timeline {
     }
   }
 
+  private drawCurve(): void {
+    this.curve.replaceChildren();
+    const pts = this.curvePoints;
+    if (!pts || pts.length === 0) {
+      this.curve.removeAttribute('data-event');
+      return;
+    }
+    this.curve.setAttribute('data-event', String(this.curveEvent));
+    const costs = pts.map((p) => p.cost).filter((c): c is number => c !== null);
+    const lo = costs.length ? Math.min(...costs) : 0;
+    const hi = costs.length ? Math.max(...costs) : 1;
+    const yOf = (c: number) => CURVE_BOTTOM - ((c - lo) / (hi - lo || 1)) * (CURVE_BOTTOM - CURVE_TOP);
+    // Line segments between consecutive valid samples (a gap where a sample had no cost).
+    let run: string[] = [];
+    const flush = () => {
+      if (run.length > 1) svg('polyline', { class: 'curve-line', points: run.join(' ') }, this.curve);
+      run = [];
+    };
+    for (const p of pts) {
+      if (p.cost === null) {
+        flush();
+        continue;
+      }
+      run.push(`${this.xOf(p.t).toFixed(1)},${yOf(p.cost).toFixed(1)}`);
+    }
+    flush();
+    for (const p of pts) {
+      const best = this.curveBest !== undefined && p.t === this.curveBest;
+      const c = svg('circle', {
+        class: 'curve-point' + (p.cost === null ? ' invalid' : '') + (best ? ' best' : ''),
+        cx: this.xOf(p.t).toFixed(1), cy: (p.cost === null ? CURVE_BOTTOM : yOf(p.cost)).toFixed(1), r: best ? 3.5 : 2,
+        'data-t': p.t, 'data-cost': p.cost === null ? '' : p.cost,
+      }, this.curve);
+      if (best) c.setAttribute('data-best', 'true');
+      svg('title', {}, c).textContent = p.cost === null ? `t ${p.t.toFixed(3)} s: no cost (invalid, or no entry)` : `t ${p.t.toFixed(3)} s: cost ${p.cost.toFixed(4)}`;
+    }
+  }
+
   private drawMarkers(): void {
     this.markers.replaceChildren();
+    this.stems.replaceChildren();
     const lastX = [-Infinity, -Infinity];
     this.events.forEach((e, i) => {
       const idx = this.palette ? this.palette.actions.findIndex((a) => a.id === e.action) : -1;
       const action = idx >= 0 ? this.palette!.actions[idx] : undefined;
       const color = actionColor(idx);
       const x = this.xOf(e.t);
-      // Alternate rows when labels would collide.
-      const row = x - lastX[0] >= 30 ? 0 : x - lastX[1] >= 30 ? 1 : 0;
+      const label = shortLabel(action?.label ?? e.action);
+      const w = Math.max(18, label.length * 7 + 8);
+      // Alternate rows when chips would collide.
+      const row = x - lastX[0] >= w + 4 ? 0 : x - lastX[1] >= w + 4 ? 1 : 0;
       lastX[row] = x;
       const y = ROW_Y[row];
+      const sel = i === this.selected;
+      svg('line', { class: 'marker-stem' + (sel ? ' selected' : ''), x1: x, x2: x, y1: y + 7, y2: AXIS_Y, stroke: color }, this.stems);
       const g = svg('g', {
-        class: 'marker' + (i === this.selected ? ' selected' : ''),
+        class: 'marker' + (sel ? ' selected' : '') + (sel && this.armed ? ' armed' : ''),
         'data-index': i, 'data-action': e.action, 'data-t': e.t, 'data-x': e.x, 'data-y': e.y,
         tabindex: 0, role: 'button',
         'aria-label': `${action?.label ?? e.action} at ${e.t.toFixed(3)} s, x ${e.x.toFixed(2)}, y ${e.y.toFixed(2)}`,
       }, this.markers);
-      svg('line', { class: 'marker-stem', x1: x, x2: x, y1: y + 7, y2: AXIS_Y, stroke: color }, g);
-      svg('rect', { class: 'marker-hit', x: x - 14, y: y - 9, width: 28, height: AXIS_Y - y + 10 }, g);
-      const label = shortLabel(action?.label ?? e.action);
-      const w = Math.max(18, label.length * 7 + 8);
+      svg('rect', { class: 'marker-hit', x: x - w / 2 - 3, y: y - 11, width: w + 6, height: 21 }, g);
       svg('rect', { class: 'marker-chip', x: x - w / 2, y: y - 8, width: w, height: 15, rx: 4, fill: color }, g);
       svgText(label, { class: 'marker-label', x, y: y + 3.5, 'text-anchor': 'middle' }, g);
-      svg('title', {}, g).textContent = `${action?.label ?? e.action} — t ${e.t.toFixed(3)} s, x ${e.x.toFixed(2)}, y ${e.y.toFixed(2)}`;
-      const pick = (ev: Event) => {
-        ev.stopPropagation();
-        this.onSelect(i);
-      };
-      g.addEventListener('click', pick);
+      svg('title', {}, g).textContent = `${action?.label ?? e.action} — t ${e.t.toFixed(3)} s, x ${e.x.toFixed(2)}, y ${e.y.toFixed(2)}\nclick to select · drag to retime`;
       g.addEventListener('keydown', (ev) => {
-        if (ev.key === 'Enter') pick(ev);
+        if (ev.key === 'Enter') {
+          ev.preventDefault();
+          ev.stopPropagation();
+          this.on.select(i);
+        } else if (ev.key === 'ArrowLeft' || ev.key === 'ArrowRight') {
+          ev.preventDefault();
+          ev.stopPropagation();
+          const d = (ev.key === 'ArrowLeft' ? -1 : 1) * (ev.shiftKey ? 10 : 1) * this.dt;
+          const t = this.clampTime(i, this.events[i].t + d);
+          if (t !== this.events[i].t) this.on.move(i, t);
+        }
       });
     });
+  }
+
+  private markerIndexAt(target: EventTarget | null): number {
+    const el = target instanceof Element ? target.closest('.marker') : null;
+    return el ? Number(el.getAttribute('data-index')) : -1;
+  }
+
+  private pointerDown(ev: PointerEvent): void {
+    if (ev.button !== 0 || !this.enabled) return;
+    ev.preventDefault();
+    const i = this.markerIndexAt(ev.target);
+    this.svg.setPointerCapture(ev.pointerId);
+    if (i >= 0) {
+      this.drag = { kind: 'marker', index: i, startX: ev.clientX, moved: false, pointer: ev.pointerId, t: this.events[i].t };
+      (ev.target as Element).closest<SVGGElement>('.marker')?.focus({ preventScroll: true });
+    } else {
+      this.drag = { kind: 'scrub', pointer: ev.pointerId };
+      this.on.scrub(this.tOf(ev.clientX), false);
+    }
+  }
+
+  private pointerMove(ev: PointerEvent): void {
+    const d = this.drag;
+    if (!d || d.pointer !== ev.pointerId) return;
+    if (d.kind === 'scrub') {
+      this.on.scrub(this.tOf(ev.clientX), false);
+      return;
+    }
+    if (!d.moved && Math.abs(ev.clientX - d.startX) < DRAG_PX) return;
+    if (!d.moved) this.on.select(d.index);
+    d.moved = true;
+    const t = this.clampTime(d.index, this.tOf(ev.clientX));
+    if (t !== this.events[d.index].t) {
+      this.events[d.index].t = t;
+      this.drawMarkers();
+      this.svg.classList.add('dragging');
+    }
+    this.dragLabel.textContent = `${t.toFixed(3)} s`;
+    this.dragLabel.setAttribute('x', this.xOf(t).toFixed(1));
+  }
+
+  private pointerUp(ev: PointerEvent, cancelled: boolean): void {
+    const d = this.drag;
+    if (!d || d.pointer !== ev.pointerId) return;
+    this.drag = null;
+    this.svg.classList.remove('dragging');
+    this.dragLabel.textContent = '';
+    if (this.svg.hasPointerCapture(ev.pointerId)) this.svg.releasePointerCapture(ev.pointerId);
+    if (d.kind === 'scrub') {
+      this.on.scrub(this.tOf(ev.clientX), true);
+      return;
+    }
+    const e = this.events[d.index];
+    if (!d.moved) this.on.select(d.index);
+    else if (cancelled || !e) {
+      if (e) e.t = d.t;
+      this.drawMarkers();
+    } else if (e.t !== d.t) this.on.move(d.index, e.t);
   }
 }

@@ -1,14 +1,26 @@
 // The page <-> simulation worker protocol. Every message is a plain object tagged by `op`; both
 // directions are discriminated unions, so a switch over `msg.op` is checked for exhaustiveness.
 //
+// The worker holds one Take (sim/Take.ts): the current run, kept as saved states every 50 steps and
+// one pose per step. A playhead walks through it:
+//   - `step` moves the playhead forward. Inside the simulated part of the take that is a replay of
+//     recorded poses; past its end (a live run that is not finished yet) the take is simulated on.
+//   - `seek` puts the playhead anywhere in the simulated part (scrubbing).
+//   - `setEvents` replaces the events (an edit, undo, redo, an optimization): the take is
+//     resimulated from the latest saved state before the first changed event, to the end, as fast
+//     as possible; the playhead stays where it was.
+//   - `press` records an event at the playhead. Live (`live: true`, while playing) the take is cut
+//     there and goes on live; otherwise (paused) the event is inserted and the take resimulated.
+//
 // Frames ping-pong: the worker answers each `step` with exactly one `frame` (cause 'step') whose
-// pose buffer is transferred to the page; the page hands a buffer it no longer needs back with its
-// next `step`, so in steady state nothing is allocated per frame. The worker may also send frames on
-// its own after load/reset/restore (cause other than 'step'); those do not answer a step.
+// pose buffers are transferred to the page; the page hands buffers it no longer needs back with its
+// next `step`, so in steady state nothing is allocated per frame. Other frames (load, seek, ...) do
+// not answer a step.
 import type { Motion, MotionEvent } from '../model/motion';
+import type { DiveVerdict } from '../judge/diveJudge';
 import type { EntryMetrics } from '../sim/SimCore';
 
-export const PROTOCOL_VERSION = 1;
+export const PROTOCOL_VERSION = 2;
 
 // ---------------------------------------------------------------- page -> worker
 
@@ -17,59 +29,66 @@ export interface LoadMsg {
   sceneId: string;
   /** Absolute URL of the models folder (ends with '/'); the worker's own URL is not the page's. */
   modelsBase: string;
-  /** A motion to play from t = 0; without one the take starts empty. */
+  /** The motion to simulate; without one the take starts empty. */
   motion?: Motion;
   /** Where the motion came from, for error messages. */
   source?: string;
+  /** Echoed in the `take` reply. */
+  rev?: number;
 }
 
 export interface StepMsg {
   op: 'step';
-  /** Fixed simulation steps to advance (the worker clamps to the run's end). */
+  /** Fixed simulation steps to move the playhead (clamped to the run's end). */
   steps: number;
   /** A spent pose buffer handed back for reuse (transferred). */
   buffer?: Float32Array;
+  /** A spent ghost pose buffer handed back for reuse (transferred). */
+  ghostBuffer?: Float32Array;
   /** Reserved for continuous inputs (gamepad sticks, ...); unused by the action palette. */
   controls?: Float64Array;
 }
 
-export interface SetActionMsg {
-  op: 'setAction';
+export interface SeekMsg {
+  op: 'seek';
+  /** Playhead step; clamped to the simulated part of the take. */
+  step: number;
+}
+
+export interface SetEventsMsg {
+  op: 'setEvents';
+  events: MotionEvent[];
+  /** Echoed in the `take` reply, so the page can tell which edit a result belongs to. */
+  rev: number;
+  /** Keep the take before this edit as the ghost (after an optimization); otherwise the ghost is dropped. */
+  ghost?: boolean;
+}
+
+export interface PressMsg {
+  op: 'press';
   action: string;
   /** Press position in the button, [0,1] each; x = 0 left, y = 0 bottom. */
   x: number;
   y: number;
+  /** True while playing: cut the take at the playhead and go on live. False: insert and resimulate. */
+  live: boolean;
+  rev: number;
 }
 
 /**
- * Changes the (x, y) of a recorded event (offline adjustment, paper section 3.2). If the event has
- * already been applied, the run goes back to t = 0 so the take is resimulated with the new values.
+ * Retiming run (paper section 3.2): the take keeps only `events` (those at t = 0) and the playhead
+ * goes back to 0; the page then sends each space-bar press as a live `press` of the next event.
  */
-export interface EditEventMsg {
-  op: 'editEvent';
-  index: number;
-  x: number;
-  y: number;
+export interface RetimeMsg {
+  op: 'retime';
+  events: MotionEvent[];
 }
 
-/** Back to t = 0, keeping the recorded events so the take replays. */
-export interface ResetMsg {
-  op: 'reset';
-}
-
-export interface ClearEventsMsg {
-  op: 'clearEvents';
-}
-
-export interface SnapshotMsg {
-  op: 'snapshot';
-  /** Echoed in the reply, to match replies to requests. */
+/** The saved state an optimization sample starts from (Take.stateBefore). */
+export interface StateBeforeMsg {
+  op: 'stateBefore';
   id: number;
-}
-
-export interface RestoreMsg {
-  op: 'restore';
-  bytes: Uint8Array;
+  step: number;
 }
 
 export interface HashMsg {
@@ -77,7 +96,7 @@ export interface HashMsg {
   id: number;
 }
 
-export type ToWorker = LoadMsg | StepMsg | SetActionMsg | EditEventMsg | ResetMsg | ClearEventsMsg | SnapshotMsg | RestoreMsg | HashMsg;
+export type ToWorker = LoadMsg | StepMsg | SeekMsg | SetEventsMsg | PressMsg | RetimeMsg | StateBeforeMsg | HashMsg;
 
 // ---------------------------------------------------------------- worker -> page
 
@@ -93,31 +112,57 @@ export interface ReadyMsg {
   events: MotionEvent[];
 }
 
-export type FrameCause = 'step' | 'load' | 'reset' | 'restore';
+/** A take was (re)simulated to its end. */
+export interface TakeMsg {
+  op: 'take';
+  rev: number;
+  events: MotionEvent[];
+  /** Steps in the take. */
+  steps: number;
+  stateHash: string;
+  blownUp: boolean;
+  error?: string;
+  metrics: EntryMetrics;
+  verdict: DiveVerdict | null;
+  /** The step the resimulation started from (its nearest saved state). */
+  resumedFrom: number;
+  /** Wall time of the resimulation, ms. */
+  wallMs: number;
+  /** Steps of the ghost take (0: no ghost). */
+  ghostSteps: number;
+}
+
+export type FrameCause = 'step' | 'load' | 'seek' | 'take' | 'retime';
 
 export interface FrameMsg {
   op: 'frame';
   cause: FrameCause;
   /** 7 floats per body (px py pz qx qy qz qw), character body order. Transferred. */
   poses: Float32Array;
+  /** The ghost take's pose at the same step, when there is a ghost. Transferred. */
+  ghost?: Float32Array;
   time: number;
   stepCount: number;
+  /** The playhead is at the end of a finished take. */
   finished: boolean;
-  /** Present when the entry metrics changed since the last frame (or after load/reset/restore). */
+  /** The playhead is replaying recorded poses (not at the live end of the take). */
+  replay: boolean;
+  /** Steps simulated in the take so far. */
+  takeSteps: number;
+  /** Present when the entry metrics at the playhead changed since the last frame. */
   metrics?: EntryMetrics;
 }
 
 export interface EventsMsg {
   op: 'events';
+  rev: number;
   events: MotionEvent[];
-  /** The event a setAction just recorded. */
-  added?: MotionEvent;
-  /** The index an editEvent just changed. */
-  edited?: number;
-  /** The edit went back to t = 0 (a reset frame follows). */
-  rewound?: boolean;
+  /** The event a live press just recorded, and its index. */
+  added: MotionEvent;
+  index: number;
 }
 
+/** The playhead reached the end of a finished take (sent once per arrival). */
 export interface FinishedMsg {
   op: 'finished';
   stateHash: string;
@@ -125,15 +170,16 @@ export interface FinishedMsg {
   stepCount: number;
   blownUp: boolean;
   metrics: EntryMetrics;
+  verdict: DiveVerdict | null;
 }
 
-export interface SnapshotReplyMsg {
-  op: 'snapshot';
+export interface StateBeforeReplyMsg {
+  op: 'stateBefore';
   id: number;
+  /** The saved state's step (0 with no bytes: start from t = 0). */
+  step: number;
   /** Transferred. */
-  bytes: Uint8Array;
-  time: number;
-  stepCount: number;
+  bytes?: Uint8Array;
 }
 
 export interface HashReplyMsg {
@@ -151,7 +197,7 @@ export type ErrorKind =
   | 'blownUp'
   /** The wasm module aborted; the worker must be restarted (the page keeps the take). */
   | 'abort'
-  /** Anything else the simulation refused (bad action, bad snapshot, ...). */
+  /** Anything else the simulation refused (bad action, ...). */
   | 'sim'
   /** A message the worker did not understand or could not serve now. */
   | 'protocol';
@@ -162,9 +208,41 @@ export interface ErrorMsg {
   message: string;
   /** True when this worker cannot continue (restart it). */
   fatal: boolean;
+  /** The request the error answers, when it carried one. */
+  op2?: ToWorker['op'];
 }
 
-export type FromWorker = ReadyMsg | FrameMsg | EventsMsg | FinishedMsg | SnapshotReplyMsg | HashReplyMsg | ErrorMsg;
+export type FromWorker = ReadyMsg | TakeMsg | FrameMsg | EventsMsg | FinishedMsg | StateBeforeReplyMsg | HashReplyMsg | ErrorMsg;
+
+// ---------------------------------------------------------------- optimization pool
+
+/** Page -> pool worker: the shared start of one optimization (sent once per worker and run). */
+export interface PoolBeginMsg {
+  op: 'begin';
+  run: number;
+  sceneId: string;
+  modelsBase: string;
+  events: MotionEvent[];
+  eventIndex: number;
+  startStep: number;
+  bytes?: Uint8Array;
+  durationSteps: number;
+}
+
+/** Page -> pool worker: evaluate one sample time of the current run. */
+export interface PoolSampleMsg {
+  op: 'sample';
+  run: number;
+  index: number;
+  t: number;
+}
+
+export type ToPool = PoolBeginMsg | PoolSampleMsg;
+
+export type FromPool =
+  | { op: 'ready'; run: number }
+  | { op: 'cost'; run: number; index: number; cost: number | null }
+  | { op: 'error'; run: number; message: string };
 
 // ---------------------------------------------------------------- transport
 

@@ -1,18 +1,21 @@
-// The simulation side of the page: one SimCore + MotionPlayer behind the message protocol of
+// The simulation side of the page: one SimCore and one Take behind the message protocol of
 // protocol.ts. Written against a minimal Endpoint so the same code runs in a module Worker
 // (sim.worker.ts attaches `self`), over a MessageChannel, or in Node for tests.
 //
-// The simulation is driven only through SimCore and MotionPlayer.advanceRun, exactly as
-// sim/runMotion.ts does for the CLI, so a take played here ends in the state (and stateHash) that
-// `npx airtime sim <motion.json>` prints for the same events.
+// The take is driven only through Take (which plays events with MotionPlayer exactly as
+// sim/runMotion.ts does for the CLI), so a take simulated or played here ends in the state (and
+// stateHash) that `npx airtime sim <motion.json>` prints for the same events.
+//
+// Invariant: the core is at the take's last simulated step (core.stepCount === take.length); the
+// playhead is at or before it. Poses before the end come from the take's recorded frames.
 import { loadSceneBundle, type ModelReader } from '../model/bundle';
 import { ModelError } from '../model/check';
 import { checkMotionActions, type Motion, type MotionEvent } from '../model/motion';
+import type { DiveVerdict } from '../judge/diveJudge';
 import type { AirtimeModule } from '../sim/abi';
-import { FRAME_FLOATS_PER_BODY } from '../sim/abi';
-import { MotionPlayer } from '../sim/MotionPlayer';
 import { durationSteps } from '../sim/runMotion';
 import { SimCore, type EntryMetrics } from '../sim/SimCore';
+import { Take } from '../sim/Take';
 import {
   MAX_STEPS_PER_REQUEST, PROTOCOL_VERSION,
   type Endpoint, type ErrorKind, type FrameCause, type FromWorker, type LoadMsg, type ToWorker,
@@ -27,58 +30,132 @@ export interface SimWorkerDeps {
 
 interface Loaded {
   core: SimCore;
-  player: MotionPlayer;
+  take: Take;
   sceneId: string;
-  totalSteps: number;
 }
 
-const sameMetrics = (a: EntryMetrics | undefined, b: EntryMetrics) =>
-  !!a && a.cost === b.cost && a.firstTouch === b.firstTouch && a.submerged === b.submerged;
-
 const copyEvents = (events: readonly MotionEvent[]): MotionEvent[] => events.map((e) => ({ t: e.t, action: e.action, x: e.x, y: e.y }));
+
+const NO_METRICS: EntryMetrics = { cost: 0 };
 
 export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
   let module: AirtimeModule | undefined;
   let sim: Loaded | undefined;
   let aborted: string | undefined;
+  let playhead = 0;
   let finishedSent = false;
   let blownUpSent = false;
-  let lastMetrics: EntryMetrics | undefined;
+  /** The verdict on the finished take, computed once per take. */
+  let verdict: DiveVerdict | null | undefined;
+  /** Entry metrics of the take's end (what the core reports), cached per take change. */
+  let endMetrics: EntryMetrics = NO_METRICS;
+  let endMetricsAt = -1;
+  /** Metrics last sent, to send them only when they change. */
+  let sentTouch: number | undefined = -1;
+  let sentSubmerged: number | undefined = -1;
+  let sentCost = NaN;
+  /** The ghost: the poses of the take before the last optimization (one pose per step). */
+  let ghost: Float32Array | null = null;
+  let ghostSteps = 0;
   /** Pose buffers handed back by the page, reused for the next frames. */
   const pool: Float32Array[] = [];
+  const ghostPool: Float32Array[] = [];
 
   const post = (msg: FromWorker, transfer: Transferable[] = []) => endpoint.postMessage(msg, transfer);
-  const fail = (kind: ErrorKind, message: string, fatal = false) => post({ op: 'error', kind, message, fatal });
+  const fail = (kind: ErrorKind, message: string, fatal = false, op2?: ToWorker['op']) => post({ op: 'error', kind, message, fatal, op2 });
 
   const onAbort = (what: unknown) => {
     aborted = String(what ?? 'abort');
   };
 
-  const frameFloats = () => (sim ? sim.core.bodyCount * FRAME_FLOATS_PER_BODY : 0);
+  const stride = () => (sim ? sim.take.stride : 0);
+
+  const takeChanged = () => {
+    finishedSent = false;
+    blownUpSent = false;
+    verdict = undefined;
+    endMetricsAt = -1;
+    sentTouch = sentSubmerged = -1;
+    sentCost = NaN;
+  };
+
+  const currentEndMetrics = (): EntryMetrics => {
+    const { core, take } = sim!;
+    if (endMetricsAt !== take.length) {
+      endMetrics = core.entryMetrics();
+      endMetricsAt = take.length;
+    }
+    return endMetrics;
+  };
+
+  /** Metrics as seen at the playhead: the take's end metrics, hidden before they happened. */
+  const metricsAt = (): EntryMetrics => {
+    const { core, take } = sim!;
+    const m = currentEndMetrics();
+    if (playhead >= take.length) return m;
+    const t = playhead * core.dt;
+    if (m.firstTouch === undefined || t < m.firstTouch) return NO_METRICS;
+    if (m.submerged === undefined || t < m.submerged) return { firstTouch: m.firstTouch, angleAtTouchDeg: m.angleAtTouchDeg, cost: m.cost };
+    return m;
+  };
+
+  const takeBuffer = (p: Float32Array[], n: number): Float32Array => {
+    let b = p.pop();
+    while (b && b.length !== n) b = p.pop();
+    return b ?? new Float32Array(n);
+  };
 
   const sendFrame = (cause: FrameCause) => {
     if (!sim) return;
-    const { core, player, totalSteps } = sim;
-    const n = frameFloats();
-    let poses = pool.pop();
-    while (poses && poses.length !== n) poses = pool.pop();
-    poses ??= new Float32Array(n);
-    core.readFrame(poses);
-    const metrics = core.entryMetrics();
-    const changed = cause !== 'step' || !sameMetrics(lastMetrics, metrics);
-    if (changed) lastMetrics = metrics;
+    const { core, take } = sim;
+    const n = stride();
+    const poses = takeBuffer(pool, n);
+    poses.set(take.frame(playhead));
+    const transfer: Transferable[] = [poses.buffer];
+    let g: Float32Array | undefined;
+    if (ghost && ghostSteps > 0) {
+      g = takeBuffer(ghostPool, n);
+      const k = Math.min(playhead, ghostSteps);
+      g.set(ghost.subarray(k * n, (k + 1) * n));
+      transfer.push(g.buffer);
+    }
+    const m = metricsAt();
+    const changed = cause !== 'step' || m.firstTouch !== sentTouch || m.submerged !== sentSubmerged || m.cost !== sentCost;
+    if (changed) {
+      sentTouch = m.firstTouch;
+      sentSubmerged = m.submerged;
+      sentCost = m.cost;
+    }
     post(
       {
-        op: 'frame', cause, poses, time: core.time, stepCount: core.stepCount,
-        finished: player.finished(totalSteps), metrics: changed ? metrics : undefined,
+        op: 'frame', cause, poses, ghost: g, time: playhead * core.dt, stepCount: playhead,
+        finished: take.finished && playhead >= take.length, replay: playhead < take.length,
+        takeSteps: take.length, metrics: changed ? { ...m } : undefined,
       },
-      [poses.buffer],
+      transfer,
     );
   };
 
+  const judge = (): DiveVerdict | null => {
+    if (verdict === undefined) {
+      try {
+        verdict = sim!.take.judge();
+      } catch {
+        verdict = null;
+      }
+    }
+    return verdict;
+  };
+
+  /** At the end of the take: tells the page once that it finished (or blew up). */
   const checkEnd = () => {
     if (!sim) return;
-    const { core, player, totalSteps } = sim;
+    const { core, take } = sim;
+    if (playhead < take.length) {
+      finishedSent = false;
+      blownUpSent = false;
+      return;
+    }
     if (core.blownUp && !blownUpSent) {
       blownUpSent = true;
       const why = core.lastError() || `the simulation blew up at t = ${core.time.toFixed(3)} s`;
@@ -88,19 +165,57 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
           'Your events are kept: reset (R) to replay the take, or change it and try again.',
       );
     }
-    if (!finishedSent && player.finished(totalSteps)) {
+    if (!finishedSent && take.finished) {
       finishedSent = true;
       post({
         op: 'finished', stateHash: core.stateHash(), time: core.time, stepCount: core.stepCount,
-        blownUp: core.blownUp, metrics: core.entryMetrics(),
+        blownUp: core.blownUp, metrics: core.entryMetrics(), verdict: judge(),
       });
     }
   };
 
-  const clearRunFlags = () => {
-    finishedSent = false;
-    blownUpSent = false;
-    lastMetrics = undefined;
+  const postTake = (rev: number, wallMs: number) => {
+    const { core, take } = sim!;
+    const r = take.last!;
+    post({
+      op: 'take', rev, events: copyEvents(take.eventList), steps: take.length, stateHash: r.stateHash,
+      blownUp: r.blownUp, error: r.error, metrics: core.entryMetrics(), verdict: judge(),
+      resumedFrom: r.resumedFrom, wallMs, ghostSteps: ghost ? ghostSteps : 0,
+    });
+  };
+
+  const resimulate = (events: readonly MotionEvent[], rev: number) => {
+    const { take } = sim!;
+    const t0 = performance.now();
+    take.simulate(events);
+    takeChanged();
+    playhead = Math.min(playhead, take.length);
+    postTake(rev, performance.now() - t0);
+    sendFrame('take');
+    checkEnd();
+  };
+
+  const keepGhost = () => {
+    const { take } = sim!;
+    const n = stride();
+    const len = take.length;
+    if (!ghost || ghost.length < (len + 1) * n) ghost = new Float32Array((take.durationSteps + 1) * n);
+    for (let k = 0; k <= len; k++) ghost.set(take.frame(k), k * n);
+    ghostSteps = len;
+  };
+
+  const checkEvents = (events: unknown): MotionEvent[] => {
+    const { core } = need();
+    if (!Array.isArray(events)) throw new ProtocolError('events must be an array');
+    const out = copyEvents(events as MotionEvent[]);
+    out.forEach((e, i) => {
+      if (!core.bundle.palette.action(e.action)) throw new ProtocolError(`event ${i}: "${e.action}" is not a button of this palette`);
+      if (!Number.isFinite(e.t) || e.t < 0) throw new ProtocolError(`event ${i}: bad time ${e.t}`);
+      if (i > 0 && e.t < out[i - 1].t) throw new ProtocolError(`event ${i}: events must be in time order`);
+      e.x = clamp01(e.x);
+      e.y = clamp01(e.y);
+    });
+    return out;
   };
 
   const load = async (msg: LoadMsg) => {
@@ -113,16 +228,21 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
       checkMotionActions(source, motion, bundle.palette);
     }
     const core = new SimCore(module, bundle);
-    const player = new MotionPlayer(core);
-    player.setEvents(motion?.events ?? []);
-    const totalSteps = durationSteps(core, motion ?? { scene: msg.sceneId, name: '', events: [] });
-    sim = { core, player, sceneId: msg.sceneId, totalSteps };
+    const take = new Take(core, durationSteps(core, motion ?? { scene: msg.sceneId, name: '', events: [] }));
+    sim = { core, take, sceneId: msg.sceneId };
     pool.length = 0;
-    clearRunFlags();
+    ghostPool.length = 0;
+    ghost = null;
+    ghostSteps = 0;
+    playhead = 0;
     post({
       op: 'ready', protocol: PROTOCOL_VERSION, sceneId: msg.sceneId, bodyCount: core.bodyCount, dt: core.dt,
-      durationSteps: totalSteps, events: copyEvents(player.eventList),
+      durationSteps: take.durationSteps, events: copyEvents(motion?.events ?? []),
     });
+    const t0 = performance.now();
+    take.simulate(motion?.events ?? []);
+    takeChanged();
+    postTake(msg.rev ?? 0, performance.now() - t0);
     sendFrame('load');
   };
 
@@ -137,69 +257,83 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         await load(msg);
         return;
       case 'step': {
-        const { player, totalSteps } = need();
-        if (msg.buffer && msg.buffer.length === frameFloats()) pool.push(msg.buffer);
+        const { take } = need();
+        const n0 = stride();
+        if (msg.buffer && msg.buffer.length === n0) pool.push(msg.buffer);
+        if (msg.ghostBuffer && msg.ghostBuffer.length === n0) ghostPool.push(msg.ghostBuffer);
         const n = Math.max(0, Math.min(MAX_STEPS_PER_REQUEST, Math.floor(Number(msg.steps) || 0)));
         // msg.controls is reserved for continuous inputs; the action palette has none.
-        if (n > 0 && !player.finished(totalSteps)) player.advanceRun(n, totalSteps);
+        const target = playhead + n;
+        if (target > take.length && !take.finished) {
+          take.advance(target - take.length);
+          endMetricsAt = -1;
+        }
+        playhead = Math.min(target, take.length);
         sendFrame('step');
         checkEnd();
         return;
       }
-      case 'setAction': {
-        const { core, player, totalSteps } = need();
-        if (player.finished(totalSteps)) throw new ProtocolError('the run is over: reset to t = 0 to record more events');
-        if (!core.bundle.palette.action(msg.action)) throw new ProtocolError(`"${msg.action}" is not a button of this palette`);
-        const added = player.press(msg.action, clamp01(msg.x), clamp01(msg.y));
-        post({ op: 'events', events: copyEvents(player.eventList), added: { ...added } });
-        return;
-      }
-      case 'editEvent': {
-        const { core, player } = need();
-        const events = copyEvents(player.eventList);
-        const i = msg.index;
-        if (!Number.isInteger(i) || i < 0 || i >= events.length) throw new ProtocolError(`no event ${i} (the take has ${events.length})`);
-        events[i].x = clamp01(msg.x);
-        events[i].y = clamp01(msg.y);
-        // Events due at the current step have not been applied yet (MotionPlayer applies them
-        // before the next step); earlier ones have, so changing one means resimulating from 0.
-        const rewound = player.stepOf(events[i].t) < core.stepCount;
-        if (rewound) core.reset();
-        player.setEvents(events);
-        post({ op: 'events', events: copyEvents(player.eventList), edited: i, rewound });
-        if (rewound) {
-          clearRunFlags();
-          sendFrame('reset');
-        }
-        return;
-      }
-      case 'reset': {
-        const { core, player } = need();
-        core.reset();
-        player.setEvents(player.eventList);
-        clearRunFlags();
-        sendFrame('reset');
-        return;
-      }
-      case 'clearEvents': {
-        const { player } = need();
-        player.setEvents([]);
-        post({ op: 'events', events: [] });
-        return;
-      }
-      case 'snapshot': {
-        const { core } = need();
-        const bytes = core.saveSnapshot();
-        post({ op: 'snapshot', id: msg.id, bytes, time: core.time, stepCount: core.stepCount }, [bytes.buffer]);
-        return;
-      }
-      case 'restore': {
-        const { core, player } = need();
-        core.loadSnapshot(msg.bytes);
-        player.setEvents(player.eventList);
-        clearRunFlags();
-        sendFrame('restore');
+      case 'seek': {
+        const { take } = need();
+        const s = Math.floor(Number(msg.step));
+        playhead = Number.isFinite(s) ? Math.max(0, Math.min(take.length, s)) : 0;
+        sendFrame('seek');
         checkEnd();
+        return;
+      }
+      case 'setEvents': {
+        need();
+        const events = checkEvents(msg.events);
+        if (msg.ghost) keepGhost();
+        else {
+          ghost = null;
+          ghostSteps = 0;
+        }
+        resimulate(events, msg.rev);
+        return;
+      }
+      case 'press': {
+        const { core, take } = need();
+        if (!core.bundle.palette.action(msg.action)) throw new ProtocolError(`"${msg.action}" is not a button of this palette`);
+        if (playhead >= take.length && take.finished) throw new ProtocolError('the run is over: go back (R, or drag the playhead) to record more events');
+        const step = playhead;
+        const added: MotionEvent = { t: Number((step * core.dt).toFixed(6)), action: msg.action, x: clamp01(msg.x), y: clamp01(msg.y) };
+        const events = copyEvents(take.eventList);
+        let at = 0;
+        while (at < events.length && take.player.stepOf(events[at].t) <= step) at++;
+        events.splice(at, 0, added);
+        ghost = null;
+        ghostSteps = 0;
+        if (msg.live) {
+          // Cut the take at the playhead and go on live from there.
+          take.rewind(events);
+          if (take.length < step) take.advance(step - take.length);
+          takeChanged();
+          playhead = take.length;
+          post({ op: 'events', rev: msg.rev, events: copyEvents(take.eventList), added, index: at });
+          sendFrame('seek');
+        } else resimulate(events, msg.rev);
+        return;
+      }
+      case 'retime': {
+        need();
+        const events = checkEvents(msg.events);
+        const { take } = sim!;
+        ghost = null;
+        ghostSteps = 0;
+        take.rewind(events);
+        takeChanged();
+        playhead = 0;
+        sendFrame('retime');
+        return;
+      }
+      case 'stateBefore': {
+        const { take } = need();
+        const s = take.stateBefore(Math.max(0, Math.floor(Number(msg.step) || 0)));
+        if (s && s.step > 0) {
+          const bytes = s.bytes.slice();
+          post({ op: 'stateBefore', id: msg.id, step: s.step, bytes }, [bytes.buffer]);
+        } else post({ op: 'stateBefore', id: msg.id, step: 0 });
         return;
       }
       case 'hash': {
@@ -229,9 +363,9 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         if (aborted !== undefined) {
           sim = undefined;
           fail('abort', `The simulation module stopped (${aborted}). Restart the simulation; your events are kept.`, true);
-        } else if (err instanceof ModelError) fail('model', err.message);
-        else if (err instanceof ProtocolError) fail('protocol', err.message);
-        else fail(msg?.op === 'load' ? 'model' : 'sim', err instanceof Error ? err.message : String(err));
+        } else if (err instanceof ModelError) fail('model', err.message, false, msg?.op);
+        else if (err instanceof ProtocolError) fail('protocol', err.message, false, msg?.op);
+        else fail(msg?.op === 'load' ? 'model' : 'sim', err instanceof Error ? err.message : String(err), false, msg?.op);
       }
     });
   });

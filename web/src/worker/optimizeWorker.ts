@@ -1,0 +1,57 @@
+// One worker of the timing-optimization pool (paper section 3.2): its own wasm module and scene,
+// given the saved state at the earliest affected step and the events once per run (`begin`), then
+// one sample time at a time (`sample`), each simulated from that state to the end of the scene's
+// cost window by sim/optimizeTiming.ts's evaluateTiming. Written against a minimal Endpoint, like
+// simWorker.ts, so it runs in a Worker or over a MessageChannel in Node.
+import { loadSceneBundle, type ModelReader, type SceneBundle } from '../model/bundle';
+import type { MotionEvent } from '../model/motion';
+import type { AirtimeModule } from '../sim/abi';
+import { evaluateTiming } from '../sim/optimizeTiming';
+import { SimCore } from '../sim/SimCore';
+import type { Endpoint, FromPool, PoolBeginMsg, ToPool } from './protocol';
+
+export interface PoolWorkerDeps {
+  loadModule(onAbort: (what: unknown) => void): Promise<AirtimeModule>;
+  reader(modelsBase: string): ModelReader;
+}
+
+export function attachOptimizeWorker(endpoint: Endpoint, deps: PoolWorkerDeps): void {
+  let module: AirtimeModule | undefined;
+  let core: SimCore | undefined;
+  let bundleKey = '';
+  let run: PoolBeginMsg | undefined;
+  let events: MotionEvent[] = [];
+  let aborted: string | undefined;
+  const post = (m: FromPool) => endpoint.postMessage(m, []);
+
+  const begin = async (msg: PoolBeginMsg) => {
+    if (!module) module = await deps.loadModule((what) => (aborted = String(what ?? 'abort')));
+    const key = `${msg.modelsBase}|${msg.sceneId}`;
+    if (!core || key !== bundleKey) {
+      const bundle: SceneBundle = await loadSceneBundle(deps.reader(msg.modelsBase), msg.sceneId);
+      core = new SimCore(module, bundle);
+      bundleKey = key;
+    }
+    run = msg;
+    events = msg.events.map((e) => ({ ...e }));
+    post({ op: 'ready', run: msg.run });
+  };
+
+  let queue: Promise<void> = Promise.resolve();
+  endpoint.addEventListener('message', (ev: MessageEvent) => {
+    const msg = ev.data as ToPool;
+    queue = queue.then(async () => {
+      try {
+        if (aborted) throw new Error(`the simulation module stopped (${aborted})`);
+        if (msg.op === 'begin') await begin(msg);
+        else if (msg.op === 'sample') {
+          if (!run || !core || run.run !== msg.run) return; // a sample of a cancelled run
+          const [cost] = evaluateTiming(core, events, run.eventIndex, [msg.t], { step: run.startStep, bytes: run.bytes }, run.durationSteps);
+          post({ op: 'cost', run: msg.run, index: msg.index, cost });
+        }
+      } catch (err) {
+        post({ op: 'error', run: (msg as { run?: number }).run ?? -1, message: err instanceof Error ? err.message : String(err) });
+      }
+    });
+  });
+}
