@@ -1259,7 +1259,9 @@ export class App {
 
     window.addEventListener('keydown', (ev) => {
       const t = ev.target as HTMLElement | null;
-      const typing = !!t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA');
+      // Text fields keep their keys; checkboxes and buttons do not.
+      const typing = !!t && (t.tagName === 'SELECT' || t.tagName === 'TEXTAREA' ||
+        (t.tagName === 'INPUT' && !['checkbox', 'radio', 'button', 'file', 'range'].includes((t as HTMLInputElement).type)));
       const mod = ev.ctrlKey || ev.metaKey;
       const key = ev.key.toLowerCase();
       if (mod && !ev.altKey && !typing) {
