@@ -721,6 +721,34 @@ void Simulation::writeDofAngles() {
   for (size_t i = 0; i < dofs_.size(); ++i) dofTargets_[i] = dofs_[i].current();
 }
 
+// One description of the snapshot layout, used in both directions: header (magic, body and dof
+// counts, ODE's random seed), per body position, q, R, linear and angular velocity (ODE's own
+// fields, so a restore is exact to the bit), per dof the interpolation state, then the controller.
+// Touch flags are recomputed by the next step's collision pass, so they are not state.
+template <bool kLoad>
+void Simulation::transferState(size_t& at) {
+  auto field = [&](auto& value) {
+    if constexpr (kLoad) take(snapshot_, at, value);
+    else put(snapshot_, at, value);
+  };
+  for (Body& b : bodies_) {
+    dxBody* body = b.id;
+    for (int i = 0; i < 3; ++i) field(body->posr.pos[i]);
+    for (int i = 0; i < 4; ++i) field(body->q[i]);
+    for (int i = 0; i < 12; ++i) field(body->posr.R[i]);
+    for (int i = 0; i < 3; ++i) field(body->lvel[i]);
+    for (int i = 0; i < 3; ++i) field(body->avel[i]);
+  }
+  for (Dof& d : dofs_) {
+    field(d.from);
+    field(d.to);
+    field(d.elapsed);
+    field(d.duration);
+    field(d.gainScale);
+  }
+  field(ctl_);
+}
+
 int Simulation::saveSnapshot() {
   if (!finalized_) return fail("sim_finalize was not called");
   size_t at = 0;
@@ -728,23 +756,7 @@ int Simulation::saveSnapshot() {
   put(snapshot_, at, static_cast<uint32_t>(bodies_.size()));
   put(snapshot_, at, static_cast<uint32_t>(dofs_.size()));
   put(snapshot_, at, static_cast<uint32_t>(dRandGetSeed()));
-  for (const Body& b : bodies_) {
-    const dxBody* body = b.id;
-    for (int i = 0; i < 3; ++i) put(snapshot_, at, body->posr.pos[i]);
-    for (int i = 0; i < 4; ++i) put(snapshot_, at, body->q[i]);
-    for (int i = 0; i < 12; ++i) put(snapshot_, at, body->posr.R[i]);
-    for (int i = 0; i < 3; ++i) put(snapshot_, at, body->lvel[i]);
-    for (int i = 0; i < 3; ++i) put(snapshot_, at, body->avel[i]);
-  }
-  for (const Dof& d : dofs_) {
-    put(snapshot_, at, d.from);
-    put(snapshot_, at, d.to);
-    put(snapshot_, at, d.elapsed);
-    put(snapshot_, at, d.duration);
-    put(snapshot_, at, d.gainScale);
-  }
-  // Touch flags are recomputed by the next step's collision pass, so they are not state.
-  put(snapshot_, at, ctl_);
+  transferState<false>(at);
   return 0;
 }
 
@@ -758,31 +770,13 @@ int Simulation::loadSnapshot() {
   take(snapshot_, at, seed);
   if (magic != kSnapshotMagic || nb != bodies_.size() || nd != dofs_.size())
     return fail("the snapshot does not belong to this scene");
+  transferState<true>(at);
   for (Body& b : bodies_) {
-    dReal pos[3], q[4], R[12], lv[3], av[3];
-    for (auto& x : pos) take(snapshot_, at, x);
-    for (auto& x : q) take(snapshot_, at, x);
-    for (auto& x : R) take(snapshot_, at, x);
-    for (auto& x : lv) take(snapshot_, at, x);
-    for (auto& x : av) take(snapshot_, at, x);
-    dBodySetPosition(b.id, pos[0], pos[1], pos[2]);  // also marks the body's geoms as moved
-    dxBody* body = b.id;
-    std::memcpy(body->q, q, sizeof(q));
-    std::memcpy(body->posr.R, R, sizeof(R));
-    dBodySetLinearVel(b.id, lv[0], lv[1], lv[2]);
-    dBodySetAngularVel(b.id, av[0], av[1], av[2]);
+    for (dGeomID g = dBodyGetFirstGeom(b.id); g; g = dBodyGetNextGeom(g)) dGeomMoved(g);
     dBodySetForce(b.id, 0, 0, 0);
     dBodySetTorque(b.id, 0, 0, 0);
     b.touching = false;
   }
-  for (Dof& d : dofs_) {
-    take(snapshot_, at, d.from);
-    take(snapshot_, at, d.to);
-    take(snapshot_, at, d.elapsed);
-    take(snapshot_, at, d.duration);
-    take(snapshot_, at, d.gainScale);
-  }
-  take(snapshot_, at, ctl_);
   dRandSetSeed(seed);
   return 0;
 }

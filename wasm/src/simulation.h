@@ -152,6 +152,8 @@ class Simulation {
   Vec3 bodyAngVel(int index) const;
   void jointAngles(const Joint& joint, double* out) const;
   static void nearCallback(void* data, dGeomID a, dGeomID b);
+  template <bool kLoad>
+  void transferState(size_t& at);
 
   dWorldID world_ = nullptr;
   dSpaceID space_ = nullptr;
