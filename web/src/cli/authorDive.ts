@@ -78,7 +78,8 @@ for (let i = 0; i < iterations; i++) {
     for (const key of ['t', 'x', 'y'] as const) {
       const r = vary[key];
       if (!r || random() < 0.4) continue;
-      const v = out[key] + (random() - 0.5) * (r[1] - r[0]) * 0.5 * scale;
+      // Mostly local steps that shrink over the run; now and then a jump anywhere in the range.
+      const v = random() < 0.08 ? r[0] + random() * (r[1] - r[0]) : out[key] + (random() - 0.5) * (r[1] - r[0]) * 0.5 * scale;
       out[key] = Math.round(Math.min(r[1], Math.max(r[0], v)) * 1000) / 1000;
     }
     return out;
