@@ -136,3 +136,19 @@ describe('share links', () => {
     expect(message(bomb)).toMatch(/unpacks to more than 256 KiB/);
   });
 });
+
+describe('take replay', () => {
+  it('keeps the entry cost as it was at each step', async () => {
+    const motion = loadMotion(PRESET_DIVE);
+    const core = await newCore();
+    const take = new Take(core, durationSteps(core, motion));
+    const r = take.simulate(motion.events);
+    const touch = Math.round(r.entry!.firstTouch! / core.dt);
+    const submerged = Math.round(r.entry!.submerged! / core.dt);
+    expect(take.entryCostAt(touch - 1)).toBe(0);
+    const mid = take.entryCostAt(Math.round((touch + submerged) / 2));
+    expect(mid).toBeGreaterThan(0);
+    expect(mid).toBeLessThan(r.entry!.cost);
+    expect(take.entryCostAt(r.steps)).toBe(r.entry!.cost);
+  });
+});

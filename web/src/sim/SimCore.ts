@@ -185,6 +185,11 @@ export class SimCore {
     return this.metricsView[METRIC.upperSubmerged];
   }
 
+  /** The entry cost integrated so far (rad*s): no allocation, for per-step use. */
+  get entryCost(): number {
+    return this.metricsView[METRIC.entryCost];
+  }
+
   entryMetrics(): EntryMetrics {
     const v = this.metricsView;
     const touched = v[METRIC.firstWaterTouch] >= 0;

@@ -32,6 +32,8 @@ export class Take {
   private readonly frames: Float32Array;
   /** contacts[k]: 1 when a body touched the surroundings in step k. */
   private readonly contacts: Uint8Array;
+  /** costs[k]: the entry cost integrated up to step k (replays show it as it was). */
+  private readonly costs: Float64Array;
   private framesValid = 0;
   /** Step the last rewind resumed from (0: the start). */
   private resumedFrom = 0;
@@ -47,6 +49,7 @@ export class Take {
     this.player = new MotionPlayer(core);
     this.frames = new Float32Array((durationSteps + 1) * core.bodyCount * FRAME_FLOATS_PER_BODY);
     this.contacts = new Uint8Array(durationSteps + 1);
+    this.costs = new Float64Array(durationSteps + 1);
   }
 
   get stride(): number {
@@ -111,6 +114,7 @@ export class Take {
     this.player.setEvents(this.events);
     this.framesValid = from + 1;
     this.core.readFrame(this.frames.subarray(from * this.stride, (from + 1) * this.stride));
+    this.costs[from] = this.core.entryCost;
     this.last = undefined;
     this.resumedFrom = from;
     return from;
@@ -126,6 +130,7 @@ export class Take {
       const k = core.stepCount;
       core.readFrame(this.frames.subarray(k * this.stride, (k + 1) * this.stride));
       this.contacts[k] = core.touchingCount > 0 ? 1 : 0;
+      this.costs[k] = core.entryCost;
       this.framesValid = k + 1;
     }
     if (this.player.finished(this.durationSteps) && !this.last) this.last = this.summary();
@@ -157,6 +162,11 @@ export class Take {
       entry: core.bundle.scene.water ? core.entryMetrics() : undefined,
       resumedFrom: this.resumedFrom,
     };
+  }
+
+  /** The entry cost integrated up to `step` of the take (rad*s). */
+  entryCostAt(step: number): number {
+    return this.costs[Math.max(0, Math.min(step, this.framesValid - 1))];
   }
 
   /** The dive judge's verdict on the simulated part of the take (null outside diving scenes). */

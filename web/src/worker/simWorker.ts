@@ -95,7 +95,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     if (playhead >= take.length) return m;
     const t = playhead * core.dt;
     if (m.firstTouch === undefined || t < m.firstTouch) return NO_METRICS;
-    if (m.submerged === undefined || t < m.submerged) return { firstTouch: m.firstTouch, angleAtTouchDeg: m.angleAtTouchDeg, cost: m.cost };
+    if (m.submerged === undefined || t < m.submerged) return { firstTouch: m.firstTouch, angleAtTouchDeg: m.angleAtTouchDeg, cost: take.entryCostAt(playhead) };
     return m;
   };
 
