@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdarg>
+#include <cstdlib>
 #include <cstring>
 
 // ODE's internal body layout: snapshots write q and R directly, because dBodySetQuaternion
@@ -52,9 +54,28 @@ void take(const std::vector<unsigned char>& buf, size_t& at, T& value) {
   at += sizeof(T);
 }
 
+// ODE reports through these; its defaults print and abort(), which reaches JS as an opaque trap.
+// Here messages go to stderr (printErr: the console in a browser, stderr in Node); errors and
+// failed debug checks do too and then abort (ODE cannot go on), which the worker's onAbort reports.
+char gOdeMessage[512];
+void printOdeMessage(int num, const char* msg, va_list ap) {
+  int n = std::snprintf(gOdeMessage, sizeof(gOdeMessage), "ODE %d: ", num);
+  std::vsnprintf(gOdeMessage + n, sizeof(gOdeMessage) - n, msg, ap);
+  std::fprintf(stderr, "%s\n", gOdeMessage);
+}
+void odeFatal(int num, const char* msg, va_list ap) {
+  printOdeMessage(num, msg, ap);
+  std::abort();
+}
+
 }  // namespace
 
-Simulation::Simulation() { dInitODE2(0); }
+Simulation::Simulation() {
+  dInitODE2(0);
+  dSetErrorHandler(odeFatal);
+  dSetDebugHandler(odeFatal);
+  dSetMessageHandler(printOdeMessage);
+}
 
 Simulation::~Simulation() {
   destroyWorld();
