@@ -155,10 +155,10 @@ export class SimCore {
     return this.m._sim_step_count();
   }
 
-  /** Copies the render frame (7 floats per body) into out. */
-  readFrame(out: Float32Array): void {
+  /** Copies the render frame (7 floats per body) into out, from index `at` (no allocation). */
+  readFrame(out: Float32Array, at = 0): void {
     this.m._sim_write_frame();
-    out.set(this.frameView);
+    out.set(this.frameView, at);
   }
 
   /** Copies the full body state (13 doubles per body) into out and the touch flags into touching. */

@@ -69,6 +69,12 @@ export class Take {
     return this.player.finished(this.durationSteps);
   }
 
+  /** Copies the pose after `step` steps into out at `at` (per-frame use: no allocation). */
+  copyFrame(step: number, out: Float32Array, at = 0): void {
+    const base = Math.max(0, Math.min(step, this.framesValid - 1)) * this.stride;
+    for (let i = 0; i < this.stride; i++) out[at + i] = this.frames[base + i];
+  }
+
   /** The pose after `step` steps (a view into the take: copy it to keep it). */
   frame(step: number): Float32Array {
     const k = Math.max(0, Math.min(step, this.framesValid - 1));
@@ -113,7 +119,7 @@ export class Take {
     this.events = events.map((e) => ({ ...e }));
     this.player.setEvents(this.events);
     this.framesValid = from + 1;
-    this.core.readFrame(this.frames.subarray(from * this.stride, (from + 1) * this.stride));
+    this.core.readFrame(this.frames, from * this.stride);
     this.costs[from] = this.core.entryCost;
     this.last = undefined;
     this.resumedFrom = from;
@@ -128,7 +134,7 @@ export class Take {
       if (step % this.snapshotEvery === 0 && !this.snapshots.has(step)) this.snapshots.set(step, core.saveSnapshot());
       this.player.advanceRun(1, this.durationSteps);
       const k = core.stepCount;
-      core.readFrame(this.frames.subarray(k * this.stride, (k + 1) * this.stride));
+      core.readFrame(this.frames, k * this.stride);
       this.contacts[k] = core.touchingCount > 0 ? 1 : 0;
       this.costs[k] = core.entryCost;
       this.framesValid = k + 1;

@@ -110,13 +110,13 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     const { core, take } = sim;
     const n = stride();
     const poses = takeBuffer(pool, n);
-    poses.set(take.frame(playhead));
+    take.copyFrame(playhead, poses);
     const transfer: Transferable[] = [poses.buffer];
     let g: Float32Array | undefined;
     if (ghost && ghostSteps > 0) {
       g = takeBuffer(ghostPool, n);
       const k = Math.min(playhead, ghostSteps);
-      g.set(ghost.subarray(k * n, (k + 1) * n));
+      for (let i = 0; i < n; i++) g[i] = ghost[k * n + i];
       transfer.push(g.buffer);
     }
     const m = metricsAt();
@@ -200,7 +200,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     const n = stride();
     const len = take.length;
     if (!ghost || ghost.length < (len + 1) * n) ghost = new Float32Array((take.durationSteps + 1) * n);
-    for (let k = 0; k <= len; k++) ghost.set(take.frame(k), k * n);
+    for (let k = 0; k <= len; k++) take.copyFrame(k, ghost, k * n);
     ghostSteps = len;
   };
 
