@@ -6,7 +6,9 @@
 // Rules (where FINA's words need numbers, these are the choices):
 // - Take-off is the last sample touching the platform before the flight; the flight ends at the
 //   first water touch (or the last sample).
-// - Facing: the pelvis' forward axis at take-off, against the scene's outward direction.
+// - Facing: the pelvis' forward axis at the start of the last stretch of platform contact (the
+//   stance the take-off starts from), against the scene's outward direction. Not at the last
+//   contact itself: a twisting take-off may already have turned the hips by then.
 // - Somersaults: the torso's long axis, unwrapped in the vertical plane through the outward
 //   direction, from take-off to entry; half somersaults = round(|rotation| / 180°). The rotation
 //   is forward when it turns the way the diver faces.
@@ -117,10 +119,12 @@ export function judgeDive(input: JudgeInput): DiveVerdict | null {
   if (takeoff < 0 || end - takeoff < 2) return null;
   const up: V3 = [0, 1, 0];
 
-  // Facing at take-off.
-  const s0 = samples[takeoff].bodies;
-  const forward0 = rotate(s0, at(B.pelvis), [0, 0, 1]);
+  // Facing in the stance the take-off starts from.
+  let stance = takeoff;
+  while (stance > 0 && samples[stance - 1].onPlatform) stance--;
+  const forward0 = rotate(samples[stance].bodies, at(B.pelvis), [0, 0, 1]);
   const facing = dot(forward0, outward) >= 0 ? 1 : -1;
+  const s0 = samples[takeoff].bodies;
 
   // Somersault: unwrapped angle of the torso's long axis in the plane (up, outward).
   const planeAngle = (b: ArrayLike<number>) => {
