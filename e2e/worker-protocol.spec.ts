@@ -134,7 +134,7 @@ test('live presses while playing cut the take and go on live: acting the preset 
       expect(f.stepCount).toBe(target);
       step = target;
     }
-    h.send({ op: 'press', action: e.action, x: e.x, y: e.y, live: true, rev: 1 });
+    h.send({ op: 'setAction', action: e.action, x: e.x, y: e.y, live: true, rev: 1 });
     const ev = await h.next('events');
     expect(ev.added).toMatchObject({ action: e.action, x: e.x, y: e.y });
     expect(Math.round(ev.added.t / ready.dt)).toBe(target);
@@ -145,12 +145,41 @@ test('live presses while playing cut the take and go on live: acting the preset 
   const expected = await reference({ ...motion, duration: undefined });
   expect(live.stateHash).toBe(expected);
 
-  h.send({ op: 'press', action: 'pike', x: 0.5, y: 0.5, live: true, rev: 2 });
+  h.send({ op: 'setAction', action: 'pike', x: 0.5, y: 0.5, live: true, rev: 2 });
   expect((await h.next('error')).kind).toBe('protocol'); // the run is over at the end
 
   h.send({ op: 'seek', step: 0 });
   expect(await h.next('frame')).toMatchObject({ cause: 'seek', time: 0, finished: false });
   expect((await h.runToEnd(33)).stateHash).toBe(expected);
+  h.close();
+});
+
+test('reset, snapshot and restore: a restored state goes on to the same final hash', async () => {
+  const motion = preset();
+  const expected = await reference(motion);
+  const h = new Harness();
+  h.send({ op: 'load', sceneId: motion.scene, modelsBase: 'unused/', motion });
+  const ready = await h.next('ready');
+  expect((await h.next('take')).stateHash).toBe(expected);
+  await h.next('frame');
+  // A snapshot mid-flight (between saved states), then reset, then restore it.
+  h.send({ op: 'seek', step: 777 });
+  await h.next('frame');
+  h.send({ op: 'snapshot', id: 3 });
+  const snap = await h.next('snapshot');
+  expect(snap).toMatchObject({ id: 3, step: 777 });
+  expect(snap.time).toBeCloseTo(777 * ready.dt, 9);
+  h.send({ op: 'reset' });
+  expect(await h.next('frame')).toMatchObject({ cause: 'seek', time: 0 });
+  h.send({ op: 'restore', bytes: snap.bytes, rev: 5 }, [snap.bytes.buffer as ArrayBuffer]);
+  const restored = await h.next('take');
+  expect(restored.rev).toBe(5);
+  expect(restored.resumedFrom).toBe(777);
+  expect(restored.stateHash).toBe(expected);
+  expect(await h.next('frame')).toMatchObject({ cause: 'take' });
+  // A snapshot of another scene's size is refused with a message; the take stays.
+  h.send({ op: 'restore', bytes: new Uint8Array(12), rev: 6 });
+  expect((await h.next('error')).message).toMatch(/snapshot is 12 bytes/);
   h.close();
 });
 
@@ -181,7 +210,7 @@ test('setEvents resimulates from the nearest saved state before the first change
   // Paused at 1.0 s: a press inserts there, after the events already due, and resimulates.
   h.send({ op: 'seek', step: Math.round(1.0 / ready.dt) });
   await h.next('frame');
-  h.send({ op: 'press', action: 'tuck', x: 0.3, y: 0.6, live: false, rev: 11 });
+  h.send({ op: 'setAction', action: 'tuck', x: 0.3, y: 0.6, live: false, rev: 11 });
   const t3 = await h.next('take');
   const at = t3.events.findIndex((e) => e.action === 'tuck');
   expect(t3.events[at]).toEqual({ t: 1, action: 'tuck', x: 0.3, y: 0.6 });
@@ -246,7 +275,7 @@ test('errors: unknown scene and bad actions name what is wrong; bad events are r
   expect(e2.message).toContain('events[0].action');
   h.send({ op: 'load', sceneId: motion.scene, modelsBase: 'unused/' });
   await h.next('ready');
-  h.send({ op: 'press', action: 'cannonball', x: 0.5, y: 0.5, live: false, rev: 1 });
+  h.send({ op: 'setAction', action: 'cannonball', x: 0.5, y: 0.5, live: false, rev: 1 });
   expect((await h.next('error')).message).toContain('cannonball');
   h.send({ op: 'setEvents', events: [{ t: 1, action: 'pike', x: 0.5, y: 0.5 }, { t: 0.5, action: 'tuck', x: 0.5, y: 0.5 }], rev: 2 });
   const e3 = await h.next('error');

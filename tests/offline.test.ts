@@ -152,3 +152,21 @@ describe('take replay', () => {
     expect(take.entryCostAt(r.steps)).toBe(r.entry!.cost);
   });
 });
+
+describe('take snapshots', () => {
+  it('give the state at any step, and restoring one goes on exactly like the take', async () => {
+    const motion = loadMotion(PRESET_DIVE);
+    const core = await newCore();
+    const take = new Take(core, durationSteps(core, motion));
+    const full = take.simulate(motion.events);
+    const mid = take.stateAt(777); // between saved states, after three events
+    expect(core.stateHash()).toBe(full.stateHash); // the take itself is untouched
+    // A fresh take, restored from that state, continues to the same final state.
+    const other = new Take(await newCore(), durationSteps(core, motion));
+    other.rewind(motion.events, true);
+    expect(other.restore(mid)).toBe(777);
+    other.advance(Infinity);
+    expect(other.last!.stateHash).toBe(full.stateHash);
+    expect(Array.from(other.frame(1000))).toEqual(Array.from(take.frame(1000)));
+  });
+});

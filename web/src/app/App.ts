@@ -431,11 +431,12 @@ export class App {
         break;
       case 'stateBefore':
       case 'hash':
+      case 'snapshot':
         break;
       case 'error':
         if (msg.kind === 'blownUp') this.playing = false;
-        if (msg.op2 === 'press' && this.retiming) this.retiming.waiting = false;
-        if (msg.op2 === 'press' || msg.op2 === 'setEvents') this.undoStack.pop();
+        if (msg.op2 === 'setAction' && this.retiming) this.retiming.waiting = false;
+        if (msg.op2 === 'setAction' || msg.op2 === 'setEvents') this.undoStack.pop();
         this.showError(msg.message, msg.fatal);
         if (msg.fatal) this.workerHasSim = false;
         if (msg.kind === 'model' && !this.ready) {

@@ -94,7 +94,7 @@ export class SimClient {
   }
 
   press(action: string, x: number, y: number, live: boolean, rev: number): void {
-    this.send({ op: 'press', action, x, y, live, rev });
+    this.send({ op: 'setAction', action, x, y, live, rev });
   }
 
   retime(events: MotionEvent[]): void {

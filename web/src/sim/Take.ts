@@ -142,6 +142,45 @@ export class Take {
     if (this.player.finished(this.durationSteps) && !this.last) this.last = this.summary();
   }
 
+  /**
+   * The whole state after `step` steps of the take (a snapshot; the take is left as it was).
+   * Inside the take it is recomputed from the latest saved state before `step`.
+   */
+  stateAt(step: number): Uint8Array {
+    const core = this.core;
+    const edge = core.saveSnapshot();
+    const k = Math.max(0, Math.min(step, this.length));
+    if (k === core.stepCount) return edge;
+    const from = this.nearestSnapshot(k);
+    if (from > 0) core.loadSnapshot(this.snapshots.get(from)!);
+    else core.reset();
+    this.player.setEvents(this.events);
+    this.player.advance(k - core.stepCount);
+    const state = core.saveSnapshot();
+    core.loadSnapshot(edge);
+    this.player.setEvents(this.events);
+    return state;
+  }
+
+  /**
+   * Goes on from a snapshot of this scene (taken with stateAt or SimCore.saveSnapshot): the take is
+   * cut at the snapshot's step and continues live from that state with the take's events.
+   */
+  restore(bytes: Uint8Array): number {
+    const core = this.core;
+    core.loadSnapshot(bytes);
+    const k = core.stepCount;
+    if (k > this.durationSteps) throw new RangeError(`the snapshot is at step ${k}, past this run's end (${this.durationSteps})`);
+    for (const key of [...this.snapshots.keys()]) if (key >= k) this.snapshots.delete(key);
+    this.player.setEvents(this.events);
+    this.framesValid = k + 1;
+    core.readFrame(this.frames, k * this.stride);
+    this.costs[k] = core.entryCost;
+    this.last = undefined;
+    this.resumedFrom = k;
+    return k;
+  }
+
   /** Records a palette press at the current step (online authoring); it applies before the next step. */
   press(action: string, x: number, y: number): MotionEvent {
     const event = this.player.press(action, x, y);

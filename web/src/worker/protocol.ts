@@ -9,7 +9,7 @@
 //   - `setEvents` replaces the events (an edit, undo, redo, an optimization): the take is
 //     resimulated from the latest saved state before the first changed event, to the end, as fast
 //     as possible; the playhead stays where it was.
-//   - `press` records an event at the playhead. Live (`live: true`, while playing) the take is cut
+//   - `setAction` records an event (a palette press) at the playhead. Live (`live: true`, while playing) the take is cut
 //     there and goes on live; otherwise (paused) the event is inserted and the take resimulated.
 //
 // Frames ping-pong: the worker answers each `step` with exactly one `frame` (cause 'step') whose
@@ -64,8 +64,9 @@ export interface SetEventsMsg {
   ghost?: boolean;
 }
 
-export interface PressMsg {
-  op: 'press';
+/** A palette press: the action with its (x, y), applied at the playhead's simulation time. */
+export interface SetActionMsg {
+  op: 'setAction';
   action: string;
   /** Press position in the button, [0,1] each; x = 0 left, y = 0 bottom. */
   x: number;
@@ -96,7 +97,27 @@ export interface HashMsg {
   id: number;
 }
 
-export type ToWorker = LoadMsg | StepMsg | SeekMsg | SetEventsMsg | PressMsg | RetimeMsg | StateBeforeMsg | HashMsg;
+/** Back to t = 0; the take and its events are kept (play replays them). */
+export interface ResetMsg {
+  op: 'reset';
+}
+
+/** The whole simulation state at the playhead, bit for bit (answered by a `snapshot`). */
+export interface SnapshotMsg {
+  op: 'snapshot';
+  id: number;
+}
+
+/** Goes on from a snapshot: the take is cut at its step and continues live from that state. */
+export interface RestoreMsg {
+  op: 'restore';
+  bytes: Uint8Array;
+  rev: number;
+}
+
+export type ToWorker =
+  | LoadMsg | StepMsg | SeekMsg | SetEventsMsg | SetActionMsg | RetimeMsg | StateBeforeMsg | HashMsg
+  | ResetMsg | SnapshotMsg | RestoreMsg;
 
 // ---------------------------------------------------------------- worker -> page
 
@@ -212,7 +233,17 @@ export interface ErrorMsg {
   op2?: ToWorker['op'];
 }
 
-export type FromWorker = ReadyMsg | TakeMsg | FrameMsg | EventsMsg | FinishedMsg | StateBeforeReplyMsg | HashReplyMsg | ErrorMsg;
+export interface SnapshotReplyMsg {
+  op: 'snapshot';
+  id: number;
+  step: number;
+  time: number;
+  /** The state (transferred); restore it with a `restore` message. */
+  bytes: Uint8Array;
+}
+
+export type FromWorker =
+  | ReadyMsg | TakeMsg | FrameMsg | EventsMsg | FinishedMsg | StateBeforeReplyMsg | HashReplyMsg | SnapshotReplyMsg | ErrorMsg;
 
 // ---------------------------------------------------------------- optimization pool
 

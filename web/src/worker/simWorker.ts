@@ -292,7 +292,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         resimulate(events, msg.rev);
         return;
       }
-      case 'press': {
+      case 'setAction': {
         const { core, take } = need();
         if (!core.bundle.palette.action(msg.action)) throw new ProtocolError(`"${msg.action}" is not a button of this palette`);
         if (playhead >= take.length && take.finished) throw new ProtocolError('the run is over: go back (R, or drag the playhead) to record more events');
@@ -334,6 +334,33 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
           const bytes = s.bytes.slice();
           post({ op: 'stateBefore', id: msg.id, step: s.step, bytes }, [bytes.buffer]);
         } else post({ op: 'stateBefore', id: msg.id, step: 0 });
+        return;
+      }
+      case 'reset': {
+        need();
+        playhead = 0;
+        sendFrame('seek');
+        return;
+      }
+      case 'snapshot': {
+        const { core, take } = need();
+        const bytes = take.stateAt(playhead);
+        post({ op: 'snapshot', id: msg.id, step: Math.min(playhead, take.length), time: Math.min(playhead, take.length) * core.dt, bytes }, [bytes.buffer]);
+        return;
+      }
+      case 'restore': {
+        const { take } = need();
+        if (!(msg.bytes instanceof Uint8Array)) throw new ProtocolError('restore needs the bytes of a snapshot');
+        ghost = null;
+        ghostSteps = 0;
+        // Go on from the restored state to the end of the run at once, as after an edit.
+        const t0 = performance.now();
+        playhead = take.restore(msg.bytes);
+        take.advance(take.durationSteps);
+        takeChanged();
+        postTake(msg.rev, performance.now() - t0);
+        sendFrame('take');
+        checkEnd();
         return;
       }
       case 'hash': {
