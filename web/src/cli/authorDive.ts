@@ -58,9 +58,15 @@ function score(events: MotionEvent[]) {
   if (Math.abs(verdict.twistDeg) / 180 - target.twists !== 0) value += Math.abs(Math.abs(verdict.twistDeg) / 180 - target.twists);
   if (retouch) value += 3;
   if (!verdict.entry.headFirst) value += 2;
+  // The position must be clear of the judge's 0.15 s hold rule, so both judging paths agree.
+  const h = verdict.held;
+  const margin = target.position === 'B' ? Math.max(0, 0.25 - h.pike) + Math.max(0, h.tuck - 0.08)
+    : target.position === 'C' ? Math.max(0, 0.25 - h.tuck)
+    : target.position === 'A' ? Math.max(0, h.tuck - 0.08) + Math.max(0, h.pike - 0.08) : 0;
+  value += margin * 4;
   // The presets must enter within 15 degrees of vertical: aim for 12 to leave a margin.
   if (verdict.entry.angleDeg > 12) value += (verdict.entry.angleDeg - 12) / 10;
-  if (verdict.code !== spec.code || retouch || !verdict.entry.headFirst || verdict.entry.angleDeg > 12) value = Math.max(value, 1);
+  if (verdict.code !== spec.code || retouch || !verdict.entry.headFirst || verdict.entry.angleDeg > 12 || margin > 0) value = Math.max(value, 1);
   else value = Math.min(0.99, result.entry.cost + verdict.entry.angleDeg / 1000);
   return { value, verdict, result };
 }

@@ -60,6 +60,8 @@ export interface DiveVerdict {
   dd?: number;
   entry: { headFirst: boolean; angleDeg: number; cost?: number } | null;
   takeoffTime: number;
+  /** Longest tuck and pike held in flight, seconds (the position rule's evidence). */
+  held: { tuck: number; pike: number };
   /** Somersault rotation in degrees (signed: + forward) and twist in degrees. */
   rotationDeg: number;
   twistDeg: number;
@@ -213,6 +215,7 @@ export function judgeDive(input: JudgeInput): DiveVerdict | null {
     dd,
     entry,
     takeoffTime: samples[takeoff].t,
+    held: { tuck: tuckHeld, pike: pikeHeld },
     rotationDeg: rotation * facing * DEG,
     twistDeg: twist * DEG,
     summary: `${code}, ${name}${dd !== undefined ? `, DD ${dd.toFixed(1)}` : ''}${entryText}`,
