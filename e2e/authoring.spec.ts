@@ -70,9 +70,8 @@ test('retiming: each Space press sets the next event\'s time, in order, and the 
   const times = await markerTimes(page);
   expect(times[0]).toBe(0); // the start position keeps t = 0
   for (let k = 0; k < targets.length; k++) {
-    // Each event lands where its press was (the press reaches the worker a moment later).
-    expect(times[k + 1]).toBeGreaterThanOrEqual(pressed[k] - 1e-9);
-    expect(times[k + 1] - pressed[k]).toBeLessThan(0.1);
+    // Each event lands at the frame the press was made on, though the worker may be ahead of it.
+    expect(Math.abs(times[k + 1] - pressed[k])).toBeLessThan(1e-6);
     expect(times[k + 1]).not.toBe(before[k + 1].t);
   }
   // The order of the actions is kept.

@@ -604,7 +604,7 @@ export class App {
     }
     this.pushUndo(`record ${this.label({ action, t: 0, x, y })}`);
     this.timeline.setCurve(null);
-    this.client.press(action, x, y, this.playing, ++this.rev);
+    this.client.press(action, x, y, this.playing, ++this.rev, Math.round(this.currT / this.dt));
     if (!this.playing) {
       this.takeHash = null;
       this.verdict = null;
@@ -744,7 +744,7 @@ export class App {
     }
     const e = r.queue[r.next++];
     r.waiting = true;
-    this.client.press(e.action, e.x, e.y, true, this.rev);
+    this.client.press(e.action, e.x, e.y, true, this.rev, Math.round(this.currT / this.dt));
     if (r.next >= r.queue.length) r.ending = true;
     this.showRetimeStatus();
   }

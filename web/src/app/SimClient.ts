@@ -93,8 +93,9 @@ export class SimClient {
     this.send({ op: 'setEvents', events, rev, ghost });
   }
 
-  press(action: string, x: number, y: number, live: boolean, rev: number): void {
-    this.send({ op: 'setAction', action, x, y, live, rev });
+  /** A palette press; `step`, for live presses, is the step of the frame on screen. */
+  press(action: string, x: number, y: number, live: boolean, rev: number, step?: number): void {
+    this.send({ op: 'setAction', action, x, y, live, rev, step });
   }
 
   retime(events: MotionEvent[]): void {

@@ -73,6 +73,11 @@ export interface SetActionMsg {
   y: number;
   /** True while playing: cut the take at the playhead and go on live. False: insert and resimulate. */
   live: boolean;
+  /**
+   * The step of the frame the user saw when pressing (live presses). The worker's playhead may be
+   * a request ahead of the screen; the event lands at this step, not later. Default: the playhead.
+   */
+  step?: number;
   rev: number;
 }
 

@@ -296,7 +296,9 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         const { core, take } = need();
         if (!core.bundle.palette.action(msg.action)) throw new ProtocolError(`"${msg.action}" is not a button of this palette`);
         if (playhead >= take.length && take.finished) throw new ProtocolError('the run is over: go back (R, or drag the playhead) to record more events');
-        const step = playhead;
+        // A live press lands where the user saw it: at most the playhead, never later.
+        const seen = Math.floor(Number(msg.step));
+        const step = msg.live && Number.isFinite(seen) ? Math.max(0, Math.min(playhead, seen)) : playhead;
         const added: MotionEvent = { t: Number((step * core.dt).toFixed(6)), action: msg.action, x: clamp01(msg.x), y: clamp01(msg.y) };
         const events = copyEvents(take.eventList);
         let at = 0;
