@@ -70,8 +70,10 @@ test('retiming: each Space press sets the next event\'s time, in order, and the 
   const times = await markerTimes(page);
   expect(times[0]).toBe(0); // the start position keeps t = 0
   for (let k = 0; k < targets.length; k++) {
-    // Each event lands at the frame the press was made on, though the worker may be ahead of it.
-    expect(Math.abs(times[k + 1] - pressed[k])).toBeLessThan(1e-6);
+    // Each event lands at the frame on screen when Space went down: at or just after the time
+    // the test read (the test's own read-then-press round trip is the only lag left).
+    expect(times[k + 1]).toBeGreaterThanOrEqual(pressed[k] - 1e-9);
+    expect(times[k + 1] - pressed[k]).toBeLessThan(0.1);
     expect(times[k + 1]).not.toBe(before[k + 1].t);
   }
   // The order of the actions is kept.
