@@ -312,13 +312,14 @@ test('the gallery lists the presets by number with names and DD; playing one sho
   const items = page.locator('.gallery-item');
   const idx = await index(page);
   await expect(items).toHaveCount(idx.motions.length);
+  expect(idx.motions.length).toBe(28); // the paper's platform dives
   const codes = await items.evaluateAll((els) => els.map((e) => e.getAttribute('data-code')));
   expect([...codes].sort()).toEqual(idx.motions.map((m) => m.code!.toUpperCase()).sort());
   await expect(page.locator('.gallery-item[data-code="101B"]')).toContainText('forward dive pike');
   await expect(page.locator('.gallery-item[data-code="101B"]')).toContainText('DD 1.3');
   for (const code of ['105B', '201B']) {
     const entry = idx.motions.find((m) => m.code?.toUpperCase() === code);
-    test.skip(!entry, `no ${code} preset in the index`);
+    expect(entry, `a ${code} preset in the index`).toBeDefined();
     const cli = JSON.parse(execFileSync(process.execPath, ['bin/airtime.mjs', 'sim', `public/models/${entry!.file}`], { encoding: 'utf8' }).trim());
     if (!(await page.locator('#gallery').isVisible())) await page.locator('#btn-gallery').click();
     await page.locator(`.gallery-item[data-code="${code}"]`).click();
