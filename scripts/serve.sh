@@ -4,6 +4,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 bash scripts/setup.sh
+source scripts/env.sh
 npx vite build --logLevel warn
 echo
 echo "Airtime is at http://127.0.0.1:4173/  (Ctrl-C stops the server)"

@@ -6,6 +6,7 @@ set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 bash scripts/setup.sh --browser || exit 1
+source scripts/env.sh
 
 out="$(mktemp -d)"
 status=0
