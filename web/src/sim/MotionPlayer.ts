@@ -25,16 +25,20 @@ export class MotionPlayer {
   }
 
   /**
-   * Adds an event at the current step (online authoring); it applies before the next step, after
-   * any events already due at this step (a press overrides what was there, not the reverse).
+   * Where an event at `step` goes in an event list: after the events already due at that step
+   * (a press overrides what was there, not the reverse).
    */
+  insertionIndex(events: readonly MotionEvent[], step: number): number {
+    let at = 0;
+    while (at < events.length && this.stepOf(events[at].t) <= step) at++;
+    return at;
+  }
+
+  /** Adds an event at the current step (online authoring); it applies before the next step. */
   press(action: string, x: number, y: number): MotionEvent {
-    const now = this.core.stepCount;
     // Rounded for tidy files; round(t / dt) is still this step.
-    const event = { t: Number((now * this.core.dt).toFixed(6)), action, x, y };
-    let at = this.next;
-    while (at < this.events.length && this.stepOf(this.events[at].t) <= now) at++;
-    this.events.splice(at, 0, event);
+    const event = { t: Number((this.core.stepCount * this.core.dt).toFixed(6)), action, x, y };
+    this.events.splice(this.insertionIndex(this.events, this.core.stepCount), 0, event);
     return event;
   }
 

@@ -181,12 +181,33 @@ export class Take {
     return k;
   }
 
-  /** Records a palette press at the current step (online authoring); it applies before the next step. */
-  press(action: string, x: number, y: number): MotionEvent {
-    const event = this.player.press(action, x, y);
-    this.events = this.player.eventList.map((e) => ({ ...e }));
-    this.last = undefined;
-    return event;
+  /** The take's events with a press at `step` added (after the events due there); the take is unchanged. */
+  withPress(action: string, x: number, y: number, step: number): { events: MotionEvent[]; event: MotionEvent; index: number } {
+    const event = { t: Number((step * this.core.dt).toFixed(6)), action, x, y };
+    const events = this.events.map((e) => ({ ...e }));
+    const index = this.player.insertionIndex(events, step);
+    events.splice(index, 0, event);
+    return { events, event, index };
+  }
+
+  /**
+   * Records a palette press at `step` (default: the live edge) and goes on live from there: a press
+   * inside the take cuts it at that step (the user pressed on a frame the simulation had passed).
+   */
+  press(action: string, x: number, y: number, step = this.length): { event: MotionEvent; index: number } {
+    const k = Math.max(0, Math.min(step, this.length));
+    if (k === this.core.stepCount) {
+      // At the live edge: append in place, nothing to resimulate.
+      const index = this.player.insertionIndex(this.player.eventList, k);
+      const event = this.player.press(action, x, y);
+      this.events = this.player.eventList.map((e) => ({ ...e }));
+      this.last = undefined;
+      return { event, index };
+    }
+    const { events, event, index } = this.withPress(action, x, y, k);
+    this.rewind(events);
+    if (this.length < k) this.advance(k - this.length);
+    return { event, index };
   }
 
   /** Simulates `events` to the end of the run, from the latest saved state that is still valid. */

@@ -299,22 +299,16 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         // A live press lands where the user saw it: at most the playhead, never later.
         const seen = Math.floor(Number(msg.step));
         const step = msg.live && Number.isFinite(seen) ? Math.max(0, Math.min(playhead, seen)) : playhead;
-        const added: MotionEvent = { t: Number((step * core.dt).toFixed(6)), action: msg.action, x: clamp01(msg.x), y: clamp01(msg.y) };
-        const events = copyEvents(take.eventList);
-        let at = 0;
-        while (at < events.length && take.player.stepOf(events[at].t) <= step) at++;
-        events.splice(at, 0, added);
         ghost = null;
         ghostSteps = 0;
         if (msg.live) {
-          // Cut the take at the playhead and go on live from there.
-          take.rewind(events);
-          if (take.length < step) take.advance(step - take.length);
+          // Cut the take at the press and go on live from there.
+          const { event, index } = take.press(msg.action, clamp01(msg.x), clamp01(msg.y), step);
           takeChanged();
           playhead = take.length;
-          post({ op: 'events', rev: msg.rev, events: copyEvents(take.eventList), added, index: at });
+          post({ op: 'events', rev: msg.rev, events: copyEvents(take.eventList), added: event, index });
           sendFrame('seek');
-        } else resimulate(events, msg.rev);
+        } else resimulate(take.withPress(msg.action, clamp01(msg.x), clamp01(msg.y), step).events, msg.rev);
         return;
       }
       case 'retime': {
