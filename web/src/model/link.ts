@@ -29,6 +29,45 @@ function fromBase64Url(text: string): Uint8Array {
   return out;
 }
 
+/** Input bytes pushed into the inflater at a time: deflate expands a byte at most 1032-fold, so a
+ *  slice never unpacks to more than about 66 KB before the cap is checked again. */
+export const INFLATE_SLICE = 64;
+
+/**
+ * Inflates `packed`, stopping as soon as more than `cap` bytes have come out: the input streams in
+ * small slices, so a deflate bomb never inflates past the cap plus one slice's output.
+ * `onChunk` sees every output chunk's size as it streams.
+ */
+export function inflateCapped(packed: Uint8Array, cap: number, onChunk?: (size: number) => void): Uint8Array {
+  const chunks: Uint8Array[] = [];
+  let size = 0;
+  const tooLarge = new ModelError(LINK_SOURCE, '', `the motion unpacks to more than ${cap / 1024} KiB: not an Airtime motion`);
+  let ended = false;
+  const inflater = new Inflate((chunk, final) => {
+    onChunk?.(chunk.length);
+    size += chunk.length;
+    if (size > cap) throw tooLarge; // thrown inside the stream: inflation stops here
+    chunks.push(chunk);
+    if (final) ended = true;
+  });
+  try {
+    for (let at = 0; at < packed.length; at += INFLATE_SLICE)
+      inflater.push(packed.subarray(at, at + INFLATE_SLICE), at + INFLATE_SLICE >= packed.length);
+    if (packed.length === 0) inflater.push(packed, true);
+  } catch (e) {
+    if (e === tooLarge) throw e;
+    ended = false;
+  }
+  if (!ended) throw new ModelError(LINK_SOURCE, '', 'the motion data is damaged (it does not unpack): was the link cut short or edited?');
+  const bytes = new Uint8Array(size);
+  let at = 0;
+  for (const c of chunks) {
+    bytes.set(c, at);
+    at += c.length;
+  }
+  return bytes;
+}
+
 /** The fragment (without '#') that carries a motion. */
 export function motionToFragment(motion: Motion): string {
   const json = JSON.stringify(JSON.parse(serializeMotion(motion)));
@@ -47,30 +86,7 @@ export function motionFromLink(link: string): Motion | undefined {
   const data = params.get(LINK_KEY);
   if (data === null) return undefined;
   if (data.length === 0) throw new ModelError(LINK_SOURCE, '', 'the link holds no motion data');
-  const packed = fromBase64Url(data);
-  const chunks: Uint8Array[] = [];
-  let size = 0;
-  const tooLarge = new ModelError(LINK_SOURCE, '', `the motion unpacks to more than ${MAX_MOTION_BYTES / 1024} KiB: not an Airtime motion`);
-  let ended = false;
-  const inflater = new Inflate((chunk, final) => {
-    size += chunk.length;
-    if (size > MAX_MOTION_BYTES) throw tooLarge; // stops a deflate bomb at the cap
-    chunks.push(chunk);
-    if (final) ended = true;
-  });
-  try {
-    inflater.push(packed, true);
-  } catch (e) {
-    if (e === tooLarge) throw e;
-    ended = false;
-  }
-  if (!ended) throw new ModelError(LINK_SOURCE, '', 'the motion data is damaged (it does not unpack): was the link cut short or edited?');
-  const bytes = new Uint8Array(size);
-  let at = 0;
-  for (const c of chunks) {
-    bytes.set(c, at);
-    at += c.length;
-  }
+  const bytes = inflateCapped(fromBase64Url(data), MAX_MOTION_BYTES);
   let text: string;
   try {
     text = strFromU8(bytes);
