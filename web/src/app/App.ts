@@ -26,6 +26,7 @@ import { Timeline } from '../ui/Timeline';
 import type { FromWorker, TakeMsg } from '../worker/protocol';
 import { CancelledError, OptimizerPool } from './OptimizerPool';
 import { SimClient } from './SimClient';
+import { copyEvents, TakeEdits } from './TakeEdits';
 
 export const SPEEDS = [1, 0.5, 0.25, 0.1] as const;
 const MAX_WALL_DT = 0.1; // s of wall time one animation frame may account for
@@ -67,11 +68,6 @@ export interface TestInfo {
   /** A body's on-screen centre in page CSS pixels (null without a 3D view). */
   project(bodyName: string): { x: number; y: number; visible: boolean } | null;
   projectGhost(bodyName: string): { x: number; y: number; visible: boolean } | null;
-}
-
-interface HistoryEntry {
-  events: MotionEvent[];
-  label: string;
 }
 
 interface Retiming {
@@ -155,10 +151,9 @@ export class App {
   private fatal = false;
   private workerHasSim = false;
 
-  // Edits and history.
-  private rev = 0;
-  private undoStack: HistoryEntry[] = [];
-  private redoStack: HistoryEntry[] = [];
+  // Edits and history: the take's events, their revisions and undo live in `edits`; `events`
+  // below is what the timeline shows (during a retiming run, the retimed view).
+  private readonly edits = new TakeEdits(MAX_HISTORY);
   private retiming: Retiming | null = null;
   private optimizing = false;
   private ghostSteps = 0;
@@ -281,7 +276,7 @@ export class App {
     this.autoplay = autoplay;
     this.view?.recenter();
     this.say('Starting the simulation…');
-    this.client.load(sceneId, this.modelsBase, motion, source, ++this.rev);
+    this.client.load(sceneId, this.modelsBase, motion, source, this.edits.bump());
   }
 
   private async loadMotionFile(file: string, autoplay: boolean, preset: number): Promise<void> {
@@ -317,9 +312,8 @@ export class App {
         this.ghostSteps = 0;
         this.finished = false;
         this.finalHash = null;
+        this.edits.load(msg.events);
         this.setEvents(msg.events, -1, false);
-        this.undoStack = [];
-        this.redoStack = [];
         if (this.pendingTake) {
           this.takeName = this.pendingTake.name;
           this.motionDuration = this.pendingTake.duration;
@@ -390,7 +384,7 @@ export class App {
       }
       case 'events': {
         // A live press came back: the take is cut there and goes on live.
-        if (msg.rev !== this.rev) break;
+        if (msg.rev !== this.edits.revision) break;
         this.takeHash = null;
         this.takeCost = null;
         this.verdict = null;
@@ -404,6 +398,7 @@ export class App {
           else this.showRetimeStatus();
           break;
         }
+        this.edits.accept(msg.rev, msg.events);
         this.setEvents(msg.events, msg.index, false);
         const a = this.bundle?.palette.action(msg.added.action);
         this.say(`Recorded “${a?.label ?? msg.added.action}” at ${msg.added.t.toFixed(3)} s (x ${msg.added.x.toFixed(2)}, y ${msg.added.y.toFixed(2)}) — going on live from there.`);
@@ -436,7 +431,9 @@ export class App {
       case 'error':
         if (msg.kind === 'blownUp') this.playing = false;
         if (msg.op2 === 'setAction' && this.retiming) this.retiming.waiting = false;
-        if (msg.op2 === 'setAction' || msg.op2 === 'setEvents') this.undoStack.pop();
+        // A refused edit is withdrawn: the page shows the events the worker kept.
+        if ((msg.op2 === 'setAction' || msg.op2 === 'setEvents') && this.edits.refuse(this.edits.revision) && !this.retiming)
+          this.setEvents(this.edits.events, -1, false);
         this.showError(msg.message, msg.fatal);
         if (msg.fatal) this.workerHasSim = false;
         if (msg.kind === 'model' && !this.ready) {
@@ -458,7 +455,7 @@ export class App {
   }
 
   private onTake(msg: TakeMsg): void {
-    if (msg.rev !== this.rev) return; // a newer edit is on its way
+    if (!this.edits.accept(msg.rev, msg.events)) return; // a newer edit is on its way
     this.takeHash = msg.stateHash;
     this.takeCost = msg.metrics.submerged !== undefined ? msg.metrics.cost : null;
     this.verdict = msg.verdict;
@@ -523,17 +520,12 @@ export class App {
   /** Makes `events` the take (one undoable edit) and resimulates it. */
   private edit(events: MotionEvent[], label: string, opts: { ghost?: boolean; keepCurve?: boolean; select?: number; armed?: boolean } = {}): void {
     if (!this.ready || this.fatal) return;
-    this.pushUndo(label);
-    this.apply(events, opts);
+    const r = this.edits.change(events, label);
+    this.apply(r.events, r.rev, opts);
   }
 
-  private pushUndo(label: string): void {
-    this.undoStack.push({ events: copyEvents(this.events), label });
-    if (this.undoStack.length > MAX_HISTORY) this.undoStack.shift();
-    this.redoStack = [];
-  }
-
-  private apply(events: MotionEvent[], opts: { ghost?: boolean; keepCurve?: boolean; select?: number; armed?: boolean } = {}): void {
+  /** Shows `events` and has the worker resimulate them as revision `rev`. */
+  private apply(events: MotionEvent[], rev: number, opts: { ghost?: boolean; keepCurve?: boolean; select?: number; armed?: boolean } = {}): void {
     if (!opts.keepCurve) this.timeline.setCurve(null);
     this.takeHash = null;
     this.takeCost = null;
@@ -541,7 +533,7 @@ export class App {
     const sel = opts.select ?? (this.selected < events.length ? this.selected : -1);
     this.setEvents(events, sel, opts.armed ?? (this.armed && sel === this.selected));
     this.showTakeState();
-    this.client.setEvents(copyEvents(events), ++this.rev, opts.ghost ?? false);
+    this.client.setEvents(copyEvents(events), rev, opts.ghost ?? false);
     this.scheduleAutosave();
     this.updateButtons();
   }
@@ -552,26 +544,24 @@ export class App {
       this.cancelRetime();
       return;
     }
-    const e = this.undoStack.pop();
-    if (!e) {
+    const r = this.edits.undo();
+    if (!r) {
       this.say('Nothing to undo.');
       return;
     }
-    this.redoStack.push({ events: copyEvents(this.events), label: e.label });
-    this.apply(e.events);
-    this.say(`Undid: ${e.label}.`);
+    this.apply(r.events, r.rev);
+    this.say(`Undid: ${r.label}.`);
   }
 
   redo(): void {
     if (!this.ready || this.fatal || this.retiming) return;
-    const e = this.redoStack.pop();
-    if (!e) {
+    const r = this.edits.redo();
+    if (!r) {
       this.say('Nothing to redo.');
       return;
     }
-    this.undoStack.push({ events: copyEvents(this.events), label: e.label });
-    this.apply(e.events);
-    this.say(`Redid: ${e.label}.`);
+    this.apply(r.events, r.rev);
+    this.say(`Redid: ${r.label}.`);
   }
 
   private label(e: MotionEvent | undefined): string {
@@ -602,9 +592,9 @@ export class App {
       this.say('The playhead is at the end of the take. Press R or drag the playhead back to record an action earlier.');
       return;
     }
-    this.pushUndo(`record ${this.label({ action, t: 0, x, y })}`);
+    const rev = this.edits.request(`record ${this.label({ action, t: 0, x, y })}`);
     this.timeline.setCurve(null);
-    this.client.press(action, x, y, this.playing, ++this.rev, Math.round(this.currT / this.dt));
+    this.client.press(action, x, y, this.playing, rev, Math.round(this.currT / this.dt));
     if (!this.playing) {
       this.takeHash = null;
       this.verdict = null;
@@ -726,7 +716,7 @@ export class App {
     this.showTakeState();
     this.select(-1, false);
     this.client.retime(copyEvents(this.events.slice(0, fixed)));
-    this.rev++;
+    this.edits.bump();
     this.finished = false;
     this.playing = true;
     this.setEvents(this.retimeView(), -1, false);
@@ -744,7 +734,7 @@ export class App {
     }
     const e = r.queue[r.next++];
     r.waiting = true;
-    this.client.press(e.action, e.x, e.y, true, this.rev, Math.round(this.currT / this.dt));
+    this.client.press(e.action, e.x, e.y, true, this.edits.revision, Math.round(this.currT / this.dt));
     if (r.next >= r.queue.length) r.ending = true;
     this.showRetimeStatus();
   }
@@ -771,7 +761,6 @@ export class App {
       return { ...e, t: last };
     });
     const events = [...copyEvents(r.retimed), ...rest];
-    this.events = r.before;
     this.edit(events, 'retime the events');
     this.showRetimeStatus();
     this.say(rest.length
@@ -784,7 +773,7 @@ export class App {
     if (!r) return;
     this.retiming = null;
     this.playing = false;
-    this.apply(r.before, { select: -1, armed: false });
+    this.apply(this.edits.events, this.edits.bump(), { select: -1, armed: false });
     this.sendSeek(0);
     this.showRetimeStatus();
     this.say('Retiming cancelled: the events keep their old times.');
@@ -827,7 +816,7 @@ export class App {
       return;
     }
     const events = copyEvents(this.events);
-    const rev = this.rev;
+    const rev = this.edits.revision;
     this.optimizing = true;
     this.playing = false;
     this.updateButtons();
@@ -855,7 +844,7 @@ export class App {
         },
       );
       const wall = (performance.now() - t0) / 1000;
-      if (this.rev !== rev) {
+      if (this.edits.revision !== rev) {
         this.el.optResult.textContent = 'The take changed while optimizing: the result was discarded.';
         this.timeline.setCurve(null);
         return;
@@ -1022,12 +1011,12 @@ export class App {
     el.reset.disabled = !can;
     el.clear.disabled = !can || this.events.length === 0 || !!this.retiming;
     el.retime.disabled = !can || this.optimizing;
-    el.undo.disabled = !can || (this.undoStack.length === 0 && !this.retiming);
-    el.redo.disabled = !can || this.redoStack.length === 0 || !!this.retiming;
+    el.undo.disabled = !can || (this.edits.undoDepth === 0 && !this.retiming);
+    el.redo.disabled = !can || this.edits.redoDepth === 0 || !!this.retiming;
     el.del.disabled = !can || this.selected < 0 || !!this.retiming;
     el.optimize.disabled = !can || this.selected < 0 || this.optimizing || !!this.retiming;
-    el.undo.title = this.undoStack.length ? `Undo: ${this.undoStack[this.undoStack.length - 1].label} (Ctrl+Z)` : 'Undo (Ctrl+Z)';
-    el.redo.title = this.redoStack.length ? `Redo: ${this.redoStack[this.redoStack.length - 1].label} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z or Ctrl+Y)';
+    el.undo.title = this.edits.undoLabel ? `Undo: ${this.edits.undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)';
+    el.redo.title = this.edits.redoLabel ? `Redo: ${this.edits.redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z or Ctrl+Y)';
     el.play.classList.toggle('playing', this.playing);
     el.play.setAttribute('aria-pressed', String(this.playing));
     el.play.querySelector('.btn-text')!.textContent = this.playing ? 'Pause' : this.finished ? 'Replay' : 'Play';
@@ -1372,8 +1361,8 @@ export class App {
       get speed() { return app.speed; },
       get metrics() { return app.metrics ? { ...app.metrics } : null; },
       get lastError() { return app.lastError; },
-      get undoDepth() { return app.undoStack.length; },
-      get redoDepth() { return app.redoStack.length; },
+      get undoDepth() { return app.edits.undoDepth; },
+      get redoDepth() { return app.edits.redoDepth; },
       get retiming() { return app.retiming !== null; },
       get optimizing() { return app.optimizing; },
       get ghostSteps() { return app.ghostSteps; },
@@ -1400,10 +1389,6 @@ function sep(): HTMLElement {
   s.className = 'verdict-sep';
   s.textContent = '·';
   return s;
-}
-
-function copyEvents(events: readonly MotionEvent[]): MotionEvent[] {
-  return events.map((e) => ({ t: e.t, action: e.action, x: e.x, y: e.y }));
 }
 
 function sameEvents(a: readonly MotionEvent[], b: readonly MotionEvent[]): boolean {
