@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up everything (with Chromium) and runs every test: type check, Vitest (TypeScript and the
-# real .wasm in Node), Playwright (headless Chromium against the production build).
-# Ends with one line "N passed, N failed".
+# real .wasm in Node, no browser), Playwright (headless Chromium against the production build).
+# Ends with a line per runner and one line "N passed, N failed".
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
@@ -23,11 +23,14 @@ const dir = process.argv[2];
 let passed = 0, failed = 0;
 try {
   const v = JSON.parse(fs.readFileSync(dir + '/vitest.json', 'utf8'));
+  console.log(`vitest (Node, real wasm, no browser): ${v.numPassedTests} passed, ${v.numFailedTests} failed`);
   passed += v.numPassedTests; failed += v.numFailedTests;
 } catch { failed += 1; console.log('vitest: no report'); }
 try {
   const p = JSON.parse(fs.readFileSync(dir + '/playwright.json', 'utf8'));
-  passed += p.stats.expected; failed += p.stats.unexpected + (p.stats.flaky || 0);
+  const bad = p.stats.unexpected + (p.stats.flaky || 0);
+  console.log(`playwright (headless Chromium, built site): ${p.stats.expected} passed, ${bad} failed`);
+  passed += p.stats.expected; failed += bad;
 } catch { failed += 1; console.log('playwright: no report'); }
 console.log(`${passed} passed, ${failed} failed`);
 JS

@@ -1,7 +1,8 @@
 // The workers' logic (attachSimWorker, attachOptimizeWorker) driven over real MessageChannels in
 // Node, with the real wasm module: the protocol, ping-pong buffers, takes resimulated from saved
-// states, live presses, and the determinism contract with the CLI's runMotion. No browser needed.
-import { expect, test } from '@playwright/test';
+// states, live presses, and the determinism contract with the CLI's runMotion. No browser needed,
+// so it runs in Vitest; the browser's own worker is covered by the e2e tests.
+import { expect, it as test } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { MessageChannel } from 'node:worker_threads';
 import { parseMotion, type Motion } from '../web/src/model/motion';
@@ -14,7 +15,9 @@ import type { Endpoint, FromPool, FromWorker, ToPool, ToWorker } from '../web/sr
 import { attachSimWorker } from '../web/src/worker/simWorker';
 import { attachOptimizeWorker } from '../web/src/worker/optimizeWorker';
 import { evaluateTiming, firstAffectedStep, planTiming } from '../web/src/sim/optimizeTiming';
-import { PRESET } from './helpers';
+import { PRESET_DIVE } from './helpers';
+
+const PRESET = 'public/models/' + PRESET_DIVE;
 
 class Harness {
   private inbox: FromWorker[] = [];
