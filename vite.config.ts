@@ -1,10 +1,21 @@
 // The app lives in web/ (index.html, src/); model files are served from public/ as /models/...
-import { defineConfig } from 'vitest/config';
+import { defineConfig, type Plugin } from 'vitest/config';
+import { CONTENT_SECURITY_POLICY } from './web/src/csp.ts';
+
+/** Writes the Content-Security-Policy into the built index.html (the dev server keeps Vite's inline client). */
+function contentSecurityPolicy(): Plugin {
+  return {
+    name: 'airtime-csp',
+    apply: 'build',
+    transformIndexHtml: () => [{ tag: 'meta', attrs: { 'http-equiv': 'Content-Security-Policy', content: CONTENT_SECURITY_POLICY }, injectTo: 'head-prepend' }],
+  };
+}
 
 export default defineConfig({
   root: 'web',
   publicDir: '../public',
   base: './',
+  plugins: [contentSecurityPolicy()],
   build: {
     outDir: '../dist',
     emptyOutDir: true,
@@ -15,7 +26,8 @@ export default defineConfig({
   // Module workers: the default 'iife' format cannot import the ES-module simulation glue.
   worker: { format: 'es' },
   server: { host: '127.0.0.1', port: 5173, strictPort: true },
-  preview: { host: '127.0.0.1', port: 4173, strictPort: true },
+  // The same policy as a header: it also governs the workers' scripts.
+  preview: { host: '127.0.0.1', port: 4173, strictPort: true, headers: { 'Content-Security-Policy': CONTENT_SECURITY_POLICY } },
   test: {
     root: '.',
     include: ['tests/**/*.test.ts'],
