@@ -1,5 +1,6 @@
-// Physical sanity of the core: PD servos reach their targets, free flight conserves angular
-// momentum about the centre of mass and falls at g, a diver enters the water, blow-ups are caught.
+// Physical sanity of the core on the diver: PD servos reach their targets on every kind of joint,
+// a diver enters the water, blow-ups are caught. (Free flight is checked over every preset in
+// presets.test.ts; single mechanisms against closed-form answers in mechanisms.test.ts.)
 import { describe, expect, it } from 'vitest';
 import type { SceneBundle } from '../web/src/model/bundle';
 import type { ResolvedAction } from '../web/src/model/palette';
@@ -77,57 +78,6 @@ describe('PD servos', () => {
     core.step(Math.round(0.3 / core.dt));
     core.readDofs(angles, targets);
     expect(targets[knee] / RAD).toBeCloseTo(90, 9);
-  });
-
-  it('stop at the joint limits of hinges', async () => {
-    const bundle = await floatingBundle();
-    const core = await newCore(bundle);
-    // A knee target far past straight: the dof's range clamps it and ODE's stop holds it.
-    core.apply(poseAction(bundle, { 'knee_l.flex': -40 }, 0));
-    core.step(Math.round(1 / core.dt));
-    const angles = new Float64Array(core.dofCount);
-    core.readDofs(angles);
-    expect(angles[bundle.character.dofIndex('knee_l.flex')] / RAD).toBeGreaterThan(-1);
-  });
-});
-
-describe('free flight of the preset dive', () => {
-  it('keeps angular momentum about the CoM within 1% and the CoM falling at g', async () => {
-    const bundle = await platformBundle();
-    const core = await newCore(bundle);
-    const result = runMotion(core, loadMotion(PRESET_DIVE), { trajectory: true });
-    const bodies = bundle.character.bodies;
-    const mass = bodies.reduce((s, b) => s + b.mass, 0);
-    // Airborne: after the last platform contact, until the lowest body is near the water.
-    const frames = result.trajectory!;
-    const lastContact = frames.reduce((k, f, i) => (f.touching.length ? i : k), -1);
-    const airborne = frames.slice(lastContact + 2).filter((f) => f.bodies.every((b) => b[1] > 1.0));
-    expect(airborne.length).toBeGreaterThan(50); // at least half a second of flight
-    const L = airborne.map((f) => {
-      const com = [0, 1, 2].map((k) => f.bodies.reduce((s, b, i) => s + bodies[i].mass * b[k], 0) / mass);
-      const vcom = [0, 1, 2].map((k) => f.bodies.reduce((s, b, i) => s + bodies[i].mass * b[7 + k], 0) / mass);
-      const total = [0, 0, 0];
-      f.bodies.forEach((b, i) => {
-        const r = [b[0] - com[0], b[1] - com[1], b[2] - com[2]];
-        const v = [b[7] - vcom[0], b[8] - vcom[1], b[9] - vcom[2]];
-        const orbital = cross(r, v).map((c) => c * bodies[i].mass);
-        const q = b.slice(3, 7);
-        const wBody = rotateInverse(q, b.slice(10, 13));
-        const spin = rotate(q, wBody.map((w, k) => w * bodies[i].inertia[k]));
-        for (let k = 0; k < 3; k++) total[k] += orbital[k] + spin[k];
-      });
-      return { t: f.t, L: total, vy: vcom[1], vz: vcom[2] };
-    });
-    const ref = L[0].L;
-    const refNorm = Math.hypot(...ref);
-    expect(refNorm).toBeGreaterThan(5); // the dive rotates: a real test, not 0 == 0
-    for (const s of L) expect(Math.hypot(s.L[0] - ref[0], s.L[1] - ref[1], s.L[2] - ref[2]) / refNorm).toBeLessThan(0.01);
-    // CoM vertical velocity falls at g; horizontal velocity stays.
-    const first = L[0], last = L[L.length - 1];
-    const g = -(last.vy - first.vy) / (last.t - first.t);
-    expect(g).toBeGreaterThan(9.81 * 0.995);
-    expect(g).toBeLessThan(9.81 * 1.005);
-    expect(Math.abs(last.vz - first.vz)).toBeLessThan(1e-3);
   });
 });
 

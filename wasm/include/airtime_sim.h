@@ -18,12 +18,13 @@
 extern "C" {
 #endif
 
-#define SIM_ABI_VERSION 1
+#define SIM_ABI_VERSION 2
 #define SIM_IO_DOUBLES 512
 #define SIM_MAX_BODIES 24
 #define SIM_MAX_JOINTS 24
 #define SIM_MAX_DOFS 72
 #define SIM_MAX_STATICS 32
+#define SIM_MAX_GRIPS 8
 
 // Frame: per body px py pz qx qy qz qw (floats), for rendering.
 #define SIM_FRAME_FLOATS_PER_BODY 7
@@ -45,6 +46,12 @@ extern "C" {
 #define SIM_STATUS_BLOWN_UP 1   /* NaN, or speeds beyond any plausible motion: stepping stopped */
 #define SIM_STATUS_NOT_READY 2  /* sim_finalize has not run */
 
+// Why stepping stopped (sim_blowup_ptr()[0]); [1] the body, [2] its speed (m/s) or spin (rad/s).
+#define SIM_BLOWUP_NONE 0
+#define SIM_BLOWUP_NOT_FINITE 1  /* NaN or infinity in a body's position or velocity */
+#define SIM_BLOWUP_SPEED 2       /* faster than the scene's speed limit */
+#define SIM_BLOWUP_SPIN 3        /* spinning faster than 1000 rad/s */
+
 // Metrics layout (doubles at sim_metrics_ptr()).
 #define SIM_METRIC_FIRST_WATER_TOUCH 0   /* time of first water contact, -1 before */
 #define SIM_METRIC_UPPER_SUBMERGED 1     /* time the upper body was all under water, -1 before */
@@ -61,7 +68,8 @@ const char* sim_last_error(void);
 // --- Building a scene. Call sim_begin, then the sim_add_* calls, then sim_finalize. ---
 
 // io: [0] dt, [1] gravity y, [2] contact ERP, [3] contact CFM, [4] blow-up speed limit (m/s),
-//     [5] solver: 0 for ODE's direct dWorldStep, n > 0 for dWorldQuickStep with n iterations.
+//     [5] solver: 0 for ODE's direct dWorldStep, n > 0 for dWorldQuickStep with n iterations,
+//     [6] joint ERP (how much of a joint's separation is corrected per step).
 int sim_begin(void);
 // io: [0] shape, [1..3] shape dims, [4] mass, [5..7] inertia diag (body frame),
 //     [8..10] position of the centre of mass in the zero pose, [11] collides (0/1),
@@ -84,6 +92,14 @@ int sim_set_water(void);
 //     [3] kd (rad per m/s), [4] max offset (rad), [5] heading body, [6] support body left,
 //     [7] support body right.
 int sim_set_balance_config(void);
+// Makes segments that no joint connects collide with each other.
+// io: [0] friction mu, [1] soft ERP, [2] soft CFM.
+int sim_set_self_collision(void);
+// A grip: a ball joint between a point of body a and a point of body b, engaged while an action
+// holds the grip (sim_set_grips) once the points are within reach, released when let go.
+// io: [0] body a, [1..3] point in a's frame (from its centre of mass), [4] body b, [5..7] point,
+//     [8] reach (m). Returns the grip's index, or -1.
+int sim_add_grip(void);
 // Allocates every per-step buffer. Returns 0, or -1 with sim_last_error set.
 int sim_finalize(void);
 
@@ -99,6 +115,10 @@ int sim_set_targets(void);
 int sim_set_balance(void);
 // io: [0..n) per-dof gain scale (multiplies kp and kd; NaN keeps the current scale).
 int sim_set_gain_scale(void);
+// io: [0..grip count) per grip 1 hold, 0 let go, NaN keep.
+int sim_set_grips(void);
+int sim_grip_count(void);
+int sim_grip_engaged(int grip); // 1 while the grip's joint holds
 int sim_step(int steps);
 int sim_status(void);
 double sim_time(void);
@@ -116,6 +136,7 @@ double* sim_dof_angle_ptr(void); // current joint angle per dof; filled by sim_w
 void sim_write_dof_angles(void);
 double* sim_dof_target_ptr(void);// current interpolated target per dof; filled by sim_write_dof_angles
 double* sim_metrics_ptr(void);   // SIM_METRIC_COUNT doubles, updated every step
+double* sim_blowup_ptr(void);    // 3 doubles: SIM_BLOWUP_* reason, body index, speed or spin
 
 // --- Snapshots: the whole state, bit for bit. ---
 int sim_snapshot_size(void);

@@ -22,12 +22,17 @@ int sim_add_joint(void) { return sim().addJoint(); }
 int sim_add_static(void) { return sim().addStatic(); }
 int sim_set_water(void) { return sim().setWater(); }
 int sim_set_balance_config(void) { return sim().setBalanceConfig(); }
+int sim_set_self_collision(void) { return sim().setSelfCollision(); }
+int sim_add_grip(void) { return sim().addGrip(); }
 int sim_finalize(void) { return sim().finalize(); }
 
 int sim_reset(void) { return sim().reset(); }
 int sim_set_targets(void) { return sim().setTargets(); }
 int sim_set_balance(void) { return sim().setBalance(); }
 int sim_set_gain_scale(void) { return sim().setGainScale(); }
+int sim_set_grips(void) { return sim().setGrips(); }
+int sim_grip_count(void) { return sim().gripCount(); }
+int sim_grip_engaged(int grip) { return sim().gripEngaged(grip); }
 int sim_step(int steps) { return sim().step(steps); }
 int sim_status(void) { return sim().status(); }
 double sim_time(void) { return sim().time(); }
@@ -45,6 +50,7 @@ double* sim_dof_angle_ptr(void) { return sim().dofAngles(); }
 void sim_write_dof_angles(void) { sim().writeDofAngles(); }
 double* sim_dof_target_ptr(void) { return sim().dofTargets(); }
 double* sim_metrics_ptr(void) { return sim().metrics(); }
+double* sim_blowup_ptr(void) { return sim().blowUpInfo(); }
 
 int sim_snapshot_size(void) { return sim().snapshotSize(); }
 unsigned char* sim_snapshot_ptr(void) { return sim().snapshotPtr(); }

@@ -10,6 +10,7 @@
 // ODE's internal body layout: snapshots write q and R directly, because dBodySetQuaternion
 // renormalises and would change the last bits of a restored state.
 #include "objects.h"
+#include "joints/ball.h"
 
 #include "airtime_sim.h"
 
@@ -22,6 +23,7 @@ constexpr int kMaxContactsPerPair = 4;
 constexpr int kWaterSamples = 4;
 // Ball joints have no ODE stops; these penalty gains hold them inside their ranges.
 constexpr double kLimitStiffness = 600;   // N*m/rad beyond the range
+constexpr double kMaxSpin = 1000;          // rad/s: no body part spins that fast
 constexpr uint32_t kSnapshotMagic = 0x41495254;  // "AIRT"
 
 Vec3 toVec(const dReal* v) { return {v[0], v[1], v[2]}; }
@@ -32,6 +34,15 @@ int principalAxis(Vec3 a) {
   return ay >= az ? 1 : 2;
 }
 double component(Vec3 v, int i) { return i == 0 ? v.x : (i == 1 ? v.y : v.z); }
+
+// The value of an angle (known modulo 2 pi) nearest the middle of [lo, hi].
+double nearestInRange(double angle, double lo, double hi) {
+  const double twoPi = 6.28318530717958647692;
+  return angle - twoPi * std::round((angle - 0.5 * (lo + hi)) / twoPi);
+}
+double rangeViolation(double angle, double lo, double hi) {
+  return angle < lo ? lo - angle : (angle > hi ? angle - hi : 0);
+}
 
 // 3x3 rotation matrix (row-major) of q.
 void quatToMatrix(Quat q, double m[3][3]) {
@@ -95,6 +106,10 @@ void Simulation::destroyWorld() {
   statics_.clear();
   water_ = WaterConfig{};
   balance_ = BalanceConfig{};
+  self_ = SelfCollisionConfig{};
+  jointed_.clear();
+  grips_.clear();
+  gripState_.clear();
   ctl_ = ControllerState{};
   finalized_ = false;
 }
@@ -113,10 +128,11 @@ int Simulation::begin() {
   contactCfm_ = io[3];
   maxSpeed_ = io[4];
   solverIterations_ = static_cast<int>(io[5]);
+  jointErp_ = io[6];
   if (!(dt_ > 0 && dt_ <= 0.01)) return fail("time step must be in (0, 0.01] s");
   world_ = dWorldCreate();
   dWorldSetGravity(world_, 0, gravityY_, 0);
-  dWorldSetERP(world_, 0.2);
+  dWorldSetERP(world_, jointErp_);
   dWorldSetCFM(world_, 1e-9);
   if (solverIterations_ > 0) dWorldSetQuickStepNumIterations(world_, solverIterations_);
   space_ = dSimpleSpaceCreate(nullptr);
@@ -345,6 +361,37 @@ int Simulation::setBalanceConfig() {
   return 0;
 }
 
+int Simulation::setSelfCollision() {
+  if (!world_ || finalized_) return fail("self-collision must be set between sim_begin and sim_finalize");
+  SelfCollisionConfig c;
+  c.enabled = true;
+  c.mu = io[0];
+  c.softErp = io[1];
+  c.softCfm = io[2];
+  if (!(c.mu >= 0) || !(c.softErp >= 0 && c.softErp <= 1) || !(c.softCfm >= 0)) return fail("bad self-collision parameters");
+  self_ = c;
+  return 0;
+}
+
+int Simulation::addGrip() {
+  if (!world_ || finalized_) return fail("grips must be added between sim_begin and sim_finalize");
+  if (grips_.size() >= SIM_MAX_GRIPS) return fail("too many grips");
+  const int nb = static_cast<int>(bodies_.size());
+  Grip g;
+  g.bodyA = static_cast<int>(io[0]);
+  g.pointA = {io[1], io[2], io[3]};
+  g.bodyB = static_cast<int>(io[4]);
+  g.pointB = {io[5], io[6], io[7]};
+  g.reach = io[8];
+  if (g.bodyA < 0 || g.bodyA >= nb || g.bodyB < 0 || g.bodyB >= nb || g.bodyA == g.bodyB) return fail("grip bodies out of range");
+  if (!(g.reach > 0)) return fail("grip reach must be positive");
+  g.joint = dJointCreateBall(world_, nullptr);
+  dJointAttach(g.joint, bodies_[g.bodyA].id, bodies_[g.bodyB].id);
+  dJointDisable(g.joint);
+  grips_.push_back(g);
+  return static_cast<int>(grips_.size()) - 1;
+}
+
 int Simulation::finalize() {
   if (!world_) return fail("sim_begin was not called");
   if (bodies_.empty()) return fail("the scene has no bodies");
@@ -355,6 +402,16 @@ int Simulation::finalize() {
     com = com + b.def.zeroPos * b.def.mass;
   }
   zeroCom_ = com * (1.0 / total);
+  jointed_.assign(bodies_.size(), 0);
+  for (const Joint& j : joints_) {
+    jointed_[j.parent] |= 1u << j.child;
+    jointed_[j.child] |= 1u << j.parent;
+  }
+  for (Body& b : bodies_)
+    dGeomSetCollideBits(b.geom, b.def.collides ? kStaticCategory | (self_.enabled ? kCharacterCategory : 0) : 0);
+  gripState_.assign(grips_.size(), GripState{});
+  // Every pair that could touch: body-body and body-static.
+  pairs_.assign(bodies_.size() * (bodies_.size() - 1) / 2 + bodies_.size() * statics_.size() + 1, Pair{});
   frame_.assign(bodies_.size() * SIM_FRAME_FLOATS_PER_BODY, 0.f);
   state_.assign(bodies_.size() * SIM_STATE_DOUBLES_PER_BODY, 0.0);
   touch_.assign(bodies_.size(), 0);
@@ -362,7 +419,8 @@ int Simulation::finalize() {
   dofTargets_.assign(dofs_.size(), 0.0);
   // Snapshot layout: header, per body (pos 3, q 4, R 12, lvel 3, avel 3), per dof (5), controller.
   const size_t size = 4 * sizeof(uint32_t) + bodies_.size() * 25 * sizeof(double) +
-                      dofs_.size() * 5 * sizeof(double) + sizeof(ControllerState);
+                      dofs_.size() * 5 * sizeof(double) + grips_.size() * sizeof(GripState) +
+                      sizeof(ControllerState);
   snapshot_.assign(size, 0);
   finalized_ = true;
   io[0] = 0; io[1] = 0; io[2] = 0; io[3] = 0;
@@ -389,7 +447,12 @@ int Simulation::reset() {
     d.elapsed = d.duration = 0;
     d.gainScale = 1;
   }
+  for (size_t i = 0; i < grips_.size(); ++i) {
+    engageGrip(static_cast<int>(i), false);
+    gripState_[i] = GripState{};
+  }
   ctl_ = ControllerState{};
+  blowUp_[0] = blowUp_[1] = blowUp_[2] = 0;
   dRandSetSeed(0);
   return 0;
 }
@@ -424,6 +487,51 @@ int Simulation::setGainScale() {
   for (size_t i = 0; i < dofs_.size(); ++i)
     if (!std::isnan(io[i])) dofs_[i].gainScale = io[i];
   return 0;
+}
+
+int Simulation::setGrips() {
+  if (!finalized_) return fail("sim_finalize was not called");
+  for (size_t i = 0; i < grips_.size(); ++i) {
+    if (std::isnan(io[i])) continue;
+    gripState_[i].held = io[i] != 0;
+    if (!gripState_[i].held) engageGrip(static_cast<int>(i), false);
+  }
+  return 0;
+}
+
+// Joins a held grip's points once they are within reach: the ball joint's anchor is the midpoint
+// of the two points, in each body's frame, so it engages without a jolt at the current separation.
+void Simulation::updateGrips() {
+  for (size_t i = 0; i < grips_.size(); ++i) {
+    GripState& st = gripState_[i];
+    if (!st.held || st.engaged) continue;
+    const Grip& g = grips_[i];
+    const Vec3 a = rotate(bodyQuat(g.bodyA), g.pointA) + bodyPos(g.bodyA);
+    const Vec3 b = rotate(bodyQuat(g.bodyB), g.pointB) + bodyPos(g.bodyB);
+    if (length(a - b) > g.reach) continue;
+    const Vec3 mid = (a + b) * 0.5;
+    const Vec3 la = rotateInverse(bodyQuat(g.bodyA), mid - bodyPos(g.bodyA));
+    const Vec3 lb = rotateInverse(bodyQuat(g.bodyB), mid - bodyPos(g.bodyB));
+    st.anchorA[0] = la.x; st.anchorA[1] = la.y; st.anchorA[2] = la.z;
+    st.anchorB[0] = lb.x; st.anchorB[1] = lb.y; st.anchorB[2] = lb.z;
+    engageGrip(static_cast<int>(i), true);
+  }
+}
+
+void Simulation::engageGrip(int i, bool on) {
+  GripState& st = gripState_[i];
+  dxJointBall* joint = static_cast<dxJointBall*>(grips_[i].joint);
+  if (on) {
+    // ODE's own fields, written directly (as snapshots do with bodies): exact to the bit.
+    for (int k = 0; k < 3; ++k) {
+      joint->anchor1[k] = st.anchorA[k];
+      joint->anchor2[k] = st.anchorB[k];
+    }
+    dJointEnable(grips_[i].joint);
+  } else {
+    dJointDisable(grips_[i].joint);
+  }
+  st.engaged = on ? 1 : 0;
 }
 
 Quat Simulation::bodyQuat(int i) const {
@@ -463,7 +571,26 @@ void Simulation::jointAngles(const Joint& j, double* out) const {
     }
   out[0] = std::atan2(-Rp[1][2], Rp[2][2]);
   out[1] = std::asin(std::max(-1.0, std::min(1.0, Rp[0][2])));
-  if (j.kind == SIM_JOINT_BALL) out[2] = handed * std::atan2(-Rp[0][1], Rp[0][0]);
+  if (j.kind != SIM_JOINT_BALL) {
+    out[0] = nearestInRange(out[0], d[0].lo, d[0].hi);
+    out[1] = nearestInRange(out[1], d[1].lo, d[1].hi);
+    return;
+  }
+  out[2] = handed * std::atan2(-Rp[0][1], Rp[0][0]);
+  // Every rotation has two such decompositions, (a, b, c) and (a + pi, pi - b, c + pi), and each
+  // angle is only known modulo 2 pi. The readout is the one that lies in (or nearest to) the dof
+  // ranges: an arm raised overhead to flex 190 degrees reads 190, not -170 (a phantom limit).
+  const double pi = 3.14159265358979323846;
+  double other[3] = {out[0] + pi, pi - out[1], out[2] + pi};
+  double violation[2] = {0, 0};
+  for (int i = 0; i < 3; ++i) {
+    out[i] = nearestInRange(out[i], d[i].lo, d[i].hi);
+    other[i] = nearestInRange(other[i], d[i].lo, d[i].hi);
+    violation[0] += rangeViolation(out[i], d[i].lo, d[i].hi);
+    violation[1] += rangeViolation(other[i], d[i].lo, d[i].hi);
+  }
+  if (violation[1] < violation[0])
+    for (int i = 0; i < 3; ++i) out[i] = other[i];
 }
 
 double Simulation::balanceOffset() {
@@ -523,7 +650,7 @@ void Simulation::applyJointServos() {
       // Ball joints have no ODE stops: a stiff spring pushes back beyond the range, away from the
       // Euler decomposition's singularity only.
       jointAngles(j, angles);
-      if (std::fabs(angles[1]) < 1.4)
+      if (std::fabs(std::cos(angles[1])) > 0.17)  // 10 degrees from the singularity
         for (int i = 0; i < 3; ++i) {
           const Dof& d = dofs_[j.firstDof + i];
           const double over = angles[i] > d.hi ? angles[i] - d.hi : (angles[i] < d.lo ? angles[i] - d.lo : 0);
@@ -589,6 +716,26 @@ void Simulation::applyWater() {
   }
 }
 
+// The lowest (side -1) or highest (side +1) world y of a body's collision shape.
+double Simulation::verticalExtent(const Body& b, int side) const {
+  const int i = static_cast<int>(&b - bodies_.data());
+  const Quat q = bodyQuat(i);
+  const double y = dBodyGetPosition(b.id)[1];
+  double half = 0;
+  switch (b.def.shape) {
+    case SIM_SHAPE_SPHERE:
+      half = b.def.dims[0];
+      break;
+    case SIM_SHAPE_CAPSULE:
+      half = std::fabs(rotate(q, {0, 1, 0}).y) * 0.5 * b.def.dims[1] + b.def.dims[0];
+      break;
+    default:  // box
+      half = 0.5 * (std::fabs(rotate(q, {1, 0, 0}).y) * b.def.dims[0] + std::fabs(rotate(q, {0, 1, 0}).y) * b.def.dims[1] +
+                    std::fabs(rotate(q, {0, 0, 1}).y) * b.def.dims[2]);
+  }
+  return y + side * half;
+}
+
 void Simulation::updateMetrics(double dt) {
   double* m = ctl_.metrics;
   double energy = 0;
@@ -599,16 +746,8 @@ void Simulation::updateMetrics(double dt) {
   m[SIM_METRIC_MAX_ENERGY] = std::max(m[SIM_METRIC_MAX_ENERGY], energy);
   if (!water_.enabled || ctl_.upperSubmerged) return;
 
-  auto lowest = [&](const Body& b) {
-    const Vec3 c = toVec(dBodyGetPosition(b.id));
-    const Vec3 a = rotate(bodyQuat(static_cast<int>(&b - bodies_.data())), b.localAxis);
-    return c.y - std::fabs(a.y) * (b.halfSpan) - b.radius;
-  };
-  auto highest = [&](const Body& b) {
-    const Vec3 c = toVec(dBodyGetPosition(b.id));
-    const Vec3 a = rotate(bodyQuat(static_cast<int>(&b - bodies_.data())), b.localAxis);
-    return c.y + std::fabs(a.y) * (b.halfSpan) + b.radius;
-  };
+  auto lowest = [&](const Body& b) { return verticalExtent(b, -1); };
+  auto highest = [&](const Body& b) { return verticalExtent(b, 1); };
   if (!ctl_.touchedWater) {
     for (const Body& b : bodies_)
       if (lowest(b) < water_.surfaceY) {
@@ -640,42 +779,84 @@ void Simulation::updateMetrics(double dt) {
   }
 }
 
+// What stops a run: a state that is no longer finite, or a body moving or spinning faster than
+// anything a human body does (the scene's speed limit; 1000 rad/s). Records why in blowUp_.
 bool Simulation::checkBlownUp() {
-  for (const Body& b : bodies_) {
-    const dReal* p = dBodyGetPosition(b.id);
-    const dReal* v = dBodyGetLinearVel(b.id);
-    const dReal* w = dBodyGetAngularVel(b.id);
-    for (int i = 0; i < 3; ++i)
-      if (!std::isfinite(p[i]) || !std::isfinite(v[i]) || !std::isfinite(w[i])) return true;
-    if (dot(toVec(v), toVec(v)) > maxSpeed_ * maxSpeed_) return true;
-    if (dot(toVec(w), toVec(w)) > 1e6) return true;  // 1000 rad/s: no body part spins that fast
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const dBodyID id = bodies_[i].id;
+    const dReal* p = dBodyGetPosition(id);
+    const dReal* v = dBodyGetLinearVel(id);
+    const dReal* w = dBodyGetAngularVel(id);
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(p[k]) || !std::isfinite(v[k]) || !std::isfinite(w[k])) return blowUp(SIM_BLOWUP_NOT_FINITE, i, 0);
+    const double speed = length(toVec(v)), spin = length(toVec(w));
+    if (speed > maxSpeed_) return blowUp(SIM_BLOWUP_SPEED, i, speed);
+    if (spin > kMaxSpin) return blowUp(SIM_BLOWUP_SPIN, i, spin);
   }
   return false;
 }
 
+bool Simulation::blowUp(int reason, size_t body, double value) {
+  blowUp_[0] = reason;
+  blowUp_[1] = static_cast<double>(body);
+  blowUp_[2] = value;
+  return true;
+}
+
+// dSpaceCollide reports candidate pairs in the order of the space's geom list, and that order
+// depends on the history of which geoms moved when (a restored snapshot dirties them in another
+// order than a step does). Contact rows reach the solver in creation order, so pairs are collected
+// here and turned into contacts sorted by body index: the same state always gives the same rows.
 void Simulation::nearCallback(void* data, dGeomID a, dGeomID b) {
   Simulation* sim = static_cast<Simulation*>(data);
   const intptr_t ia = reinterpret_cast<intptr_t>(dGeomGetData(a));
   const intptr_t ib = reinterpret_cast<intptr_t>(dGeomGetData(b));
-  // Exactly one side is a character body (>= 0) and the other a static (< 0).
-  if ((ia >= 0) == (ib >= 0)) return;
-  const int body = static_cast<int>(ia >= 0 ? ia : ib);
-  const int stat = static_cast<int>(-1 - (ia >= 0 ? ib : ia));
-  dContactGeom geoms[kMaxContactsPerPair];
-  const int n = dCollide(a, b, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
-  if (n <= 0) return;
-  sim->bodies_[body].touching = true;
-  const dBodyID bodyId = sim->bodies_[body].id;
-  for (int i = 0; i < n; ++i) {
-    dContact c;
-    std::memset(&c, 0, sizeof(c));
-    c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-    c.surface.mu = sim->statics_[stat].mu;
-    c.surface.soft_erp = sim->contactErp_;
-    c.surface.soft_cfm = sim->contactCfm_;
-    c.geom = geoms[i];
-    dJointID joint = dJointCreateContact(sim->world_, sim->contacts_, &c);
-    dJointAttach(joint, ia >= 0 ? bodyId : nullptr, ia >= 0 ? nullptr : bodyId);
+  if (ia < 0 && ib < 0) return;  // two statics
+  // Segments joined by a joint overlap at the joint by design: they never touch each other.
+  if (ia >= 0 && ib >= 0 && (sim->jointed_[ia] >> ib & 1u)) return;
+  if (sim->pairCount_ >= sim->pairs_.size()) return;  // cannot happen: sized for every pair at finalize
+  // Canonical order within the pair: character bodies by index, then statics by index.
+  const int ka = ia >= 0 ? static_cast<int>(ia) : SIM_MAX_BODIES + static_cast<int>(-1 - ia);
+  const int kb = ib >= 0 ? static_cast<int>(ib) : SIM_MAX_BODIES + static_cast<int>(-1 - ib);
+  sim->pairs_[sim->pairCount_++] = ka < kb ? Pair{ka, kb, a, b} : Pair{kb, ka, b, a};
+}
+
+void Simulation::collide() {
+  pairCount_ = 0;
+  dSpaceCollide(space_, this, &Simulation::nearCallback);
+  std::sort(pairs_.begin(), pairs_.begin() + pairCount_,
+            [](const Pair& x, const Pair& y) { return x.first != y.first ? x.first < y.first : x.second < y.second; });
+  for (size_t p = 0; p < pairCount_; ++p) {
+    const Pair& pair = pairs_[p];
+    dContactGeom geoms[kMaxContactsPerPair];
+    const int n = dCollide(pair.geomA, pair.geomB, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
+    if (n <= 0) continue;
+    const bool self = pair.second < SIM_MAX_BODIES;  // the first is always a body
+    const dBodyID bodyA = bodies_[pair.first].id;
+    const dBodyID bodyB = self ? bodies_[pair.second].id : nullptr;
+    double mu, erp, cfm;
+    if (self) {
+      mu = self_.mu;
+      erp = self_.softErp;
+      cfm = self_.softCfm;
+    } else {
+      // Touch flags record contact with the surroundings only (the judges read them).
+      bodies_[pair.first].touching = true;
+      mu = statics_[pair.second - SIM_MAX_BODIES].mu;
+      erp = contactErp_;
+      cfm = contactCfm_;
+    }
+    for (int i = 0; i < n; ++i) {
+      dContact c;
+      std::memset(&c, 0, sizeof(c));
+      c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      c.surface.mu = mu;
+      c.surface.soft_erp = erp;
+      c.surface.soft_cfm = cfm;
+      c.geom = geoms[i];
+      dJointID joint = dJointCreateContact(world_, contacts_, &c);
+      dJointAttach(joint, bodyA, bodyB);
+    }
   }
 }
 
@@ -685,7 +866,8 @@ int Simulation::step(int count) {
     for (Body& b : bodies_) b.touching = false;
     applyJointServos();
     if (water_.enabled) applyWater();
-    dSpaceCollide(space_, this, &Simulation::nearCallback);
+    updateGrips();
+    collide();
     if (solverIterations_ > 0) dWorldQuickStep(world_, dt_);
     else dWorldStep(world_, dt_);
     dJointGroupEmpty(contacts_);
@@ -695,8 +877,10 @@ int Simulation::step(int count) {
     ctl_.time = ctl_.steps * dt_;  // from the count, so time never accumulates rounding
     if (checkBlownUp()) {
       ctl_.status = SIM_STATUS_BLOWN_UP;
-      lastError = "the simulation blew up at t = " + std::to_string(ctl_.time) +
-                  " s (NaN or runaway speed); stepping stopped";
+      static const char* const kWhy[] = {"", "a state that is not finite", "a runaway speed", "a runaway spin"};
+      lastError = "the simulation blew up at t = " + std::to_string(ctl_.time) + " s (" +
+                  kWhy[static_cast<int>(blowUp_[0])] + " of body " + std::to_string(static_cast<int>(blowUp_[1])) +
+                  "); stepping stopped";
       break;
     }
     updateMetrics(dt_);
@@ -767,6 +951,7 @@ void Simulation::transferState(size_t& at) {
     field(d.duration);
     field(d.gainScale);
   }
+  for (GripState& g : gripState_) field(g);
   field(ctl_);
 }
 
@@ -792,6 +977,7 @@ int Simulation::loadSnapshot() {
   if (magic != kSnapshotMagic || nb != bodies_.size() || nd != dofs_.size())
     return fail("the snapshot does not belong to this scene");
   transferState<true>(at);
+  for (size_t i = 0; i < grips_.size(); ++i) engageGrip(static_cast<int>(i), gripState_[i].engaged != 0);
   for (Body& b : bodies_) {
     for (dGeomID g = dBodyGetFirstGeom(b.id); g; g = dBodyGetNextGeom(g)) dGeomMoved(g);
     dBodySetForce(b.id, 0, 0, 0);
@@ -814,5 +1000,7 @@ const char* Simulation::stateHash() {
 }
 
 static_assert(sizeof(ControllerState) == 11 * sizeof(double) + 6 * sizeof(int32_t), "no padding");
+static_assert(sizeof(GripState) == 6 * sizeof(double) + 2 * sizeof(int32_t), "no padding");
+static_assert(SIM_MAX_BODIES <= 32, "body masks are 32 bits");
 
 }  // namespace airtime

@@ -61,6 +61,23 @@ struct Static {
   double mu = 1;
 };
 
+// Contact between two of the character's own segments that no joint connects.
+struct SelfCollisionConfig {
+  bool enabled = false;
+  double mu = 0.5, softErp = 0.2, softCfm = 1e-4;
+};
+
+// A grip: two body points joined by a ball joint while an action holds it and once the points have
+// come within reach (hands clasped overhead for a dive's entry, a hand on the board for a grab).
+// The joint exists from finalize on, disabled until it engages, so the world's joint order (and
+// with it the solver's) never depends on when grips engaged.
+struct Grip {
+  int bodyA = -1, bodyB = -1;
+  Vec3 pointA, pointB;  // body frames, relative to the centre of mass
+  double reach = 0;
+  dJointID joint = nullptr;
+};
+
 struct WaterConfig {
   bool enabled = false;
   double surfaceY = 0, density = 1000, dragScale = 1, angularDamping = 0;
@@ -89,6 +106,13 @@ struct ControllerState {
   int32_t reserved = 0;
 };
 
+// A grip's state in snapshots: doubles first (the joint's anchors in each body frame), then flags.
+struct GripState {
+  double anchorA[3] = {0, 0, 0}, anchorB[3] = {0, 0, 0};
+  int32_t held = 0;
+  int32_t engaged = 0;
+};
+
 class Simulation {
  public:
   Simulation();
@@ -103,12 +127,15 @@ class Simulation {
   int addStatic();
   int setWater();
   int setBalanceConfig();
+  int setSelfCollision();
+  int addGrip();
   int finalize();
 
   int reset();
   int setTargets();
   int setBalance();
   int setGainScale();
+  int setGrips();
   int step(int count);
 
   void writeFrame();
@@ -126,6 +153,8 @@ class Simulation {
   int stepCount() const { return ctl_.steps; }
   int bodyCount() const { return static_cast<int>(bodies_.size()); }
   int dofCount() const { return static_cast<int>(dofs_.size()); }
+  int gripCount() const { return static_cast<int>(grips_.size()); }
+  int gripEngaged(int i) const { return i >= 0 && i < gripCount() && gripState_[i].engaged ? 1 : 0; }
 
   float* frame() { return frame_.data(); }
   double* state() { return state_.data(); }
@@ -138,20 +167,26 @@ class Simulation {
   double* dofAngles() { return dofAngles_.data(); }
   double* dofTargets() { return dofTargets_.data(); }
   double* metrics() { return ctl_.metrics; }
+  double* blowUpInfo() { return blowUp_; }
 
  private:
   void destroyWorld();
   int fail(const std::string& message);
   void applyJointServos();
   void applyWater();
+  void updateGrips();
+  void engageGrip(int i, bool on);
   void updateMetrics(double dt);
+  double verticalExtent(const Body& b, int side) const;
   bool checkBlownUp();
+  bool blowUp(int reason, size_t body, double value);
   double balanceOffset();
   Quat bodyQuat(int index) const;
   Vec3 bodyPos(int index) const;
   Vec3 bodyAngVel(int index) const;
   void jointAngles(const Joint& joint, double* out) const;
   static void nearCallback(void* data, dGeomID a, dGeomID b);
+  void collide();
   template <bool kLoad>
   void transferState(size_t& at);
 
@@ -159,6 +194,7 @@ class Simulation {
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   double dt_ = 0.001, gravityY_ = -9.81, contactErp_ = 0.2, contactCfm_ = 1e-5, maxSpeed_ = 200;
+  double jointErp_ = 0.2;
   int solverIterations_ = 0;  // 0: dWorldStep (direct); n: dWorldQuickStep with n iterations
   bool finalized_ = false;
   Vec3 zeroCom_;  // whole-body CoM offset in the zero pose; placement puts the feet, not the CoM
@@ -169,6 +205,18 @@ class Simulation {
   std::vector<Static> statics_;
   WaterConfig water_;
   BalanceConfig balance_;
+  SelfCollisionConfig self_;
+  // Per body, a bit per body index joined to it by a joint (never in self-contact).
+  std::vector<uint32_t> jointed_;
+  std::vector<Grip> grips_;
+  std::vector<GripState> gripState_;
+  // Candidate collision pairs of the current step, in canonical order (see collide()).
+  struct Pair {
+    int first = 0, second = 0;  // body index, then body index or SIM_MAX_BODIES + static index
+    dGeomID geomA = nullptr, geomB = nullptr;
+  };
+  std::vector<Pair> pairs_;
+  size_t pairCount_ = 0;
   ControllerState ctl_;
 
   std::vector<float> frame_;
@@ -177,6 +225,7 @@ class Simulation {
   std::vector<double> dofAngles_, dofTargets_;
   std::vector<unsigned char> snapshot_;
   char hash_[17] = {};
+  double blowUp_[3] = {0, 0, 0};  // SIM_BLOWUP_* reason, body index, speed or spin
 };
 
 }  // namespace airtime

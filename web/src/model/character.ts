@@ -53,6 +53,27 @@ export interface BalanceDef {
   maxOffset: number;
 }
 
+/** Contact between segments that no joint connects. */
+export interface SelfCollisionDef {
+  friction: number;
+  softErp: number;
+  softCfm: number;
+}
+
+/** A point fixed in a body: metres from its centre of mass, body frame. */
+export interface BodyPoint {
+  body: string;
+  point: [number, number, number];
+}
+
+/** Two body points that a held grip joins once they are within reach (see the core's sim_add_grip). */
+export interface GripDef {
+  name: string;
+  a: BodyPoint;
+  b: BodyPoint;
+  reach: number;
+}
+
 export interface CharacterDef {
   name: string;
   bodies: BodyDef[];
@@ -60,6 +81,8 @@ export interface CharacterDef {
   /** All dofs in ABI order (joint order, then dof order within a joint). */
   dofs: DofDef[];
   balance?: BalanceDef;
+  selfCollision?: SelfCollisionDef;
+  grips: GripDef[];
   bodyIndex(name: string): number;
   dofIndex(id: string): number;
 }
@@ -70,7 +93,7 @@ const DEG = Math.PI / 180;
 export function parseCharacter(file: string, text: string): CharacterDef {
   const root = parseJson(file, text);
   root.header('airtime-character', 1); // before the field check: a wrong kind of file should say so
-  root.object(['format', 'version', 'name', 'description', 'bodies', 'joints', 'balance']);
+  root.object(['format', 'version', 'name', 'description', 'bodies', 'joints', 'balance', 'selfCollision', 'grips']);
   const name = root.get('name').string();
 
   const bodies = root.get('bodies').array(1, 24).map(parseBody);
@@ -115,12 +138,37 @@ export function parseCharacter(file: string, text: string): CharacterDef {
     };
   }
 
+  const sf = root.opt('selfCollision')?.object(['friction', 'softErp', 'softCfm']);
+  const selfCollision = sf && {
+    friction: sf.get('friction').number(0, 10),
+    softErp: sf.get('softErp').number(0, 1),
+    softCfm: sf.get('softCfm').number(0, 1),
+  };
+  const pointRef = (f: Field): BodyPoint => {
+    f.object(['body', 'point']);
+    return { body: bodyRef(f.get('body')), point: f.get('point').vec(3) as [number, number, number] };
+  };
+  const gripFields = root.opt('grips')?.array(0, 8) ?? [];
+  const grips = gripFields.map((f): GripDef => {
+    f.object(['name', 'a', 'b', 'reach']);
+    const grip = { name: f.get('name').string(40), a: pointRef(f.get('a')), b: pointRef(f.get('b')), reach: f.get('reach').number(0.001, 1) };
+    if (grip.a.body === grip.b.body) f.get('b').get('body').fail('a grip joins two different bodies');
+    return grip;
+  });
+  const gripNames = new Set<string>();
+  grips.forEach((g, i) => {
+    if (gripNames.has(g.name)) gripFields[i].get('name').fail(`duplicate grip name "${g.name}"`);
+    gripNames.add(g.name);
+  });
+
   return {
     name,
     bodies,
     joints,
     dofs,
     balance,
+    selfCollision,
+    grips,
     bodyIndex(n) {
       const i = bodyNames.get(n);
       if (i === undefined) throw new Error(`${file}: no body named "${n}"`);

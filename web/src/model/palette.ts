@@ -28,6 +28,8 @@ export interface ActionDef {
   pose: Record<string, number>;
   /** Balance controller: on with a CoM target (m forward of the support centre), or off. */
   balance?: { enabled: boolean; forward: number; lateral: number };
+  /** Grips (by name) this action holds (true) or lets go (false); the others stay as they are. */
+  grips: Record<string, boolean>;
   x: AxisDef;
   y: AxisDef;
 }
@@ -49,6 +51,8 @@ export interface ResolvedAction {
   balance?: { enabled: boolean; forward: number; lateral: number };
   /** Per dof; NaN keeps the current scale. Undefined when the action sets none. */
   gainScale?: Float64Array;
+  /** Per grip of the character: 1 hold, 0 let go, NaN keep. Undefined when the action sets none. */
+  grips?: Float64Array;
 }
 
 const DEG = Math.PI / 180;
@@ -63,7 +67,7 @@ export function parsePalette(file: string, text: string, character: CharacterDef
   };
   const actionFields = root.get('actions').array(1, 32);
   const actions = actionFields.map((f): ActionDef => {
-    f.object(['id', 'label', 'note', 'placement', 'duration', 'pose', 'balance', 'x', 'y']);
+    f.object(['id', 'label', 'note', 'placement', 'duration', 'pose', 'balance', 'grips', 'x', 'y']);
     const pose: Record<string, number> = {};
     const pf = f.opt('pose');
     if (pf) for (const id of pf.keys()) {
@@ -112,6 +116,13 @@ export function parsePalette(file: string, text: string, character: CharacterDef
       });
       return { label: af.get('label').string(), effects };
     };
+    const grips: Record<string, boolean> = {};
+    const gf = f.opt('grips');
+    if (gf) for (const name of gf.keys()) {
+      if (!character.grips.some((g) => g.name === name))
+        gf.get(name).fail(`no grip "${name}" in character "${character.name}" (grips: ${character.grips.map((g) => g.name).join(', ') || 'none'})`);
+      grips[name] = gf.get(name).boolean();
+    }
     const placement = f.opt('placement')?.string();
     return {
       id: f.get('id').string(),
@@ -121,6 +132,7 @@ export function parsePalette(file: string, text: string, character: CharacterDef
       duration: f.get('duration').number(0, 10),
       pose,
       balance,
+      grips,
       x: axis('x'),
       y: axis('y'),
     };
@@ -169,5 +181,12 @@ export function resolveAction(action: ActionDef, x: number, y: number, character
   };
   apply(action.x, x);
   apply(action.y, y);
-  return { placement: action.placement, duration, targets, balance, gainScale };
+  let grips: Float64Array | undefined;
+  if (Object.keys(action.grips).length > 0) {
+    grips = new Float64Array(character.grips.length).fill(NaN);
+    character.grips.forEach((g, i) => {
+      if (g.name in action.grips) grips![i] = action.grips[g.name] ? 1 : 0;
+    });
+  }
+  return { placement: action.placement, duration, targets, balance, gainScale, grips };
 }

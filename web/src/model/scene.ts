@@ -45,7 +45,8 @@ export interface SceneDef {
   character: string;
   palette: string;
   /** solverIterations: 0 runs ODE's direct dWorldStep, n > 0 dWorldQuickStep with n iterations. */
-  physics: { dt: number; gravity: number; contactErp: number; contactCfm: number; maxSpeed: number; solverIterations: number };
+  /** jointErp: the share of a joint's separation corrected per step. */
+  physics: { dt: number; gravity: number; contactErp: number; contactCfm: number; jointErp: number; maxSpeed: number; solverIterations: number };
   /** Longest run, simulated seconds. */
   duration: number;
   placements: Record<string, PlacementDef>;
@@ -72,12 +73,13 @@ export function parseScene(file: string, text: string): SceneDef {
     'format', 'version', 'id', 'name', 'sport', 'description', 'character', 'palette', 'physics', 'duration',
     'placements', 'defaultPlacement', 'statics', 'scenery', 'water', 'camera',
   ]);
-  const pf = root.get('physics').object(['dt', 'gravity', 'contactErp', 'contactCfm', 'maxSpeed', 'solverIterations']);
+  const pf = root.get('physics').object(['dt', 'gravity', 'contactErp', 'contactCfm', 'jointErp', 'maxSpeed', 'solverIterations']);
   const physics = {
     dt: pf.get('dt').number(1e-5, 0.01),
     gravity: pf.get('gravity').number(-100, 0),
     contactErp: pf.get('contactErp').number(0, 1),
     contactCfm: pf.get('contactCfm').number(0, 1),
+    jointErp: pf.get('jointErp').number(0.01, 1),
     maxSpeed: pf.get('maxSpeed').number(1, 1000),
     solverIterations: pf.get('solverIterations').integer(0, 500),
   };

@@ -4,7 +4,7 @@
 import type { SceneBundle } from '../model/bundle';
 import type { ResolvedAction } from '../model/palette';
 import {
-  FRAME_FLOATS_PER_BODY, JOINT, METRIC, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
+  BLOWUP, FRAME_FLOATS_PER_BODY, JOINT, METRIC, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
   type AirtimeModule,
 } from './abi';
 
@@ -34,6 +34,7 @@ export class SimCore {
   private readonly stateView: Float64Array;
   private readonly touchView: Int32Array;
   private readonly metricsView: Float64Array;
+  private readonly blowUpView: Float64Array;
   private readonly snapshotView: Uint8Array;
   private readonly angleView: Float64Array;
   private readonly targetView: Float64Array;
@@ -55,6 +56,7 @@ export class SimCore {
     this.stateView = new Float64Array(heap, m._sim_state_ptr(), this.bodyCount * STATE_DOUBLES_PER_BODY);
     this.touchView = new Int32Array(heap, m._sim_touch_ptr(), this.bodyCount);
     this.metricsView = new Float64Array(heap, m._sim_metrics_ptr(), METRIC.count);
+    this.blowUpView = new Float64Array(heap, m._sim_blowup_ptr(), 3);
     this.snapshotView = new Uint8Array(heap, m._sim_snapshot_ptr(), m._sim_snapshot_size());
     this.angleView = new Float64Array(heap, m._sim_dof_angle_ptr(), this.dofCount);
     this.targetView = new Float64Array(heap, m._sim_dof_target_ptr(), this.dofCount);
@@ -78,7 +80,7 @@ export class SimCore {
     const { scene, character } = this.bundle;
     const m = this.m;
     const p = scene.physics;
-    this.put([p.dt, p.gravity, p.contactErp, p.contactCfm, p.maxSpeed, p.solverIterations]);
+    this.put([p.dt, p.gravity, p.contactErp, p.contactCfm, p.maxSpeed, p.solverIterations, p.jointErp]);
     this.check(m._sim_begin(), 'begin');
     for (const b of character.bodies) {
       const s = b.shape;
@@ -110,6 +112,15 @@ export class SimCore {
         character.bodyIndex(b.heading), character.bodyIndex(b.support[0]), character.bodyIndex(b.support[1])]);
       this.check(m._sim_set_balance_config(), 'balance');
     }
+    if (character.selfCollision) {
+      const c = character.selfCollision;
+      this.put([c.friction, c.softErp, c.softCfm]);
+      this.check(m._sim_set_self_collision(), 'self-collision');
+    }
+    for (const g of character.grips) {
+      this.put([character.bodyIndex(g.a.body), ...g.a.point, character.bodyIndex(g.b.body), ...g.b.point, g.reach]);
+      this.check(m._sim_add_grip(), `grip ${g.name}`);
+    }
     this.check(m._sim_finalize(), 'finalize');
   }
 
@@ -135,6 +146,15 @@ export class SimCore {
       this.put(action.gainScale);
       this.check(this.m._sim_set_gain_scale(), 'set gain scale');
     }
+    if (action.grips) {
+      this.put(action.grips);
+      this.check(this.m._sim_set_grips(), 'set grips');
+    }
+  }
+
+  /** Whether grip i's joint holds (the grip was held and its points came within reach). */
+  gripEngaged(i: number): boolean {
+    return this.m._sim_grip_engaged(i) === 1;
   }
 
   /** Steps n fixed steps; returns the status (STATUS.blownUp stops all further stepping). */
@@ -148,6 +168,17 @@ export class SimCore {
   get blownUp(): boolean {
     return this.status === STATUS.blownUp;
   }
+  /** Why stepping stopped, in words that name the body: null while the run is sound. */
+  blowUpMessage(): string | null {
+    if (!this.blownUp) return null;
+    const [reason, body, value] = this.blowUpView;
+    const name = this.bundle.character.bodies[body]?.name ?? `body ${body}`;
+    const what = reason === BLOWUP.notFinite ? `${name}'s state stopped being a finite number (NaN)`
+      : reason === BLOWUP.speed ? `${name} moved at ${value.toFixed(1)} m/s, past the scene's limit of ${this.bundle.scene.physics.maxSpeed} m/s`
+      : `${name} spun at ${value.toFixed(0)} rad/s, past the limit of 1000 rad/s`;
+    return `the simulation blew up at t = ${this.time.toFixed(3)} s: ${what}; stepping stopped`;
+  }
+
   get time(): number {
     return this.m._sim_time();
   }

@@ -1,7 +1,7 @@
 // Mirrors wasm/include/airtime_sim.h: constants and the module's exported functions.
 // tests/abi.test.ts checks these against the built module.
 
-export const SIM_ABI_VERSION = 1;
+export const SIM_ABI_VERSION = 2;
 export const SIM_IO_DOUBLES = 512;
 export const FRAME_FLOATS_PER_BODY = 7; // px py pz qx qy qz qw
 export const STATE_DOUBLES_PER_BODY = 13; // px py pz qx qy qz qw vx vy vz wx wy wz
@@ -9,6 +9,9 @@ export const STATE_DOUBLES_PER_BODY = 13; // px py pz qx qy qz qw vx vy vz wx wy
 export const SHAPE = { capsule: 0, box: 1, sphere: 2, plane: 3 } as const;
 export const JOINT = { ball: 0, hinge: 1, universal: 2 } as const;
 export const STATUS = { ok: 0, blownUp: 1, notReady: 2 } as const;
+
+/** Why stepping stopped: sim_blowup_ptr()[0]. */
+export const BLOWUP = { none: 0, notFinite: 1, speed: 2, spin: 3 } as const;
 
 export const METRIC = {
   firstWaterTouch: 0,
@@ -36,11 +39,16 @@ export interface AirtimeModule {
   _sim_add_static(): number;
   _sim_set_water(): number;
   _sim_set_balance_config(): number;
+  _sim_set_self_collision(): number;
+  _sim_add_grip(): number;
   _sim_finalize(): number;
   _sim_reset(): number;
   _sim_set_targets(): number;
   _sim_set_balance(): number;
   _sim_set_gain_scale(): number;
+  _sim_set_grips(): number;
+  _sim_grip_count(): number;
+  _sim_grip_engaged(grip: number): number;
   _sim_step(steps: number): number;
   _sim_status(): number;
   _sim_time(): number;
@@ -57,6 +65,7 @@ export interface AirtimeModule {
   _sim_write_dof_angles(): void;
   _sim_dof_target_ptr(): number;
   _sim_metrics_ptr(): number;
+  _sim_blowup_ptr(): number;
   _sim_snapshot_size(): number;
   _sim_snapshot_ptr(): number;
   _sim_snapshot_save(): number;

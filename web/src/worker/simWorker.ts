@@ -158,7 +158,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     }
     if (core.blownUp && !blownUpSent) {
       blownUpSent = true;
-      const why = core.lastError() || `the simulation blew up at t = ${core.time.toFixed(3)} s`;
+      const why = core.blowUpMessage() ?? `the simulation blew up at t = ${core.time.toFixed(3)} s`;
       fail(
         'blownUp',
         `${why.charAt(0).toUpperCase()}${why.slice(1)}. ` +
