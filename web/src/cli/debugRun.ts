@@ -14,7 +14,7 @@ const motion = parseMotion(file, readFileSync(file, 'utf8'));
 const bundle = await loadSceneBundle(nodeReader, motion.scene);
 const core = new SimCore(await loadModuleNode(), bundle);
 const player = new MotionPlayer(core);
-player.setEvents(motion.events);
+player.start(motion.events);
 const angles = new Float64Array(core.dofCount), targets = new Float64Array(core.dofCount);
 const state = new Float64Array(core.bodyCount * 13), touch = new Int32Array(core.bodyCount);
 const total = Math.round((motion.duration ?? bundle.scene.duration) / core.dt);

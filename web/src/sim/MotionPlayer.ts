@@ -1,5 +1,7 @@
-// Plays a motion's palette events on a SimCore with the timing rule of model/motion.ts: the event
-// at time t applies before the step that starts at round(t / dt) * dt. The online page, the CLI and
+// Plays a motion's palette events on a SimCore with the timing rule of model/motion.ts: an event at
+// time t applies at step k = round(t / dt), before the step that starts there. The state at step k
+// (its frame, a snapshot taken there, its hash) is the state after the events of step k: frame 0
+// shows the character already placed and posed by the t = 0 events. The online page, the CLI and
 // the tests all run motions through this one class, so they agree to the bit.
 import type { MotionEvent } from '../model/motion';
 import { resolveAction } from '../model/palette';
@@ -16,11 +18,22 @@ export class MotionPlayer {
     return Math.round(t / this.core.dt);
   }
 
-  /** Replaces the event list; events before the current step are taken as already applied. */
-  setEvents(events: readonly MotionEvent[]): void {
+  /** Back to time 0 with these events; the t = 0 events are applied at once. */
+  start(events: readonly MotionEvent[]): void {
+    this.core.reset();
+    this.events = events.map((e) => ({ ...e }));
+    this.next = 0;
+    this.applyDue();
+  }
+
+  /**
+   * Goes on from the core's current state (a restored snapshot, or the live edge) with these
+   * events: those up to the current step are taken as applied already, the rest are to come.
+   */
+  resume(events: readonly MotionEvent[]): void {
     this.events = events.map((e) => ({ ...e }));
     const now = this.core.stepCount;
-    this.next = this.events.findIndex((e) => this.stepOf(e.t) >= now);
+    this.next = this.events.findIndex((e) => this.stepOf(e.t) > now);
     if (this.next < 0) this.next = this.events.length;
   }
 
@@ -34,11 +47,12 @@ export class MotionPlayer {
     return at;
   }
 
-  /** Adds an event at the current step (online authoring); it applies before the next step. */
+  /** Adds an event at the current step (online authoring) and applies it at once. */
   press(action: string, x: number, y: number): MotionEvent {
     // Rounded for tidy files; round(t / dt) is still this step.
     const event = { t: Number((this.core.stepCount * this.core.dt).toFixed(6)), action, x, y };
     this.events.splice(this.insertionIndex(this.events, this.core.stepCount), 0, event);
+    this.applyDue();
     return event;
   }
 
@@ -63,13 +77,11 @@ export class MotionPlayer {
     const end = core.stepCount + n;
     let status = core.status;
     while (core.stepCount < end && status === 0) {
-      this.applyDue();
       const nextStep = this.next < this.events.length ? this.stepOf(this.events[this.next].t) : Infinity;
       const chunk = Math.min(end, Math.max(nextStep, core.stepCount + 1)) - core.stepCount;
       status = core.step(chunk);
+      this.applyDue();
     }
-    // Events due at the final step wait for the next advance: a snapshot taken now is a state
-    // "before this step's events", which is what restoring assumes.
     return status;
   }
 

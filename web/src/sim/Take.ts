@@ -4,10 +4,11 @@
 // dive judge reads the recorded poses. A take is also played live (online authoring): `advance`
 // steps it a little at a time and `press` records an event at the current step.
 //
-// Snapshots are states "before the events of their step" (MotionPlayer's rule), so resuming from
-// one and replaying the edited events gives the same bits as a run from zero.
-import { judgeDive, type DiveVerdict, type JudgeSample } from '../judge/diveJudge';
-import { judgeBodies } from '../judge/judgeRun';
+// A saved state at step k holds the events of step k (MotionPlayer's rule), so an edit resumes from
+// the latest saved state strictly before its first changed step, and replaying the edited events
+// from there gives the same bits as a run from zero.
+import type { DiveVerdict } from '../judge/diveJudge';
+import { judgeRecord } from '../judge/judgeRun';
 import type { MotionEvent } from '../model/motion';
 import { FRAME_FLOATS_PER_BODY } from './abi';
 import { MotionPlayer } from './MotionPlayer';
@@ -22,9 +23,6 @@ export interface TakeResult {
   /** Step the resimulation started from (0 when from the start). */
   resumedFrom: number;
 }
-
-/** Poses the judge reads: every 10 ms of simulated time. */
-const JUDGE_SAMPLE_DT = 0.01;
 
 export class Take {
   private readonly snapshots = new Map<number, Uint8Array>();
@@ -100,24 +98,26 @@ export class Take {
     return best;
   }
 
-  /** The saved state to start a what-if run from (e.g. an optimization sample). */
+  /** The latest saved state strictly before `step`, to start a what-if run that changes that step. */
   stateBefore(step: number): { step: number; bytes: Uint8Array } | undefined {
-    const k = this.nearestSnapshot(step);
+    const k = this.nearestSnapshot(step - 1);
     return k < 0 ? undefined : { step: k, bytes: this.snapshots.get(k)! };
   }
 
   /**
    * Rewinds to the latest saved state before the first difference between the take's events and
    * `events` (to time 0 when there is none) and makes `events` the take's events. Returns the step.
+   * A saved state at step k holds the events of step k, so it must come strictly before the change.
    */
   rewind(events: readonly MotionEvent[], toStart = false): number {
     const changed = toStart || this.framesValid <= 1 ? 0 : this.firstDifference(this.events, events);
-    const from = Math.max(0, this.nearestSnapshot(Math.min(changed, this.framesValid - 1, this.durationSteps)));
-    if (from > 0) this.core.loadSnapshot(this.snapshots.get(from)!);
-    else this.core.reset();
-    for (const k of [...this.snapshots.keys()]) if (k > from) this.snapshots.delete(k);
+    const from = Math.max(0, this.nearestSnapshot(Math.min(changed - 1, this.framesValid - 1, this.durationSteps)));
     this.events = events.map((e) => ({ ...e }));
-    this.player.setEvents(this.events);
+    if (from > 0) {
+      this.core.loadSnapshot(this.snapshots.get(from)!);
+      this.player.resume(this.events);
+    } else this.player.start(this.events);
+    for (const k of [...this.snapshots.keys()]) if (k > from) this.snapshots.delete(k);
     this.framesValid = from + 1;
     this.core.readFrame(this.frames, from * this.stride);
     this.costs[from] = this.core.entryCost;
@@ -152,13 +152,14 @@ export class Take {
     const k = Math.max(0, Math.min(step, this.length));
     if (k === core.stepCount) return edge;
     const from = this.nearestSnapshot(k);
-    if (from > 0) core.loadSnapshot(this.snapshots.get(from)!);
-    else core.reset();
-    this.player.setEvents(this.events);
+    if (from > 0) {
+      core.loadSnapshot(this.snapshots.get(from)!);
+      this.player.resume(this.events);
+    } else this.player.start(this.events);
     this.player.advance(k - core.stepCount);
     const state = core.saveSnapshot();
     core.loadSnapshot(edge);
-    this.player.setEvents(this.events);
+    this.player.resume(this.events);
     return state;
   }
 
@@ -172,7 +173,7 @@ export class Take {
     const k = core.stepCount;
     if (k > this.durationSteps) throw new RangeError(`the snapshot is at step ${k}, past this run's end (${this.durationSteps})`);
     for (const key of [...this.snapshots.keys()]) if (key >= k) this.snapshots.delete(key);
-    this.player.setEvents(this.events);
+    this.player.resume(this.events);
     this.framesValid = k + 1;
     core.readFrame(this.frames, k * this.stride);
     this.costs[k] = core.entryCost;
@@ -197,10 +198,12 @@ export class Take {
   press(action: string, x: number, y: number, step = this.length): { event: MotionEvent; index: number } {
     const k = Math.max(0, Math.min(step, this.length));
     if (k === this.core.stepCount) {
-      // At the live edge: append in place, nothing to resimulate.
+      // At the live edge: append in place and apply at once, nothing to resimulate. The frame is
+      // read again: at step 0 a press that places the character moves it.
       const index = this.player.insertionIndex(this.player.eventList, k);
       const event = this.player.press(action, x, y);
       this.events = this.player.eventList.map((e) => ({ ...e }));
+      this.core.readFrame(this.frames, k * this.stride);
       this.last = undefined;
       return { event, index };
     }
@@ -224,7 +227,7 @@ export class Take {
       steps: core.stepCount,
       stateHash: core.stateHash(),
       blownUp: core.blownUp,
-      error: core.blownUp ? core.lastError() : undefined,
+      error: core.blowUpMessage() ?? undefined,
       entry: core.bundle.scene.water ? core.entryMetrics() : undefined,
       resumedFrom: this.resumedFrom,
     };
@@ -237,28 +240,14 @@ export class Take {
 
   /** The dive judge's verdict on the simulated part of the take (null outside diving scenes). */
   judge(): DiveVerdict | null {
-    const { bundle } = this.core;
-    const water = bundle.scene.water;
-    if (!water) return null;
-    const entry = this.core.entryMetrics();
-    const every = Math.max(1, Math.round(JUDGE_SAMPLE_DT / this.core.dt));
-    const samples: JudgeSample[] = [];
-    for (let k = 0; k < this.framesValid; k += every) {
-      const t = k * this.core.dt;
-      samples.push({
-        t,
-        onPlatform: this.contacts.subarray(Math.max(1, k - every + 1), k + 1).some((c) => c === 1),
-        inWater: entry.firstTouch !== undefined && t >= entry.firstTouch,
-        bodies: this.frame(k),
-      });
-    }
-    return judgeDive({
-      samples,
+    return judgeRecord(this.core.bundle, {
+      dt: this.core.dt,
+      steps: this.framesValid - 1,
+      bodyCount: this.core.bodyCount,
+      pose: (k) => this.frame(k),
       stride: FRAME_FLOATS_PER_BODY,
-      bodies: judgeBodies(bundle),
-      outward: water.outward,
-      entryCost: entry.submerged !== undefined ? entry.cost : undefined,
-      entryAngleDeg: entry.angleAtTouchDeg,
-    });
+      contact: (k) => this.contacts[k] === 1,
+    }, this.core.entryMetrics());
   }
+
 }

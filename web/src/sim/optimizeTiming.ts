@@ -56,7 +56,7 @@ export function planTiming(events: readonly MotionEvent[], eventIndex: number, d
   return { eventIndex, times, valid };
 }
 
-/** The earliest step any sample (or the current timing) changes. */
+/** The earliest step any sample (or the current timing) changes: the samples start from a state before it. */
 export function firstAffectedStep(plan: TimingPlan, events: readonly MotionEvent[], dt: number): number {
   const ts = [events[plan.eventIndex].t, ...plan.times.filter((_, i) => plan.valid[i])];
   return Math.round(Math.min(...ts) / dt);
@@ -72,8 +72,9 @@ export function sceneCost(core: SimCore): number | null {
 }
 
 /**
- * Simulates the chosen samples on `core`, each from `start` (a snapshot at `startStep`, or time 0
- * when startStep is 0) to the end of the cost window or of the run.
+ * Simulates the chosen samples on `core`, each from `start` (a snapshot at `start.step`, which must
+ * come before the first affected step; time 0 when start.step is 0) to the end of the cost window
+ * or of the run.
  */
 export function evaluateTiming(
   core: SimCore,
@@ -86,9 +87,10 @@ export function evaluateTiming(
   const player = new MotionPlayer(core);
   return times.map((t) => {
     const trial = events.map((e, i) => (i === eventIndex ? { ...e, t } : e));
-    if (start.step > 0 && start.bytes) core.loadSnapshot(start.bytes);
-    else core.reset();
-    player.setEvents(trial);
+    if (start.step > 0 && start.bytes) {
+      core.loadSnapshot(start.bytes);
+      player.resume(trial);
+    } else player.start(trial);
     let cost = sceneCost(core);
     while (cost === null && !core.blownUp && core.stepCount < durationSteps) {
       player.advance(Math.min(25, durationSteps - core.stepCount));

@@ -22,6 +22,10 @@ export interface RunResult {
   error?: string;
   entry?: EntryMetrics;
   trajectory?: TrajectoryFrame[];
+  /** Seconds between trajectory frames. */
+  trajectoryDt: number;
+  /** With the trajectory: per step k, 1 when a body touched the surroundings in the step ending at k. */
+  contacts?: Uint8Array;
 }
 
 export function durationSteps(core: SimCore, motion: Motion): number {
@@ -30,9 +34,8 @@ export function durationSteps(core: SimCore, motion: Motion): number {
 
 export function runMotion(core: SimCore, motion: Motion, options: { trajectory?: boolean; source?: string } = {}): RunResult {
   checkMotionActions(options.source ?? 'motion', motion, core.bundle.palette);
-  core.reset();
   const player = new MotionPlayer(core);
-  player.setEvents(motion.events);
+  player.start(motion.events);
   const total = durationSteps(core, motion);
   const sampleEvery = Math.max(1, Math.round(TRAJECTORY_DT / core.dt));
   const trajectory: TrajectoryFrame[] | undefined = options.trajectory ? [] : undefined;
@@ -46,10 +49,14 @@ export function runMotion(core: SimCore, motion: Motion, options: { trajectory?:
     touch.forEach((v, i) => v && touching.push(i));
     trajectory!.push({ t: Number((core.stepCount * core.dt).toFixed(6)), touching, bodies });
   };
+  // With a trajectory, the run goes one step at a time to record every step's contact.
+  const contacts = trajectory ? new Uint8Array(total + 1) : undefined;
   if (trajectory) sample();
   while (!player.finished(total)) {
-    player.advanceRun(trajectory ? sampleEvery : 1000, total);
-    if (trajectory && core.stepCount % sampleEvery === 0) sample();
+    player.advanceRun(trajectory ? 1 : 1000, total);
+    if (!trajectory) continue;
+    contacts![core.stepCount] = core.touchingCount > 0 ? 1 : 0;
+    if (core.stepCount % sampleEvery === 0) sample();
   }
   const result: RunResult = {
     simTime: core.time,
@@ -57,8 +64,10 @@ export function runMotion(core: SimCore, motion: Motion, options: { trajectory?:
     stateHash: core.stateHash(),
     blownUp: core.blownUp,
     trajectory,
+    trajectoryDt: sampleEvery * core.dt,
+    contacts,
   };
-  if (core.blownUp) result.error = core.lastError();
+  if (core.blownUp) result.error = core.blowUpMessage()!;
   if (core.bundle.scene.water) result.entry = core.entryMetrics();
   return result;
 }
