@@ -98,12 +98,32 @@ describe('the dive judge', () => {
     expect(judge({ facing: 'water', somersaultDeg: 540, twistDeg: 80 }).halfTwists).toBe(0);
   });
 
-  it('needs a position held for 0.15 s: a brief pike is still straight', () => {
+  it('needs a tuck or pike held for 0.15 s: a brief pike in a straight dive is still straight', () => {
     expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 120, knee: 0, from: 0.3, to: 0.4 } }).position).toBe('A');
     expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 120, knee: 0, from: 0.3, to: 0.5 } }).position).toBe('B');
     expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 120, knee: 120, from: 0.3, to: 0.5 } }).position).toBe('C');
-    // Knees bent but hips open is no tuck or pike.
-    expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 40, knee: 120, from: 0.2, to: 0.9 } }).position).toBe('A');
+  });
+
+  it('calls a dive straight only when the straight body is held through the flight', () => {
+    const straight = judge({ facing: 'water', somersaultDeg: 180 });
+    expect(straight.position).toBe('A');
+    expect(straight.held.straightShare).toBeGreaterThan(0.99);
+    expect(straight.held.straight).toBeCloseTo(1.2, 1);
+    // A fall from a crouch: hips bent 86 degrees and knees 72 for the first 0.7 s of 1.2 s.
+    const crouched = judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 86, knee: 72, from: 0, to: 0.7 } });
+    expect(crouched.held).toMatchObject({ tuck: 0, pike: 0 });
+    expect(crouched.held.straightShare).toBeGreaterThan(0.35);
+    expect(crouched.held.straightShare).toBeLessThan(0.5);
+    expect(crouched.position).toBeNull();
+    expect(crouched.code).toBe('101');
+    expect(crouched.name).toBe('forward dive, position not held');
+    expect(crouched.dd).toBeUndefined();
+    expect(crouched.summary).toMatch(/^101, forward dive, position not held, no DD, entry head first/);
+    // Knees bent with the hips open is neither a tuck nor a pike, nor straight.
+    expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 40, knee: 120, from: 0.2, to: 0.9 } }).position).toBeNull();
+    // A slight bend (under 20 degrees) is still straight; the straight share is the evidence.
+    expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 15, knee: 15, from: 0, to: 1.2 } }).position).toBe('A');
+    expect(judge({ facing: 'water', somersaultDeg: 180, hold: { hip: 25, knee: 0, from: 0, to: 1.2 } }).position).toBeNull();
   });
 
   it('sees a feet-first entry', () => {
@@ -139,6 +159,42 @@ describe('degree of difficulty on the 5 m platform', () => {
       expect(degreeOfDifficulty5m(group, half, twists, position), code).toBe(dd);
     }
   });
+});
+
+describe('degree of difficulty beyond the paper\'s dives', () => {
+  // Each value summed by hand from the pre-2009 component tables (domain-data.md 2.2):
+  // A somersaults + B position + C twists + D approach, E taken as 0.
+  const table: [string, number | undefined, string][] = [
+    ['102A', 1.5, 'A 1.2 + B 0.3'],
+    ['104C', 2.0, 'A 2.0 + B 0'],
+    ['105C', 2.4, 'A 2.4 + B 0'],
+    ['106C', 2.7, 'A 2.7 + B 0'],
+    ['202C', 1.5, 'A 1.2 + B 0.1 + D 0.2'],
+    ['204B', 2.5, 'A 2.0 + B 0.3 + D 0.2'],
+    ['302B', 1.7, 'A 1.2 + B 0.2 + D 0.3'],
+    ['402C', 1.5, 'A 1.2 - B 0.3 + D 0.6'],
+    ['404C', 2.6, 'A 2.0 + B 0.1 + D 0.5'],
+    ['407B', 4.1, 'A 3.0 + B 0.6 + D 0.5'],
+    ['5122D', 1.9, 'A 1.2 + B 0.1 + C 0.6'],
+    ['5134D', 2.6, 'A 1.6 + B 0 + C 1.0'],
+    ['5136D', 3.0, 'A 1.6 + B 0 + C 1.4'],
+    ['5221D', 1.7, 'A 1.2 + B 0.1 + C 0.2 + D 0.2'],
+    ['5231D', 2.1, 'A 1.6 - B 0.1 + C 0.4 + D 0.2'],
+    ['5233D', 2.5, 'A 1.6 - B 0.1 + C 0.8 + D 0.2'],
+    ['5331D', 2.2, 'A 1.6 - B 0.1 + C 0.4 + D 0.3'],
+    // Combinations the table has no value for.
+    ['107A', undefined, 'no straight position at 3-3½ somersaults'],
+    ['405A', undefined, 'no inward straight at 2½ somersaults'],
+    ['5471D', undefined, 'no inward free at 3-3½ somersaults'],
+    ['109C', undefined, 'no 4½ somersaults at 5 m'],
+  ];
+  for (const [code, dd, why] of table) {
+    it(`${code}: ${dd ?? 'none'} (${why})`, async () => {
+      const { parseDiveCode } = await import('../web/src/judge/difficulty');
+      const p = parseDiveCode(code)!;
+      expect(degreeOfDifficulty5m(p.group, p.halfSomersaults, p.halfTwists, p.position)).toBe(dd);
+    });
+  }
 });
 
 describe('dive codes', () => {

@@ -949,7 +949,9 @@ export class App {
     name.className = 'verdict-name';
     name.textContent = v.name;
     const parts: string[] = [];
-    if (v.dd !== undefined) parts.push(`DD ${v.dd.toFixed(1)}`);
+    parts.push(v.dd !== undefined ? `DD ${v.dd.toFixed(1)}` : 'no DD');
+    // The position rule's evidence: what was held, and for how long.
+    parts.push(`held tuck ${v.held.tuck.toFixed(2)} s, pike ${v.held.pike.toFixed(2)} s, straight ${(v.held.straightShare * 100).toFixed(0)} % of the flight`);
     if (v.entry) {
       parts.push(`entry ${v.entry.headFirst ? 'head first' : 'feet first'} ${v.entry.angleDeg.toFixed(0)}° from vertical`);
       if (v.entry.cost !== undefined) parts.push(`cost ${v.entry.cost.toFixed(3)}`);

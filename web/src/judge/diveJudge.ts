@@ -14,9 +14,12 @@
 //   is forward when it turns the way the diver faces.
 // - Twists: the rotation about the torso's long axis, summed from pose to pose over the flight;
 //   half twists = round(|twist| / 180°).
-// - Position: held for at least 0.15 s in flight, tuck C when hips and knees are both bent past
-//   90°, pike B when the hips are bent past 90° with knees within 35° of straight, otherwise
-//   straight A. A twisting dive whose position is not a held tuck or pike is free, D.
+// - Position, from what is held in flight (take-off to entry), as FINA defines the positions:
+//   tuck C when hips and knees are both bent past 90° for at least 0.15 s; pike B when the hips are
+//   bent past 90° with the knees within 35° of straight for at least 0.15 s; straight A only when
+//   the body is straight (trunk-to-thigh bend and knee bend each under 20°) for at least 75 % of
+//   the flight. A twisting dive without a tuck or pike held 0.3 s is free, D. Any other dive did
+//   not hold a position: its verdict says so and, like a failed dive, it has no DD.
 // - Entry: head first when the head is below the feet at the water; the angle is the body axis'
 //   (mid-feet to head) angle from vertical at first touch.
 import { degreeOfDifficulty5m, type Group, type Position } from './difficulty';
@@ -56,12 +59,16 @@ export interface DiveVerdict {
   baseGroup: Group;
   halfSomersaults: number;
   halfTwists: number;
-  position: Position;
+  /** Null when no position was held (see the rules above). */
+  position: Position | null;
   dd?: number;
   entry: { headFirst: boolean; angleDeg: number; cost?: number } | null;
   takeoffTime: number;
-  /** Longest tuck and pike held in flight, seconds (the position rule's evidence). */
-  held: { tuck: number; pike: number };
+  /**
+   * The position rule's evidence: the longest tuck and pike held in flight (seconds), and the time
+   * the body was straight and that time's share of the flight.
+   */
+  held: { tuck: number; pike: number; straight: number; straightShare: number };
   /** Somersault rotation in degrees (signed: + forward) and twist in degrees. */
   rotationDeg: number;
   twistDeg: number;
@@ -94,16 +101,19 @@ function twistWords(half: number): string {
   return `${n} twist${half === 2 ? '' : 's'}`;
 }
 const POSITION_WORDS: Record<Position, string> = { A: 'straight', B: 'pike', C: 'tuck', D: 'free' };
+/** Thresholds of the position rules (degrees, seconds, share of the flight). */
+export const POSITION_RULES = { bent: 90, pikeKnee: 35, hold: 0.15, freeHold: 0.3, straightBend: 20, straightShare: 0.75 } as const;
 const GROUP_DIGIT: Record<Group, number> = { forward: 1, back: 2, reverse: 3, inward: 4 };
 
-export function diveName(group: Group, halfSomersaults: number, halfTwists: number, position: Position): string {
-  return [group, somersaultWords(halfSomersaults), twistWords(halfTwists), POSITION_WORDS[position]].filter(Boolean).join(' ');
+export function diveName(group: Group, halfSomersaults: number, halfTwists: number, position: Position | null): string {
+  const words = [group, somersaultWords(halfSomersaults), twistWords(halfTwists)].filter(Boolean).join(' ');
+  return position ? `${words} ${POSITION_WORDS[position]}` : `${words}, position not held`;
 }
 
-export function diveCode(group: Group, halfSomersaults: number, halfTwists: number, position: Position): string {
-  return halfTwists > 0
-    ? `5${GROUP_DIGIT[group]}${halfSomersaults}${halfTwists}${position}`
-    : `${GROUP_DIGIT[group]}0${halfSomersaults}${position}`;
+/** The FINA number and letter; without a letter when no position was held. */
+export function diveCode(group: Group, halfSomersaults: number, halfTwists: number, position: Position | null): string {
+  const number = halfTwists > 0 ? `5${GROUP_DIGIT[group]}${halfSomersaults}${halfTwists}` : `${GROUP_DIGIT[group]}0${halfSomersaults}`;
+  return number + (position ?? '');
 }
 
 export function judgeDive(input: JudgeInput): DiveVerdict | null {
@@ -138,7 +148,8 @@ export function judgeDive(input: JudgeInput): DiveVerdict | null {
   let twist = 0;
   let prevAxis = rotate(s0, at(B.torso), [0, 1, 0]);
   let prevQ = [s0[at(B.torso) + 3], s0[at(B.torso) + 4], s0[at(B.torso) + 5], s0[at(B.torso) + 6]];
-  let pikeHeld = 0, tuckHeld = 0, pikeRun = 0, tuckRun = 0;
+  let pikeHeld = 0, tuckHeld = 0, pikeRun = 0, tuckRun = 0, straightTime = 0;
+  const R = POSITION_RULES;
   for (let i = takeoff + 1; i <= end; i++) {
     const b = samples[i].bodies;
     const a = planeAngle(b);
@@ -165,16 +176,20 @@ export function judgeDive(input: JudgeInput): DiveVerdict | null {
     prevAxis = axis;
     // Position: hip and knee bends.
     const dtSample = samples[i].t - samples[i - 1].t;
-    let hip = 0, knee = 0;
+    let hip = 0, knee = 0, trunk = 0;
+    const pelvisDown = rotate(b, at(B.pelvis), [0, -1, 0]);
+    const torsoDown = rotate(b, at(B.torso), [0, -1, 0]);
     for (let side = 0; side < 2; side++) {
-      const torsoDown = rotate(b, at(B.pelvis), [0, -1, 0]);
       const thigh = rotate(b, at(B.thighs[side]), [0, -1, 0]);
       const shank = rotate(b, at(B.shanks[side]), [0, -1, 0]);
-      hip += angleBetween(torsoDown, thigh) * DEG / 2;
+      hip += angleBetween(pelvisDown, thigh) * DEG / 2;
       knee += angleBetween(thigh, shank) * DEG / 2;
+      // Straight is judged from the trunk to the thighs: a bend at the waist is a bend too.
+      trunk = Math.max(trunk, angleBetween(torsoDown, thigh) * DEG);
     }
-    const tucked = hip > 90 && knee > 90;
-    const piked = hip > 90 && knee < 35;
+    const tucked = hip > R.bent && knee > R.bent;
+    const piked = hip > R.bent && knee < R.pikeKnee;
+    if (trunk < R.straightBend && knee < R.straightBend) straightTime += dtSample;
     tuckRun = tucked ? tuckRun + dtSample : 0;
     pikeRun = piked ? pikeRun + dtSample : 0;
     tuckHeld = Math.max(tuckHeld, tuckRun);
@@ -185,9 +200,10 @@ export function judgeDive(input: JudgeInput): DiveVerdict | null {
   const halfTwists = Math.round(Math.abs(twist) / Math.PI);
   const forwardRotation = rotation * facing >= 0;
   const baseGroup: Group = facing > 0 ? (forwardRotation ? 'forward' : 'reverse') : forwardRotation ? 'inward' : 'back';
-  const HOLD = 0.15;
-  let position: Position = tuckHeld >= HOLD ? 'C' : pikeHeld >= HOLD ? 'B' : 'A';
-  if (halfTwists > 0 && tuckHeld < 0.3 && pikeHeld < 0.3) position = 'D';
+  const flight = samples[end].t - samples[takeoff].t;
+  const straightShare = flight > 0 ? straightTime / flight : 0;
+  let position: Position | null = tuckHeld >= R.hold ? 'C' : pikeHeld >= R.hold ? 'B' : straightShare >= R.straightShare ? 'A' : null;
+  if (halfTwists > 0 && tuckHeld < R.freeHold && pikeHeld < R.freeHold) position = 'D';
 
   let entry: DiveVerdict['entry'] = null;
   if (firstWater >= 0) {
@@ -202,7 +218,7 @@ export function judgeDive(input: JudgeInput): DiveVerdict | null {
   }
   const code = diveCode(baseGroup, halfSomersaults, halfTwists, position);
   const name = diveName(baseGroup, halfSomersaults, halfTwists, position);
-  const dd = degreeOfDifficulty5m(baseGroup, halfSomersaults, halfTwists, position);
+  const dd = position ? degreeOfDifficulty5m(baseGroup, halfSomersaults, halfTwists, position) : undefined;
   const entryText = entry ? `, entry ${entry.headFirst ? 'head first' : 'feet first'} ${entry.angleDeg.toFixed(0)}° from vertical` : ', no entry';
   return {
     code,
@@ -215,9 +231,9 @@ export function judgeDive(input: JudgeInput): DiveVerdict | null {
     dd,
     entry,
     takeoffTime: samples[takeoff].t,
-    held: { tuck: tuckHeld, pike: pikeHeld },
+    held: { tuck: tuckHeld, pike: pikeHeld, straight: straightTime, straightShare },
     rotationDeg: rotation * facing * DEG,
     twistDeg: twist * DEG,
-    summary: `${code}, ${name}${dd !== undefined ? `, DD ${dd.toFixed(1)}` : ''}${entryText}`,
+    summary: `${code}, ${name}${dd !== undefined ? `, DD ${dd.toFixed(1)}` : ', no DD'}${entryText}`,
   };
 }

@@ -1,7 +1,10 @@
-// Judges a run of a diving scene from its 10 ms trajectory (runMotion's export).
+// Judges a run of a diving scene from what runMotion recorded (its 10 ms trajectory and per-step
+// contacts), through the same sampling rule the page's Take uses.
 import type { SceneBundle } from '../model/bundle';
 import type { RunResult } from '../sim/runMotion';
-import { judgeDive, type DiveVerdict, type JudgeBodies, type JudgeSample } from './diveJudge';
+import type { EntryMetrics } from '../sim/SimCore';
+import { judgeDive, type DiveVerdict, type JudgeBodies } from './diveJudge';
+import { JUDGE_STRIDE, judgeSamples, type RunRecord } from './samples';
 
 export function judgeBodies(bundle: SceneBundle): JudgeBodies {
   const i = (n: string) => bundle.character.bodyIndex(n);
@@ -15,16 +18,35 @@ export function judgeBodies(bundle: SceneBundle): JudgeBodies {
   };
 }
 
-/** The verdict on a diving run, or null when the scene has no water or the dive never left. */
-export function judgeRun(bundle: SceneBundle, result: RunResult): DiveVerdict | null {
+/**
+ * The verdict on a recorded run of a diving scene: what both the page (a Take) and the CLI (a
+ * RunResult) call, so they agree by construction. Null outside diving scenes or when the diver
+ * never left the platform.
+ */
+export function judgeRecord(bundle: SceneBundle, record: Omit<RunRecord, 'firstWaterTouch'>, entry: EntryMetrics | undefined): DiveVerdict | null {
   const water = bundle.scene.water;
-  if (!water || !result.trajectory) return null;
-  const touch = result.entry?.firstTouch;
-  const samples: JudgeSample[] = result.trajectory.map((f) => ({
-    t: f.t,
-    onPlatform: f.touching.length > 0,
-    inWater: touch !== undefined && f.t >= touch,
-    bodies: f.bodies.flat(),
-  }));
-  return judgeDive({ samples, stride: 13, bodies: judgeBodies(bundle), outward: water.outward, entryCost: result.entry?.cost, entryAngleDeg: result.entry?.angleAtTouchDeg });
+  if (!water) return null;
+  const samples = judgeSamples({ ...record, firstWaterTouch: entry?.firstTouch });
+  return judgeDive({
+    samples, stride: JUDGE_STRIDE, bodies: judgeBodies(bundle), outward: water.outward,
+    // The entry cost only once its window has closed (the upper body under water).
+    entryCost: entry?.submerged !== undefined ? entry.cost : undefined,
+    entryAngleDeg: entry?.angleAtTouchDeg,
+  });
+}
+
+/** The verdict on a runMotion result recorded with its trajectory. */
+export function judgeRun(bundle: SceneBundle, result: RunResult): DiveVerdict | null {
+  if (!result.trajectory || !result.contacts) return null;
+  const dt = bundle.scene.physics.dt;
+  const every = Math.round(result.trajectoryDt / dt);
+  const frames = result.trajectory;
+  return judgeRecord(bundle, {
+    dt,
+    steps: (frames.length - 1) * every,
+    bodyCount: bundle.character.bodies.length,
+    pose: (k) => frames[k / every].bodies.flat(),
+    stride: 13,
+    contact: (k) => result.contacts![k] === 1,
+  }, result.entry);
 }
