@@ -312,7 +312,7 @@ test('the gallery lists the presets by number with names and DD; playing one sho
   const items = page.locator('.gallery-item');
   const idx = await index(page);
   await expect(items).toHaveCount(idx.motions.length);
-  expect(idx.motions.length).toBe(28); // the paper's platform dives
+  expect(idx.motions.length).toBe(26); // the paper's platform dives but 303B and 407C (README)
   const codes = await items.evaluateAll((els) => els.map((e) => e.getAttribute('data-code')));
   expect([...codes].sort()).toEqual(idx.motions.map((m) => m.code!.toUpperCase()).sort());
   await expect(page.locator('.gallery-item[data-code="101B"]')).toContainText('forward dive pike');

@@ -1,12 +1,21 @@
 // Preset authoring aid: searches the times and (x, y) of a dive's palette events until the dive
-// judge calls it the target code with a clean head-first entry. It only moves palette events, so
-// what it writes is a motion a user could have pressed. How the 28 platform presets were made.
+// judge calls it the target code with a clean head-first entry, the legs extended at take-off and
+// the arms locked overhead at the entry. It only moves palette events, so what it writes is a
+// motion a user could have pressed. How the platform presets were made.
 //   npx tsx web/src/cli/authorDive.ts <spec.json> [seed]
+//   npx tsx web/src/cli/authorDive.ts --from <motion.json> --code <code> [--iterations n] [--spread s]
+//                                     [--focus rotation] [--out file] [seed]
 // spec: { code, name, out, iterations?, events: [{t, action, x, y, vary?: {t?: [lo,hi], x?: [lo,hi], y?: [lo,hi]}}] }
+// With --from, the motion's events are the start and every event but those at t = 0 may move by up
+// to --spread seconds (default 0.3). --focus rotation is a first stage for a hard dive: it chases the
+// somersault count alone, leaving the arms for a second, normal run from its result.
 import { readFileSync, writeFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import { armLineAtHeadEntry, auditFlight, deepestSelfOverlap } from '../analysis/flightAudit';
+import { angleBetween, rotate, type V3 } from '../analysis/geometry';
 import { judgeRun } from '../judge/judgeRun';
 import { loadSceneBundle } from '../model/bundle';
-import { serializeMotion, type MotionEvent } from '../model/motion';
+import { parseMotion, serializeMotion, type MotionEvent } from '../model/motion';
 import { nodeReader } from '../model/nodeReader';
 import { loadModuleNode } from '../sim/loadModuleNode';
 import { runMotion } from '../sim/runMotion';
@@ -23,12 +32,47 @@ interface Spec {
   events: SpecEvent[];
 }
 
-const spec = JSON.parse(readFileSync(process.argv[2], 'utf8')) as Spec;
-let seed = Number(process.argv[3] ?? 1);
+/** The acceptance rules: each a bound the search must meet with some margin. */
+export const AUTHORING_RULES = {
+  /** Body axis from vertical at the first touch of the water, degrees. */
+  entryAngle: 12,
+  /** Knee bend at the take-off of a straight dive, degrees: the legs leave extended. */
+  takeoffKneeStraight: 25,
+  /** Knee bend at any dive's take-off, degrees: no dive falls off from a crouch (pikes and tucks may
+   *  start folding as the feet leave). */
+  takeoffKnee: 60,
+  /** Each arm's line against the trunk as the head enters, degrees: arms locked overhead (hands
+   *  together overhead put each arm about 19 degrees in from the trunk's axis). */
+  armLine: 30,
+  /** The hands' gap as the head enters, metres between the forearm ends (touching is 8 cm). */
+  handGap: 0.14,
+  /** Deepest overlap of two segments no joint connects, metres (the tests allow 5 mm). */
+  selfOverlap: 0.004,
+  /** Angular momentum drift over the free flight (the tests allow 1 %). */
+  momentumDrift: 0.008,
+} as const;
+
+const { values, positionals } = parseArgs({
+  allowPositionals: true,
+  options: { from: { type: 'string' }, code: { type: 'string' }, iterations: { type: 'string' }, out: { type: 'string' }, spread: { type: 'string' }, focus: { type: 'string' } },
+});
+const spread = Number(values.spread ?? 0.3);
+function specFrom(): Spec {
+  if (!values.from) return JSON.parse(readFileSync(positionals[0], 'utf8')) as Spec;
+  const motion = parseMotion(values.from, readFileSync(values.from, 'utf8'));
+  const events: SpecEvent[] = motion.events.map((e) => ({
+    ...e,
+    vary: e.t === 0 ? { x: [0, 1], y: [0, 1] } : { t: [Math.max(0.02, e.t - spread), e.t + spread], x: [0, 1], y: [0, 1] },
+  }));
+  return { code: values.code ?? motion.name, name: motion.name, out: values.out ?? values.from, iterations: Number(values.iterations ?? 400), events };
+}
+const spec = specFrom();
+let seed = Number(positionals[values.from ? 0 : 1] ?? 1);
 const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
 
 const bundle = await loadSceneBundle(nodeReader, 'platform-5m');
 const core = new SimCore(await loadModuleNode(), bundle);
+const C = bundle.character;
 const target = {
   group: Number(spec.code.length === 5 ? spec.code[1] : spec.code[0]),
   half: Number(spec.code[2]),
@@ -36,12 +80,27 @@ const target = {
   position: spec.code.at(-1)!,
 };
 const GROUPS = ['forward', 'back', 'reverse', 'inward'];
+const DEG = 180 / Math.PI;
+const b = (n: string) => C.bodyIndex(n);
 
-/** Lower is better; below 1 only when the judge gives the target code, head first, no retouch. */
+/** Trunk-to-thigh and knee bends (degrees, the larger side) in a trajectory pose. */
+function bends(pose: number[][]): { trunk: number; knee: number } {
+  let trunk = 0, knee = 0;
+  const flat = pose.flat();
+  const down = (i: number): V3 => rotate(flat, i * 13 + 3, [0, -1, 0]);
+  for (const side of ['l', 'r']) {
+    const thigh = down(b(`thigh_${side}`)), shank = down(b(`shank_${side}`));
+    trunk = Math.max(trunk, angleBetween(down(b('torso')), thigh) * DEG);
+    knee = Math.max(knee, angleBetween(thigh, shank) * DEG);
+  }
+  return { trunk, knee };
+}
+
+/** Lower is better; below 1 only when every rule holds. */
 function score(events: MotionEvent[]) {
   const result = runMotion(core, { scene: 'platform-5m', name: spec.name, events }, { trajectory: true });
   const verdict = judgeRun(bundle, result);
-  if (!verdict || !verdict.entry || result.entry?.submerged === undefined) return { value: 100, verdict, result };
+  if (!verdict || !verdict.entry || result.entry?.submerged === undefined) return { value: 100, verdict, result, notes: '' };
   const frames = result.trajectory!;
   let free = 0, left = false, retouch = false;
   for (const f of frames) {
@@ -51,29 +110,49 @@ function score(events: MotionEvent[]) {
     if (left && f.touching.length) retouch = true;
   }
   let value = 0;
-  const wantRotation = target.half * 180;
-  value += Math.abs(Math.abs(verdict.rotationDeg) - wantRotation) / 90;
+  // --focus rotation: a first stage that only chases the somersaults (the arms come after).
+  value += (Math.abs(Math.abs(verdict.rotationDeg) - target.half * 180) / 90) * (values.focus === 'rotation' ? 10 : 1);
   if (verdict.baseGroup !== GROUPS[target.group - 1]) value += 4;
   if (verdict.position !== target.position) value += 2;
-  if (Math.abs(verdict.twistDeg) / 180 - target.twists !== 0) value += Math.abs(Math.abs(verdict.twistDeg) / 180 - target.twists);
+  value += Math.abs(Math.abs(verdict.twistDeg) / 180 - target.twists);
   if (retouch) value += 3;
   if (!verdict.entry.headFirst) value += 2;
-  // The position must be clear of the judge's 0.15 s hold rule, so both judging paths agree.
+  // The position must be clear of the judge's thresholds, so both judging paths agree with room.
   const h = verdict.held;
   const margin = target.position === 'B' ? Math.max(0, 0.25 - h.pike) + Math.max(0, h.tuck - 0.08)
     : target.position === 'C' ? Math.max(0, 0.25 - h.tuck)
-    : target.position === 'A' ? Math.max(0, h.tuck - 0.08) + Math.max(0, h.pike - 0.08) : 0;
+    : target.position === 'A' ? Math.max(0, h.tuck - 0.08) + Math.max(0, h.pike - 0.08) + Math.max(0, 0.85 - h.straightShare) * 2 : 0;
   value += margin * 4;
-  // The presets must enter within 15 degrees of vertical: aim for 12 to leave a margin.
-  if (verdict.entry.angleDeg > 12) value += (verdict.entry.angleDeg - 12) / 10;
-  if (verdict.code !== spec.code || retouch || !verdict.entry.headFirst || verdict.entry.angleDeg > 12 || margin > 0) value = Math.max(value, 1);
-  else value = Math.min(0.99, result.entry.cost + verdict.entry.angleDeg / 1000);
-  return { value, verdict, result };
+  const R = AUTHORING_RULES;
+  if (verdict.entry.angleDeg > R.entryAngle) value += (verdict.entry.angleDeg - R.entryAngle) / 10;
+  // The take-off: the last frame on the platform.
+  const takeoff = frames.findIndex((f) => f.t >= verdict.takeoffTime - 1e-9);
+  const bend = bends(frames[Math.max(0, takeoff)].bodies);
+  const takeoffExcess = Math.max(0, bend.knee - (target.position === 'A' ? R.takeoffKneeStraight : R.takeoffKnee));
+  value += takeoffExcess / 20;
+  const arms = armLineAtHeadEntry(C, frames, bundle.scene.water!.surfaceY, { torso: 'torso', head: 'head', upperArms: ['upper_arm_l', 'upper_arm_r'], forearms: ['forearm_l', 'forearm_r'] });
+  const armExcess = arms ? Math.max(0, Math.max(arms.leftDeg, arms.rightDeg) - R.armLine) + Math.max(0, arms.handGap - R.handGap) * 100 : 90;
+  if (values.focus !== 'rotation') value += armExcess / 20;
+  const overlapExcess = Math.max(0, deepestSelfOverlap(C, frames).depth - R.selfOverlap);
+  value += overlapExcess * 100;
+  const flight = auditFlight(C, frames, bundle.scene.water!.surfaceY);
+  const driftExcess = flight ? Math.max(0, flight.momentumDrift - R.momentumDrift) : 1;
+  value += driftExcess * 100;
+  const ok = verdict.code === spec.code && !retouch && verdict.entry.headFirst && verdict.entry.angleDeg <= R.entryAngle && margin === 0 &&
+    takeoffExcess === 0 && armExcess === 0 && overlapExcess === 0 && driftExcess === 0;
+  // Below 1 only when every rule holds; above it the violations still grade the trials.
+  value = ok ? Math.min(0.99, result.entry.cost + verdict.entry.angleDeg / 1000) : 1 + value;
+  const notes = `takeoff trunk ${bend.trunk.toFixed(0)} knee ${bend.knee.toFixed(0)}, arms ${arms ? Math.max(arms.leftDeg, arms.rightDeg).toFixed(0) : '-'}° hands ${arms ? (arms.handGap * 100).toFixed(0) : '-'} cm, overlap ${(deepestSelfOverlap(C, frames).depth * 1000).toFixed(1)} mm, drift ${flight ? (flight.momentumDrift * 100).toFixed(2) : '-'} %`;
+  return { value, verdict, result, notes };
 }
 
 let best = spec.events.map(({ t, action, x, y }) => ({ t, action, x, y }));
+/** A press lands on a simulation step: times are written as the step's time, as the page records them. */
+function onStep(t: number): number {
+  return Number((Math.round(t / core.dt) * core.dt).toFixed(6));
+}
 let bestScore = score(best);
-console.log('start', bestScore.value.toFixed(4), bestScore.verdict?.summary);
+console.log('start', bestScore.value.toFixed(4), bestScore.verdict?.summary, bestScore.notes);
 const iterations = spec.iterations ?? 400;
 let scale = 1;
 for (let i = 0; i < iterations; i++) {
@@ -86,17 +165,18 @@ for (let i = 0; i < iterations; i++) {
       if (!r || random() < 0.4) continue;
       // Mostly local steps that shrink over the run; now and then a jump anywhere in the range.
       const v = random() < 0.08 ? r[0] + random() * (r[1] - r[0]) : out[key] + (random() - 0.5) * (r[1] - r[0]) * 0.5 * scale;
-      out[key] = Math.round(Math.min(r[1], Math.max(r[0], v)) * 1000) / 1000;
+      const clamped = Math.min(r[1], Math.max(r[0], v));
+      out[key] = key === 't' ? onStep(clamped) : Math.round(clamped * 1000) / 1000;
     }
     return out;
   });
-  for (let k = 1; k < trial.length; k++) if (trial[k].t <= trial[k - 1].t) trial[k].t = Math.round((trial[k - 1].t + 0.02) * 1000) / 1000;
+  for (let k = 1; k < trial.length; k++) if (trial[k].t <= trial[k - 1].t) trial[k].t = onStep(trial[k - 1].t + 0.02);
   const s = score(trial);
   if (s.value < bestScore.value) {
     best = trial;
     bestScore = s;
-    console.log(i, s.value.toFixed(4), s.verdict?.summary, `mean ${s.result.entry?.meanAngleDeg?.toFixed(1)}`);
+    console.log(i, s.value.toFixed(4), s.verdict?.summary, `mean ${s.result.entry?.meanAngleDeg?.toFixed(1)}`, s.notes);
   }
 }
 writeFileSync(spec.out, serializeMotion({ scene: 'platform-5m', name: spec.name, events: best }));
-console.log('best', bestScore.value.toFixed(4), bestScore.verdict?.summary, JSON.stringify(best));
+console.log('best', bestScore.value.toFixed(4), bestScore.verdict?.summary, bestScore.notes, JSON.stringify(best));

@@ -2,10 +2,12 @@
 //   airtime sim <motion.json | link> [--trajectory <out.json>]
 //   airtime link <motion.json> [--base <url>]
 //   airtime optimize <motion.json> --event <i> [--range s] [--samples n] [--out <file>]
+//   airtime audit [motion.json ...]
 //   airtime bench
 import { readFile, writeFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
-import { loadSceneBundle, type SceneBundle } from '../model/bundle';
+import { loadIndex, loadSceneBundle, type SceneBundle } from '../model/bundle';
+import { AUDIT_HEADER, auditLine, auditMotion } from './audit';
 import { ModelError } from '../model/check';
 import { motionFromLink, motionToLink } from '../model/link';
 import { parseMotion, serializeMotion, type Motion } from '../model/motion';
@@ -25,6 +27,8 @@ const USAGE = `usage:
   airtime link <motion.json> [--base <url>]                    print a share link holding the motion
   airtime optimize <motion.json> --event <index from 0> [--range <s>] [--samples <n>] [--out <file>]
                                                                search the best time for one event
+  airtime audit [<motion.json> ...]                            physics audit (every preset by default): angular
+                                                               momentum and fall in flight, self-overlap, arm line
   airtime bench                                                real-time factor and optimization time`;
 
 const DEFAULT_BASE = 'http://127.0.0.1:4173/';
@@ -96,6 +100,8 @@ function summary(result: RunResult, wallTime: number) {
   return out;
 }
 
+const round3 = (x: number) => Number(x.toFixed(3));
+
 function judgeJson(v: DiveVerdict) {
   return {
     code: v.code,
@@ -105,6 +111,7 @@ function judgeJson(v: DiveVerdict) {
     halfSomersaults: v.halfSomersaults,
     halfTwists: v.halfTwists,
     position: v.position,
+    held: { tuck: round3(v.held.tuck), pike: round3(v.held.pike), straight: round3(v.held.straight), straightShare: round3(v.held.straightShare) },
     entry: v.entry && { headFirst: v.entry.headFirst, angleDeg: Number(v.entry.angleDeg.toFixed(2)), cost: v.entry.cost ?? null },
     summary: v.summary,
   };
@@ -166,11 +173,10 @@ export async function optimizeMotion(core: SimCore, motion: Motion, eventIndex: 
     throw new UsageError((e as Error).message);
   }
   const t0 = performance.now();
-  // The saved state at the earliest affected step: simulate the unchanged prefix once.
-  const startStep = firstAffectedStep(plan, motion.events, core.dt);
-  core.reset();
+  // The state just before the earliest affected step: simulate the unchanged prefix once.
+  const startStep = Math.max(0, firstAffectedStep(plan, motion.events, core.dt) - 1);
   const player = new MotionPlayer(core);
-  player.setEvents(motion.events);
+  player.start(motion.events);
   player.advance(startStep);
   const start = { step: startStep, bytes: core.saveSnapshot() };
   const costs = evaluateTiming(core, motion.events, eventIndex, plan.times.map((t, i) => (plan.valid[i] ? t : NaN)), start, durationSteps(core, motion));
@@ -202,6 +208,27 @@ async function cmdOptimize(args: string[]): Promise<number> {
     out: out ?? null,
   }) + '\n');
   return result.best ? 0 : 3;
+}
+
+async function cmdAudit(args: string[]): Promise<number> {
+  const { positional } = parseArgs(args, []);
+  const index = await loadIndex(nodeReader);
+  const items = positional.length
+    ? await Promise.all(positional.map(async (f) => ({ name: f, ...(await readMotionArg(f)) })))
+    : await Promise.all(index.motions.map(async (m) => ({ name: m.code ?? m.name, motion: parseMotion(m.file, await nodeReader(m.file)), source: m.file })));
+  process.stdout.write(AUDIT_HEADER + '\n');
+  const cores = new Map<string, { core: SimCore; bundle: SceneBundle }>();
+  for (const item of items) {
+    let c = cores.get(item.motion.scene);
+    if (!c) {
+      const bundle = await loadSceneBundle(nodeReader, item.motion.scene, index);
+      c = { core: new SimCore(await loadModuleNode(), bundle), bundle };
+      cores.set(item.motion.scene, c);
+    }
+    checkMotionActions(item.source, item.motion, c.bundle.palette);
+    process.stdout.write(auditLine(item.name, auditMotion(c.core, c.bundle, item.motion)) + '\n');
+  }
+  return 0;
 }
 
 async function cmdBench(): Promise<number> {
@@ -246,6 +273,7 @@ export async function main(argv: string[]): Promise<number> {
     if (command === 'sim') return await cmdSim(rest);
     if (command === 'link') return await cmdLink(rest);
     if (command === 'optimize') return await cmdOptimize(rest);
+    if (command === 'audit') return await cmdAudit(rest);
     if (command === 'bench') return await cmdBench();
     if (command === undefined || command === 'help' || command === '--help') {
       process.stdout.write(USAGE + '\n');
