@@ -15,6 +15,8 @@ export interface BenchOptions {
   gravity?: number;
   maxSpeed?: number;
   extra?: Json;
+  /** Extra scene fields (contactMaterials...). */
+  sceneExtra?: Json;
 }
 
 export function bench(o: BenchOptions): SceneBundle {
@@ -26,6 +28,7 @@ export function bench(o: BenchOptions): SceneBundle {
     physics: { dt: 0.002, gravity: o.gravity ?? 0, contactErp: 0.2, contactCfm: 1e-5, jointErp: 0.6, maxSpeed: o.maxSpeed ?? 60, solverIterations: 20 },
     duration: 5, placements: { start: { position: [0, 0, 0], yaw: 0 } }, defaultPlacement: 'start',
     statics: o.statics ?? [], camera: { follow: (o.bodies[0] as { name: string }).name, offset: [3, 1, 0] },
+    ...(o.sceneExtra ?? {}),
   }));
   const palette = parsePalette('bench palette', JSON.stringify({
     format: 'airtime-palette', version: 1, id: 'bench', sport: 'diving', columns: 1,

@@ -18,13 +18,16 @@
 extern "C" {
 #endif
 
-#define SIM_ABI_VERSION 2
+#define SIM_ABI_VERSION 3
 #define SIM_IO_DOUBLES 512
 #define SIM_MAX_BODIES 24
 #define SIM_MAX_JOINTS 24
 #define SIM_MAX_DOFS 72
 #define SIM_MAX_STATICS 32
 #define SIM_MAX_GRIPS 8
+#define SIM_MAX_MATERIALS 8     /* body materials (contact material rows) */
+#define SIM_MAX_SURFACES 16     /* static surfaces (contact material columns) */
+#define SIM_BUILD_DOUBLES 65536 /* bulk data for one sim_add_* call (height samples) */
 
 // Frame: per body px py pz qx qy qz qw (floats), for rendering.
 #define SIM_FRAME_FLOATS_PER_BODY 7
@@ -35,11 +38,15 @@ extern "C" {
 #define SIM_SHAPE_CAPSULE 0 /* radius, length of the cylinder part, along the body's local Y */
 #define SIM_SHAPE_BOX 1     /* sx, sy, sz full side lengths */
 #define SIM_SHAPE_SPHERE 2  /* radius */
+// Static-only kinds.
+#define SIM_STATIC_PLANE 3       /* normal x y z, offset */
+#define SIM_STATIC_HEIGHTFIELD 4 /* a height per grid sample (sim_add_static) */
 
 // Joint kinds.
 #define SIM_JOINT_BALL 0
 #define SIM_JOINT_HINGE 1
 #define SIM_JOINT_UNIVERSAL 2
+#define SIM_JOINT_FIXED 3 /* no dofs: equipment welded to a segment */
 
 // Status bits returned by sim_step and sim_status.
 #define SIM_STATUS_OK 0
@@ -64,6 +71,9 @@ extern "C" {
 int sim_abi_version(void);
 double* sim_io_ptr(void);
 const char* sim_last_error(void);
+// SIM_BUILD_DOUBLES doubles for data too long for io (a height field's samples), read by the next
+// sim_add_* call that says so. Valid between sim_begin and sim_finalize.
+double* sim_build_ptr(void);
 
 // --- Building a scene. Call sim_begin, then the sim_add_* calls, then sim_finalize. ---
 
@@ -73,17 +83,29 @@ const char* sim_last_error(void);
 int sim_begin(void);
 // io: [0] shape, [1..3] shape dims, [4] mass, [5..7] inertia diag (body frame),
 //     [8..10] position of the centre of mass in the zero pose, [11] collides (0/1),
-//     [12] water drag normal Cd, [13] water drag axial Cd.  Returns the body index, or -1.
+//     [12] water drag normal Cd, [13] water drag axial Cd, [14] contact material (-1 none).
+// Returns the body index, or -1.
 int sim_add_body(void);
 // io: [0] kind, [1] parent, [2] child, [3..5] anchor (zero pose, world),
-//     [6] dof count n (ball 3, universal 2, hinge 1),
+//     [6] dof count n (ball 3, universal 2, hinge 1, fixed 0: welded in the zero pose, no servo),
 //     then per dof i at 7 + 7*i: axis x y z (zero-pose frame, a unit axis), lo, hi, kp, kd,
 //     then at 7 + 7*n: torque limit (N*m, magnitude of the joint torque vector).
 // Returns the index of the joint's first dof, or -1.
 int sim_add_joint(void);
-// io: [0] shape (box or plane=3), [1..3] box size or plane normal, [4] plane offset or unused,
-//     [5..7] centre, [8] friction mu.  Returns the static's index, or -1.
+// io: [0] kind (SIM_SHAPE_BOX, SIM_STATIC_PLANE or SIM_STATIC_HEIGHTFIELD), [5..7] centre (not for
+//     a plane), [8] friction mu, [9] surface (-1 none: the scene's contact ERP/CFM and mu apply).
+//     box: [1..3] full sides.  plane: [1..3] unit normal, [4] offset.
+//     height field: [1] width along X, [2] depth along Z, [3] columns (samples along X),
+//     [4] rows (samples along Z), [10] thickness below the lowest sample; the heights are at
+//     sim_build_ptr(), rows * columns doubles, row r (z = -depth/2 + r * depth / (rows - 1)) after
+//     row r - 1, each from x = -width/2 to +width/2.
+// Returns the static's index, or -1.
 int sim_add_static(void);
+// Friction and give between a body material and a static surface (each an index the scene chose).
+// io: [0] material, [1] surface, [2] mu along the axis, [3] mu across it, [4..6] the axis in the
+//     body's frame (along a ski), [7] soft ERP, [8] soft CFM.  mu is a coefficient of the normal
+//     force (ODE's friction pyramid, dContactApprox1), anisotropic through dContactMu2/FDir1.
+int sim_add_contact_material(void);
 // io: [0] surface y, [1] density, [2] linear drag scale, [3] angular decay rate while submerged (1/s),
 //     [4] axis-from body a, [5] axis-from body b, [6] axis-to body, [7] upper-body count k,
 //     [8..8+k) body indices of the upper body.

@@ -15,11 +15,13 @@ extern "C" {
 int sim_abi_version(void) { return SIM_ABI_VERSION; }
 double* sim_io_ptr(void) { return sim().io; }
 const char* sim_last_error(void) { return sim().lastError.c_str(); }
+double* sim_build_ptr(void) { return sim().buildData(); }
 
 int sim_begin(void) { return sim().begin(); }
 int sim_add_body(void) { return sim().addBody(); }
 int sim_add_joint(void) { return sim().addJoint(); }
 int sim_add_static(void) { return sim().addStatic(); }
+int sim_add_contact_material(void) { return sim().addContactMaterial(); }
 int sim_set_water(void) { return sim().setWater(); }
 int sim_set_balance_config(void) { return sim().setBalanceConfig(); }
 int sim_set_self_collision(void) { return sim().setSelfCollision(); }

@@ -96,6 +96,8 @@ Simulation::~Simulation() {
 void Simulation::destroyWorld() {
   if (contacts_) dJointGroupDestroy(contacts_);
   if (space_) dSpaceDestroy(space_);  // destroys the geoms it holds
+  for (Static& st : statics_)
+    if (st.heights) dGeomHeightfieldDataDestroy(st.heights);
   if (world_) dWorldDestroy(world_);  // destroys bodies and joints
   contacts_ = nullptr;
   space_ = nullptr;
@@ -104,6 +106,10 @@ void Simulation::destroyWorld() {
   joints_.clear();
   dofs_.clear();
   statics_.clear();
+  materials_.clear();
+  fixedJoints_.clear();
+  fixedPairs_.clear();
+  build_.clear();
   water_ = WaterConfig{};
   balance_ = BalanceConfig{};
   self_ = SelfCollisionConfig{};
@@ -137,6 +143,8 @@ int Simulation::begin() {
   if (solverIterations_ > 0) dWorldSetQuickStepNumIterations(world_, solverIterations_);
   space_ = dSimpleSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
+  materials_.assign(SIM_MAX_MATERIALS * SIM_MAX_SURFACES, ContactMaterial{});
+  build_.assign(SIM_BUILD_DOUBLES, 0.0);
   dRandSetSeed(0);
   return 0;
 }
@@ -157,6 +165,8 @@ int Simulation::addBody() {
   d.collides = io[11] != 0;
   d.cdNormal = io[12];
   d.cdAxial = io[13];
+  d.material = static_cast<int>(io[14]);
+  if (d.material < -1 || d.material >= SIM_MAX_MATERIALS) return fail("body material out of range");
   if (!(d.mass > 0) || !(d.inertia.x > 0 && d.inertia.y > 0 && d.inertia.z > 0))
     return fail("body mass and inertia must be positive");
 
@@ -230,8 +240,18 @@ int Simulation::addJoint() {
   const int nb = static_cast<int>(bodies_.size());
   if (j.parent < 0 || j.parent >= nb || j.child < 0 || j.child >= nb || j.parent == j.child)
     return fail("joint bodies out of range");
+  if (j.kind < 0 || j.kind > SIM_JOINT_FIXED) return fail("unknown joint kind");
+  if (j.kind == SIM_JOINT_FIXED) {
+    if (j.dofCount != 0) return fail("a fixed joint has no dofs");
+    // Welded as the bodies stand now (the zero pose); no servo, no angles, nothing in snapshots.
+    const dJointID weld = dJointCreateFixed(world_, nullptr);
+    dJointAttach(weld, bodies_[j.child].id, bodies_[j.parent].id);
+    dJointSetFixed(weld);
+    fixedJoints_.push_back(weld);
+    fixedPairs_.push_back({j.parent, j.child});
+    return static_cast<int>(dofs_.size());
+  }
   const int expected = j.kind == SIM_JOINT_BALL ? 3 : (j.kind == SIM_JOINT_UNIVERSAL ? 2 : 1);
-  if (j.kind < 0 || j.kind > 2) return fail("unknown joint kind");
   if (j.dofCount != expected) return fail("wrong dof count for the joint kind");
   if (dofs_.size() + j.dofCount > SIM_MAX_DOFS) return fail("too many dofs");
   j.firstDof = static_cast<int>(dofs_.size());
@@ -302,17 +322,59 @@ int Simulation::addStatic() {
     if (!(io[1] > 0 && io[2] > 0 && io[3] > 0)) return fail("static box sides must be positive");
     s.geom = dCreateBox(space_, io[1], io[2], io[3]);
     dGeomSetPosition(s.geom, io[5], io[6], io[7]);
-  } else if (kind == 3) {
+  } else if (kind == SIM_STATIC_PLANE) {
     s.geom = dCreatePlane(space_, io[1], io[2], io[3], io[4]);
+  } else if (kind == SIM_STATIC_HEIGHTFIELD) {
+    const double width = io[1], depth = io[2], thickness = io[10];
+    const int columns = static_cast<int>(io[3]), rows = static_cast<int>(io[4]);
+    if (!(width > 0 && depth > 0 && thickness > 0)) return fail("height field width, depth and thickness must be positive");
+    if (columns < 2 || rows < 2 || static_cast<size_t>(columns) * rows > build_.size())
+      return fail("height field needs 2 to " + std::to_string(SIM_BUILD_DOUBLES) + " samples, at least 2 a side");
+    double lo = build_[0], hi = build_[0];
+    for (int i = 0; i < columns * rows; ++i) {
+      if (!std::isfinite(build_[i])) return fail("height field sample " + std::to_string(i) + " is not a number");
+      lo = std::min(lo, build_[i]);
+      hi = std::max(hi, build_[i]);
+    }
+    s.heights = dGeomHeightfieldDataCreate();
+    // ODE's height field lies in its local XZ plane with heights along local Y, centred on its
+    // position: sample (column c, row r) at x = -width/2 + c * width/(columns-1), likewise z. It
+    // copies the samples, so the build buffer is free for the next static.
+    dGeomHeightfieldDataBuildDouble(s.heights, build_.data(), 1, width, depth, columns, rows, 1.0, 0.0, thickness, 0);
+    dGeomHeightfieldDataSetBounds(s.heights, lo - thickness, hi);
+    s.geom = dCreateHeightfield(space_, s.heights, 1);
+    dGeomSetPosition(s.geom, io[5], io[6], io[7]);
   } else {
-    return fail("static shape must be a box or a plane");
+    return fail("static shape must be a box, a plane or a height field");
   }
   s.mu = io[8];
+  s.surface = static_cast<int>(io[9]);
+  if (s.surface < -1 || s.surface >= SIM_MAX_SURFACES) return fail("static surface out of range");
   dGeomSetCategoryBits(s.geom, kStaticCategory);
   dGeomSetCollideBits(s.geom, kCharacterCategory);
   dGeomSetData(s.geom, reinterpret_cast<void*>(static_cast<intptr_t>(-1 - static_cast<int>(statics_.size()))));
   statics_.push_back(s);
   return static_cast<int>(statics_.size()) - 1;
+}
+
+int Simulation::addContactMaterial() {
+  if (!world_ || finalized_) return fail("contact materials must be added between sim_begin and sim_finalize");
+  const int material = static_cast<int>(io[0]), surface = static_cast<int>(io[1]);
+  if (material < 0 || material >= SIM_MAX_MATERIALS || surface < 0 || surface >= SIM_MAX_SURFACES)
+    return fail("contact material: material or surface out of range");
+  ContactMaterial c;
+  c.set = true;
+  c.muAlong = io[2];
+  c.muAcross = io[3];
+  c.axis = {io[4], io[5], io[6]};
+  c.softErp = io[7];
+  c.softCfm = io[8];
+  const double len = length(c.axis);
+  if (!(c.muAlong >= 0 && c.muAcross >= 0)) return fail("contact material: friction must not be negative");
+  if (!(std::fabs(len - 1) < 1e-6)) return fail("contact material: the axis must be a unit vector");
+  if (!(c.softErp >= 0 && c.softErp <= 1 && c.softCfm >= 0)) return fail("contact material: soft ERP in [0, 1], CFM >= 0");
+  materials_[material * SIM_MAX_SURFACES + surface] = c;
+  return 0;
 }
 
 int Simulation::setWater() {
@@ -406,6 +468,10 @@ int Simulation::finalize() {
   for (const Joint& j : joints_) {
     jointed_[j.parent] |= 1u << j.child;
     jointed_[j.child] |= 1u << j.parent;
+  }
+  for (const auto& [parent, child] : fixedPairs_) {
+    jointed_[parent] |= 1u << child;
+    jointed_[child] |= 1u << parent;
   }
   for (Body& b : bodies_)
     dGeomSetCollideBits(b.geom, b.def.collides ? kStaticCategory | (self_.enabled ? kCharacterCategory : 0) : 0);
@@ -835,6 +901,7 @@ void Simulation::collide() {
     const dBodyID bodyA = bodies_[pair.first].id;
     const dBodyID bodyB = self ? bodies_[pair.second].id : nullptr;
     double mu, erp, cfm;
+    const ContactMaterial* material = nullptr;
     if (self) {
       mu = self_.mu;
       erp = self_.softErp;
@@ -842,9 +909,21 @@ void Simulation::collide() {
     } else {
       // Touch flags record contact with the surroundings only (the judges read them).
       bodies_[pair.first].touching = true;
-      mu = statics_[pair.second - SIM_MAX_BODIES].mu;
-      erp = contactErp_;
-      cfm = contactCfm_;
+      const Static& st = statics_[pair.second - SIM_MAX_BODIES];
+      const int row = bodies_[pair.first].def.material;
+      if (row >= 0 && st.surface >= 0 && materials_[row * SIM_MAX_SURFACES + st.surface].set)
+        material = &materials_[row * SIM_MAX_SURFACES + st.surface];
+      mu = material ? material->muAcross : st.mu;
+      erp = material ? material->softErp : contactErp_;
+      cfm = material ? material->softCfm : contactCfm_;
+    }
+    // An anisotropic material's axis in the world (its direction in each contact plane follows).
+    Vec3 along;
+    if (material) {
+      const dReal* R = dBodyGetRotation(bodyA);
+      const Vec3 a = material->axis;
+      along = {R[0] * a.x + R[1] * a.y + R[2] * a.z, R[4] * a.x + R[5] * a.y + R[6] * a.z,
+               R[8] * a.x + R[9] * a.y + R[10] * a.z};
     }
     for (int i = 0; i < n; ++i) {
       dContact c;
@@ -853,6 +932,21 @@ void Simulation::collide() {
       c.surface.mu = mu;
       c.surface.soft_erp = erp;
       c.surface.soft_cfm = cfm;
+      if (material) {
+        // mu along the axis projected into the contact plane, mu2 across it. With the axis along
+        // the normal (a ski on its tip) there is no "along": the across value holds both ways.
+        const Vec3 normal{geoms[i].normal[0], geoms[i].normal[1], geoms[i].normal[2]};
+        const Vec3 inPlane = along - normal * dot(along, normal);
+        const double len = length(inPlane);
+        if (len > 1e-6) {
+          c.surface.mode |= dContactMu2 | dContactFDir1;
+          c.surface.mu = material->muAlong;
+          c.surface.mu2 = material->muAcross;
+          c.fdir1[0] = inPlane.x / len;
+          c.fdir1[1] = inPlane.y / len;
+          c.fdir1[2] = inPlane.z / len;
+        }
+      }
       c.geom = geoms[i];
       dJointID joint = dJointCreateContact(world_, contacts_, &c);
       dJointAttach(joint, bodyA, bodyB);

@@ -20,6 +20,7 @@ struct BodyDef {
   Vec3 zeroPos;   // centre of mass in the zero pose (feet on y = 0, facing +Z)
   bool collides = true;
   double cdNormal = 1.0, cdAxial = 0.2;
+  int material = -1;  // contact material row, -1 none
 };
 
 struct Body {
@@ -58,7 +59,18 @@ struct Joint {
 
 struct Static {
   dGeomID geom = nullptr;
+  dHeightfieldDataID heights = nullptr;  // owned; height fields only
   double mu = 1;
+  int surface = -1;  // contact material column, -1 none
+};
+
+// Friction and give between one body material and one surface: a ski on snow grips across its
+// length and slides along it.
+struct ContactMaterial {
+  bool set = false;
+  double muAlong = 0, muAcross = 0;
+  Vec3 axis{0, 0, 1};  // body frame
+  double softErp = 0.2, softCfm = 1e-5;
 };
 
 // Contact between two of the character's own segments that no joint connects.
@@ -125,6 +137,8 @@ class Simulation {
   int addBody();
   int addJoint();
   int addStatic();
+  int addContactMaterial();
+  double* buildData() { return build_.empty() ? nullptr : build_.data(); }
   int setWater();
   int setBalanceConfig();
   int setSelfCollision();
@@ -203,6 +217,10 @@ class Simulation {
   std::vector<Joint> joints_;
   std::vector<Dof> dofs_;
   std::vector<Static> statics_;
+  std::vector<ContactMaterial> materials_;  // SIM_MAX_MATERIALS x SIM_MAX_SURFACES, row-major
+  std::vector<dJointID> fixedJoints_;
+  std::vector<std::pair<int, int>> fixedPairs_;  // parent, child
+  std::vector<double> build_;                   // sim_build_ptr()
   WaterConfig water_;
   BalanceConfig balance_;
   SelfCollisionConfig self_;

@@ -19,9 +19,12 @@ export interface BodyDef {
   collides: boolean;
   /** Water drag coefficients across and along the long axis. */
   drag: { normal: number; axial: number };
+  /** What the body is made of, for the scene's contact materials (ski base, clothing...). */
+  material?: string;
 }
 
-export type JointType = 'ball' | 'hinge' | 'universal';
+/** 'fixed' welds equipment (a ski) to a segment as they stand in the zero pose: no dofs, no servo. */
+export type JointType = 'ball' | 'hinge' | 'universal' | 'fixed';
 
 export interface DofDef {
   /** "joint.dof", e.g. "hip_l.flex": the name poses use. */
@@ -87,7 +90,9 @@ export interface CharacterDef {
   dofIndex(id: string): number;
 }
 
-const DOF_COUNT: Record<JointType, number> = { ball: 3, hinge: 1, universal: 2 };
+const DOF_COUNT: Record<JointType, number> = { ball: 3, hinge: 1, universal: 2, fixed: 0 };
+/** The core's limit on body materials (airtime_sim.h: SIM_MAX_MATERIALS). */
+export const MAX_MATERIALS = 8;
 const DEG = Math.PI / 180;
 
 export function parseCharacter(file: string, text: string): CharacterDef {
@@ -97,6 +102,8 @@ export function parseCharacter(file: string, text: string): CharacterDef {
   const name = root.get('name').string();
 
   const bodies = root.get('bodies').array(1, 24).map(parseBody);
+  const materials = new Set(bodies.flatMap((b) => (b.material ? [b.material] : [])));
+  if (materials.size > MAX_MATERIALS) root.get('bodies').fail(`at most ${MAX_MATERIALS} materials, got ${materials.size}`);
   const bodyNames = new Map<string, number>();
   bodies.forEach((b, i) => {
     if (bodyNames.has(b.name)) root.get('bodies').array()[i].get('name').fail(`duplicate body name "${b.name}"`);
@@ -183,7 +190,7 @@ export function parseCharacter(file: string, text: string): CharacterDef {
 }
 
 function parseBody(f: Field): BodyDef {
-  f.object(['name', 'mass', 'inertia', 'com', 'shape', 'collides', 'drag']);
+  f.object(['name', 'mass', 'inertia', 'com', 'shape', 'collides', 'drag', 'material']);
   const inertia = f.get('inertia').vec(3) as [number, number, number];
   inertia.forEach((v, i) => {
     if (!(v > 0)) f.get('inertia').fail(`moment ${i} must be positive, got ${v}`);
@@ -208,17 +215,24 @@ function parseBody(f: Field): BodyDef {
     shape,
     collides: f.opt('collides')?.boolean() ?? true,
     drag: { normal: drag?.get('normal').number(0, 5) ?? 1.1, axial: drag?.get('axial').number(0, 5) ?? 0.2 },
+    material: f.opt('material')?.string(40),
   };
 }
 
 function parseJoint(f: Field, bodyRef: (f: Field) => string): JointDef {
   f.object(['name', 'type', 'parent', 'child', 'anchor', 'dofs', 'torqueLimit']);
   const name = f.get('name').string();
-  const type = f.get('type').oneOf(['ball', 'hinge', 'universal'] as const);
+  const type = f.get('type').oneOf(['ball', 'hinge', 'universal', 'fixed'] as const);
   const n = DOF_COUNT[type];
-  const dofFields = f.get('dofs');
-  const list = dofFields.array();
-  if (list.length !== n) dofFields.fail(`a ${type} joint has ${n} dof${n > 1 ? 's' : ''}, got ${list.length}`);
+  const dofFields = f.opt('dofs');
+  if (type === 'fixed') {
+    if (dofFields && dofFields.array().length > 0) dofFields.fail('a fixed joint has no dofs');
+    if (f.has('torqueLimit')) f.get('torqueLimit').fail('a fixed joint has no servo, so no torque limit');
+    return { name, type, parent: bodyRef(f.get('parent')), child: bodyRef(f.get('child')), anchor: f.get('anchor').vec(3) as [number, number, number], dofs: [], torqueLimit: 0 };
+  }
+  if (!dofFields) f.get('dofs'); // fails: "is missing"
+  const list = dofFields!.array();
+  if (list.length !== n) dofFields!.fail(`a ${type} joint has ${n} dof${n > 1 ? 's' : ''}, got ${list.length}`);
   const dofs = list.map((df): DofDef => {
     df.object(['name', 'axis', 'range', 'kp', 'kd']);
     const axis = df.get('axis').vec(3) as [number, number, number];
@@ -237,7 +251,7 @@ function parseJoint(f: Field, bodyRef: (f: Field) => string): JointDef {
     };
   });
   const used = new Set(dofs.map((d) => d.axis.findIndex((v) => v !== 0)));
-  if (used.size !== dofs.length) dofFields.fail('two dofs of one joint share a body axis');
+  if (used.size !== dofs.length) dofFields!.fail('two dofs of one joint share a body axis');
   return {
     name,
     type,

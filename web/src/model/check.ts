@@ -86,6 +86,10 @@ export class Field {
     return v;
   }
 
+  isNumber(): boolean {
+    return typeof this.value === 'number';
+  }
+
   integer(min = -Infinity, max = Infinity): number {
     const v = this.number(min, max);
     if (!Number.isInteger(v)) this.fail(`expected a whole number, got ${v}`);

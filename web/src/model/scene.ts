@@ -3,9 +3,41 @@
 import type { CharacterDef } from './character';
 import { Field, ModelError, parseJson } from './check';
 
+interface StaticCommon {
+  name: string;
+  friction: number;
+  /** The surface the contact materials name (snow, platform...); none: the scene's contact settings. */
+  surface?: string;
+  color: string;
+}
+
+/** A grid of heights over the XZ plane, centred on `center`: row r at z = -depth/2 + r * depth/(rows-1),
+ *  column c at x = -width/2 + c * width/(columns-1); `heights[r * columns + c]` is the height above center. */
+export interface HeightGrid {
+  width: number;
+  depth: number;
+  columns: number;
+  rows: number;
+  heights: Float64Array;
+  thickness: number;
+}
+
 export type StaticDef =
-  | { name: string; shape: 'box'; size: [number, number, number]; center: [number, number, number]; friction: number; color: string }
-  | { name: string; shape: 'plane'; normal: [number, number, number]; offset: number; friction: number; color: string };
+  | (StaticCommon & { shape: 'box'; size: [number, number, number]; center: [number, number, number] })
+  | (StaticCommon & { shape: 'plane'; normal: [number, number, number]; offset: number })
+  | (StaticCommon & { shape: 'heightfield'; center: [number, number, number]; grid: HeightGrid });
+
+/** Friction and give between a body material and a surface; `axis` (body frame) is the direction
+ *  of `along` (a ski's length), `across` holds every other way. */
+export interface ContactMaterialDef {
+  material: string;
+  surface: string;
+  along: number;
+  across: number;
+  axis: [number, number, number];
+  softErp: number;
+  softCfm: number;
+}
 
 export interface SceneryDef {
   name: string;
@@ -52,12 +84,59 @@ export interface SceneDef {
   placements: Record<string, PlacementDef>;
   defaultPlacement: string;
   statics: StaticDef[];
+  contactMaterials: ContactMaterialDef[];
   scenery: SceneryDef[];
   water?: WaterDef;
   camera: { follow: string; offset: [number, number, number] };
 }
 
 const DEG = Math.PI / 180;
+/** The core's limits (airtime_sim.h): SIM_MAX_SURFACES, SIM_BUILD_DOUBLES. */
+export const MAX_SURFACES = 16;
+export const MAX_HEIGHT_SAMPLES = 65536;
+
+/** A height field given sample by sample: "size": [width, depth], "heights": rows of columns. */
+function heightGrid(f: Field, thickness: number): HeightGrid {
+  const [width, depth] = f.get('size').vec(2);
+  if (!(width > 0 && depth > 0)) f.get('size').fail('width and depth must be positive');
+  const rowFields = f.get('heights').array(2);
+  const rows = rowFields.map((r) => r.array(2).map((v) => v.number()));
+  const columns = rows[0].length;
+  rows.forEach((r, i) => {
+    if (r.length !== columns) rowFields[i].fail(`every row needs ${columns} heights (as row 0), got ${r.length}`);
+  });
+  if (columns * rows.length > MAX_HEIGHT_SAMPLES) f.get('heights').fail(`at most ${MAX_HEIGHT_SAMPLES} samples, got ${columns * rows.length}`);
+  return { width, depth, columns, rows: rows.length, heights: Float64Array.from(rows.flat()), thickness };
+}
+
+/**
+ * A profile swept across its width (X): "profile" is a list of [z, y] points with z increasing, the
+ * ground's height along the run; "size": [width, spacing] samples it every `spacing` metres in z
+ * (linear between points). The aerials site, a slope, a kicker: anything without overhangs.
+ */
+function sweptProfile(f: Field, thickness: number): { grid: HeightGrid; midZ: number } {
+  const [width, spacing] = f.get('size').vec(2);
+  if (!(width > 0)) f.get('size').fail('width must be positive');
+  if (!(spacing >= 0.01)) f.get('size').fail(`the sample spacing must be at least 0.01 m, got ${spacing}`);
+  const pf = f.get('profile');
+  const points = pf.array(2).map((p) => p.vec(2));
+  points.forEach((p, i) => {
+    if (i > 0 && !(p[0] > points[i - 1][0])) pf.array()[i].fail(`z must increase along the profile (${p[0]} after ${points[i - 1][0]})`);
+  });
+  const z0 = points[0][0], z1 = points[points.length - 1][0];
+  const rows = Math.round((z1 - z0) / spacing) + 1;
+  if (rows * 2 > MAX_HEIGHT_SAMPLES) f.get('size').fail(`the spacing gives ${rows} rows: at most ${MAX_HEIGHT_SAMPLES / 2}`);
+  const heights = new Float64Array(rows * 2);
+  let seg = 0;
+  for (let r = 0; r < rows; r++) {
+    const z = z0 + ((z1 - z0) * r) / (rows - 1);
+    while (seg < points.length - 2 && z > points[seg + 1][0]) seg++;
+    const [za, ya] = points[seg], [zb, yb] = points[seg + 1];
+    const y = ya + ((yb - ya) * (z - za)) / (zb - za);
+    heights[2 * r] = heights[2 * r + 1] = y;
+  }
+  return { grid: { width, depth: z1 - z0, columns: 2, rows, heights, thickness }, midZ: (z0 + z1) / 2 };
+}
 
 function color(f: Field | undefined, fallback: string): string {
   if (!f) return fallback;
@@ -71,7 +150,7 @@ export function parseScene(file: string, text: string): SceneDef {
   root.header('airtime-scene', 1); // before the field check: a wrong kind of file should say so
   root.object([
     'format', 'version', 'id', 'name', 'sport', 'description', 'character', 'palette', 'physics', 'duration',
-    'placements', 'defaultPlacement', 'statics', 'scenery', 'water', 'camera',
+    'placements', 'defaultPlacement', 'statics', 'contactMaterials', 'scenery', 'water', 'camera',
   ]);
   const pf = root.get('physics').object(['dt', 'gravity', 'contactErp', 'contactCfm', 'jointErp', 'maxSpeed', 'solverIterations']);
   const physics = {
@@ -94,20 +173,64 @@ export function parseScene(file: string, text: string): SceneDef {
   if (!placements[defaultPlacement]) root.get('defaultPlacement').fail(`no placement named "${defaultPlacement}"`);
 
   const statics = root.get('statics').array(0, 32).map((f): StaticDef => {
-    f.object(['name', 'shape', 'size', 'center', 'normal', 'offset', 'friction', 'color']);
-    const shape = f.get('shape').oneOf(['box', 'plane'] as const);
-    const name = f.get('name').string();
-    const friction = f.get('friction').number(0, 10);
-    const c = color(f.opt('color'), '#9aa4ad');
+    f.object(['name', 'shape', 'size', 'center', 'normal', 'offset', 'friction', 'surface', 'color', 'heights', 'profile', 'thickness']);
+    const shape = f.get('shape').oneOf(['box', 'plane', 'heightfield', 'profile'] as const);
+    const common: StaticCommon = {
+      name: f.get('name').string(),
+      friction: f.get('friction').number(0, 10),
+      surface: f.opt('surface')?.string(40),
+      color: color(f.opt('color'), '#9aa4ad'),
+    };
     if (shape === 'box') {
       const size = f.get('size').vec(3) as [number, number, number];
       if (size.some((s) => !(s > 0))) f.get('size').fail('box sides must be positive');
-      return { name, shape, size, center: f.get('center').vec(3) as [number, number, number], friction, color: c };
+      return { ...common, shape, size, center: f.get('center').vec(3) as [number, number, number] };
     }
-    const normal = f.get('normal').vec(3) as [number, number, number];
-    const len = Math.hypot(...normal);
-    if (Math.abs(len - 1) > 1e-6) f.get('normal').fail('must be a unit vector');
-    return { name, shape, normal, offset: f.get('offset').number(), friction, color: c };
+    if (shape === 'plane') {
+      const normal = f.get('normal').vec(3) as [number, number, number];
+      const len = Math.hypot(...normal);
+      if (Math.abs(len - 1) > 1e-6) f.get('normal').fail('must be a unit vector');
+      return { ...common, shape, normal, offset: f.get('offset').number() };
+    }
+    const center = f.get('center').vec(3) as [number, number, number];
+    const thickness = f.opt('thickness')?.number(0.01, 1000) ?? 1;
+    if (shape === 'heightfield') return { ...common, shape, center, grid: heightGrid(f, thickness) };
+    // A profile's z values are along the run from `center`: the grid's middle sits at their middle.
+    const { grid, midZ } = sweptProfile(f, thickness);
+    return { ...common, shape: 'heightfield', center: [center[0], center[1], center[2] + midZ], grid };
+  });
+  const surfaces = new Set(statics.flatMap((s) => (s.surface ? [s.surface] : [])));
+  if (surfaces.size > MAX_SURFACES) root.get('statics').fail(`at most ${MAX_SURFACES} surface names, got ${surfaces.size}`);
+
+  const contactMaterials = (root.opt('contactMaterials')?.array(0, 64) ?? []).map((f): ContactMaterialDef => {
+    f.object(['material', 'surface', 'friction', 'axis', 'softErp', 'softCfm']);
+    const surface = f.get('surface').string(40);
+    if (!surfaces.has(surface)) f.get('surface').fail(`no static has surface "${surface}" (surfaces: ${[...surfaces].join(', ') || 'none'})`);
+    const fr = f.get('friction');
+    let along: number, across: number;
+    if (fr.isNumber()) along = across = fr.number(0, 10);
+    else {
+      fr.object(['along', 'across']);
+      along = fr.get('along').number(0, 10);
+      across = fr.get('across').number(0, 10);
+    }
+    const axis = (f.opt('axis')?.vec(3) ?? [0, 0, 1]) as [number, number, number];
+    if (Math.abs(Math.hypot(...axis) - 1) > 1e-6) f.get('axis').fail('must be a unit vector');
+    return {
+      material: f.get('material').string(40),
+      surface,
+      along,
+      across,
+      axis,
+      softErp: f.opt('softErp')?.number(0, 1) ?? physics.contactErp,
+      softCfm: f.opt('softCfm')?.number(0, 1) ?? physics.contactCfm,
+    };
+  });
+  const pairs = new Set<string>();
+  contactMaterials.forEach((m, i) => {
+    const key = `${m.material}|${m.surface}`;
+    if (pairs.has(key)) root.get('contactMaterials').array()[i].fail(`a second row for material "${m.material}" on surface "${m.surface}"`);
+    pairs.add(key);
   });
 
   const scenery = (root.opt('scenery')?.array(0, 64) ?? []).map((f): SceneryDef => {
@@ -155,6 +278,7 @@ export function parseScene(file: string, text: string): SceneDef {
     placements,
     defaultPlacement,
     statics,
+    contactMaterials,
     scenery,
     water,
     camera: { follow: cf.get('follow').string(), offset: cf.get('offset').vec(3) as [number, number, number] },
@@ -168,6 +292,11 @@ export function checkSceneAgainstCharacter(file: string, scene: SceneDef, charac
     if (!names.has(n)) throw new ModelError(file, where, `no body named "${n}" in character "${character.name}"`);
   };
   need(scene.camera.follow, 'camera.follow');
+  const materials = new Set(character.bodies.flatMap((b) => (b.material ? [b.material] : [])));
+  scene.contactMaterials.forEach((m, i) => {
+    if (!materials.has(m.material))
+      throw new ModelError(file, `contactMaterials[${i}].material`, `no body of character "${character.name}" is made of "${m.material}" (materials: ${[...materials].join(', ') || 'none'})`);
+  });
   if (scene.water) {
     scene.water.axisFrom.forEach((n) => need(n, 'water.bodyAxis.from'));
     need(scene.water.axisTo, 'water.bodyAxis.to');

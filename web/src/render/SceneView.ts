@@ -3,14 +3,15 @@
 // while the user orbits it. Poses are interpolated between the last two frames from the worker
 // with preallocated scratch objects: nothing is allocated per rendered frame.
 import {
-  ACESFilmicToneMapping, BackSide, BoxGeometry, CapsuleGeometry, Color, DirectionalLight, DoubleSide,
-  Fog, FogExp2, HemisphereLight, Mesh, MeshStandardMaterial, PCFShadowMap, PerspectiveCamera,
+  ACESFilmicToneMapping, BackSide, BoxGeometry, BufferGeometry, CapsuleGeometry, Color, DirectionalLight, DoubleSide,
+  Float32BufferAttribute, Fog, FogExp2, HemisphereLight, Mesh, MeshStandardMaterial, PCFShadowMap, PerspectiveCamera,
   PlaneGeometry, Quaternion, Scene, ShaderMaterial, SphereGeometry, SRGBColorSpace, Vector3, WebGLRenderer,
-  type BufferGeometry, type Material,
+  type Material,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { SceneBundle } from '../model/bundle';
 import type { BodyDef } from '../model/character';
+import type { HeightGrid } from '../model/scene';
 import { FRAME_FLOATS_PER_BODY } from '../sim/abi';
 
 export class WebGLUnavailableError extends Error {
@@ -170,11 +171,14 @@ export class SceneView {
       if (s.shape === 'box') {
         mesh = new Mesh(new BoxGeometry(...s.size), mat);
         mesh.position.set(...s.center);
-      } else {
+      } else if (s.shape === 'plane') {
         mesh = new Mesh(new PlaneGeometry(400, 400), mat);
         const n = this.p0.set(...s.normal);
         mesh.quaternion.setFromUnitVectors(this.p1.set(0, 0, 1), n);
         mesh.position.copy(n).multiplyScalar(s.offset);
+      } else {
+        mesh = new Mesh(heightFieldGeometry(s.grid), mat);
+        mesh.position.set(...s.center);
       }
       mesh.name = `static:${s.name}`;
       mesh.receiveShadow = true;
@@ -392,4 +396,28 @@ function makeSky(): Mesh {
   sky.renderOrder = -1;
   sky.frustumCulled = false;
   return sky;
+}
+
+/** The surface of a height field as the core collides with it: one vertex per sample, two
+ *  triangles per cell, in the grid's own frame (centred, heights along +Y). */
+export function heightFieldGeometry(g: HeightGrid): BufferGeometry {
+  const positions = new Float32Array(g.columns * g.rows * 3);
+  for (let r = 0; r < g.rows; r++)
+    for (let c = 0; c < g.columns; c++) {
+      const i = r * g.columns + c;
+      positions[3 * i] = -g.width / 2 + (c * g.width) / (g.columns - 1);
+      positions[3 * i + 1] = g.heights[i];
+      positions[3 * i + 2] = -g.depth / 2 + (r * g.depth) / (g.rows - 1);
+    }
+  const index: number[] = [];
+  for (let r = 0; r + 1 < g.rows; r++)
+    for (let c = 0; c + 1 < g.columns; c++) {
+      const a = r * g.columns + c, b = a + 1, d = a + g.columns, e = d + 1;
+      index.push(a, d, b, b, d, e); // counter-clockwise seen from above: the lit side is up
+    }
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  geometry.setIndex(index);
+  geometry.computeVertexNormals();
+  return geometry;
 }

@@ -19,6 +19,13 @@ export interface EntryMetrics {
   meanAngleDeg?: number;
 }
 
+/** Names to indices in order of first appearance (undefined: no name). */
+function indexOf(names: (string | undefined)[]): Map<string, number> {
+  const out = new Map<string, number>();
+  for (const n of names) if (n !== undefined && !out.has(n)) out.set(n, out.size);
+  return out;
+}
+
 export class SimError extends Error {
   override name = 'SimError';
 }
@@ -82,10 +89,14 @@ export class SimCore {
     const p = scene.physics;
     this.put([p.dt, p.gravity, p.contactErp, p.contactCfm, p.maxSpeed, p.solverIterations, p.jointErp]);
     this.check(m._sim_begin(), 'begin');
+    // Material and surface names become the core's row and column indices, in order of appearance.
+    const materials = indexOf(character.bodies.map((b) => b.material));
+    const surfaces = indexOf(scene.statics.map((s) => s.surface));
     for (const b of character.bodies) {
       const s = b.shape;
       const dims = s.type === 'box' ? s.size : s.type === 'capsule' ? [s.radius, s.length, 0] : [s.radius, 0, 0];
-      this.put([SHAPE[s.type], ...dims, b.mass, ...b.inertia, ...b.com, b.collides ? 1 : 0, b.drag.normal, b.drag.axial]);
+      this.put([SHAPE[s.type], ...dims, b.mass, ...b.inertia, ...b.com, b.collides ? 1 : 0, b.drag.normal, b.drag.axial,
+        b.material ? materials.get(b.material)! : -1]);
       this.check(m._sim_add_body(), `body ${b.name}`);
     }
     for (const j of character.joints) {
@@ -95,9 +106,19 @@ export class SimCore {
       this.check(m._sim_add_joint(), `joint ${j.name}`);
     }
     for (const s of scene.statics) {
-      if (s.shape === 'box') this.put([SHAPE.box, ...s.size, 0, ...s.center, s.friction]);
-      else this.put([SHAPE.plane, ...s.normal, s.offset, 0, 0, 0, s.friction]);
+      const surface = s.surface ? surfaces.get(s.surface)! : -1;
+      if (s.shape === 'box') this.put([SHAPE.box, ...s.size, 0, ...s.center, s.friction, surface]);
+      else if (s.shape === 'plane') this.put([SHAPE.plane, ...s.normal, s.offset, 0, 0, 0, s.friction, surface]);
+      else {
+        const g = s.grid;
+        new Float64Array(m.HEAPF64.buffer, m._sim_build_ptr(), g.heights.length).set(g.heights);
+        this.put([SHAPE.heightfield, g.width, g.depth, g.columns, g.rows, ...s.center, s.friction, surface, g.thickness]);
+      }
       this.check(m._sim_add_static(), `static ${s.name}`);
+    }
+    for (const c of scene.contactMaterials) {
+      this.put([materials.get(c.material)!, surfaces.get(c.surface)!, c.along, c.across, ...c.axis, c.softErp, c.softCfm]);
+      this.check(m._sim_add_contact_material(), `contact material ${c.material} on ${c.surface}`);
     }
     if (scene.water) {
       const w = scene.water;

@@ -1,13 +1,16 @@
 // Mirrors wasm/include/airtime_sim.h: constants and the module's exported functions.
 // tests/abi.test.ts checks these against the built module.
 
-export const SIM_ABI_VERSION = 2;
+export const SIM_ABI_VERSION = 3;
 export const SIM_IO_DOUBLES = 512;
+export const SIM_BUILD_DOUBLES = 65536;
+export const SIM_MAX_MATERIALS = 8;
+export const SIM_MAX_SURFACES = 16;
 export const FRAME_FLOATS_PER_BODY = 7; // px py pz qx qy qz qw
 export const STATE_DOUBLES_PER_BODY = 13; // px py pz qx qy qz qw vx vy vz wx wy wz
 
-export const SHAPE = { capsule: 0, box: 1, sphere: 2, plane: 3 } as const;
-export const JOINT = { ball: 0, hinge: 1, universal: 2 } as const;
+export const SHAPE = { capsule: 0, box: 1, sphere: 2, plane: 3, heightfield: 4 } as const;
+export const JOINT = { ball: 0, hinge: 1, universal: 2, fixed: 3 } as const;
 export const STATUS = { ok: 0, blownUp: 1, notReady: 2 } as const;
 
 /** Why stepping stopped: sim_blowup_ptr()[0]. */
@@ -33,10 +36,12 @@ export interface AirtimeModule {
   _sim_abi_version(): number;
   _sim_io_ptr(): number;
   _sim_last_error(): number;
+  _sim_build_ptr(): number;
   _sim_begin(): number;
   _sim_add_body(): number;
   _sim_add_joint(): number;
   _sim_add_static(): number;
+  _sim_add_contact_material(): number;
   _sim_set_water(): number;
   _sim_set_balance_config(): number;
   _sim_set_self_collision(): number;
