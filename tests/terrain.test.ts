@@ -198,3 +198,32 @@ describe('contact materials', () => {
     expect(() => checkSceneAgainstCharacter('s.json', wax.scene, wax.character)).toThrow(/contactMaterials\[0\]\.material.*no body of character "bench" is made of "wax" \(materials: ski base\)/);
   });
 });
+
+describe('air', () => {
+  // A 1 kg ball of radius 0.2 m with drag coefficient 0.5 falling through air of 1.2 kg/m^3 along its
+  // axis reaches v_t = sqrt(2 m g / (rho Cd pi r^2)) = 16.1 m/s.
+  const ball = { name: 'ball', mass: 1, inertia: [0.016, 0.016, 0.016], com: [0, 500, 0], shape: { type: 'sphere', radius: 0.2 }, collides: false, drag: { normal: 0.5, axial: 0.5 } };
+  const fall = async (wind: number[]) => {
+    const core = await newCore(bench({ gravity: -G, bodies: [ball], joints: [], sceneExtra: { air: { density: 1.2, wind } } }));
+    return settle(core, 8);
+  };
+
+  it('slows a falling body to its terminal speed', async () => {
+    const s = await fall([0, 0, 0]);
+    expect(-s[8] / Math.sqrt((2 * G) / (1.2 * 0.5 * Math.PI * 0.04))).toBeCloseTo(1, 2);
+  });
+
+  it('carries it with the wind, each flow component dragging by its own speed (cross-flow)', async () => {
+    // Across the ball's axis (y) the area is 2r x 2r and the drag m du/dt = -c u^2 with u = wind - vx,
+    // c = rho Cd A / 2: u(t) = u0 / (1 + c u0 t).
+    const s = await fall([5, 0, 0]);
+    const c = 0.5 * 1.2 * 0.5 * (0.4 * 0.4);
+    expect((5 - s[7]) / (5 / (1 + c * 5 * 8))).toBeCloseTo(1, 2);
+  });
+
+  it('is absent unless the scene has air: the fall is free', async () => {
+    const core = await newCore(bench({ gravity: -G, bodies: [ball], joints: [] }));
+    const s = settle(core, 2);
+    expect(s[8] / (-G * 2)).toBeCloseTo(1, 6);
+  });
+});

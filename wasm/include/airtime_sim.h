@@ -110,6 +110,10 @@ int sim_add_contact_material(void);
 //     [4] axis-from body a, [5] axis-from body b, [6] axis-to body, [7] upper-body count k,
 //     [8..8+k) body indices of the upper body.
 int sim_set_water(void);
+// Air: quadratic drag on every body at its centre of mass, from its drag coefficients (the ones
+// water uses) and its shape's areas: across the long axis 2r x length, along it pi r^2. A posture's
+// C_dA is the sum over segments. io: [0] density (kg/m^3), [1..3] wind velocity (m/s).
+int sim_set_air(void);
 // io: [0] ankle-pitch dof left, [1] ankle-pitch dof right, [2] kp (rad per m of CoM error),
 //     [3] kd (rad per m/s), [4] max offset (rad), [5] heading body, [6] support body left,
 //     [7] support body right.

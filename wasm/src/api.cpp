@@ -23,6 +23,7 @@ int sim_add_joint(void) { return sim().addJoint(); }
 int sim_add_static(void) { return sim().addStatic(); }
 int sim_add_contact_material(void) { return sim().addContactMaterial(); }
 int sim_set_water(void) { return sim().setWater(); }
+int sim_set_air(void) { return sim().setAir(); }
 int sim_set_balance_config(void) { return sim().setBalanceConfig(); }
 int sim_set_self_collision(void) { return sim().setSelfCollision(); }
 int sim_add_grip(void) { return sim().addGrip(); }

@@ -111,6 +111,7 @@ void Simulation::destroyWorld() {
   fixedPairs_.clear();
   build_.clear();
   water_ = WaterConfig{};
+  air_ = AirConfig{};
   balance_ = BalanceConfig{};
   self_ = SelfCollisionConfig{};
   jointed_.clear();
@@ -374,6 +375,15 @@ int Simulation::addContactMaterial() {
   if (!(std::fabs(len - 1) < 1e-6)) return fail("contact material: the axis must be a unit vector");
   if (!(c.softErp >= 0 && c.softErp <= 1 && c.softCfm >= 0)) return fail("contact material: soft ERP in [0, 1], CFM >= 0");
   materials_[material * SIM_MAX_SURFACES + surface] = c;
+  return 0;
+}
+
+int Simulation::setAir() {
+  if (!world_ || finalized_) return fail("air must be set between sim_begin and sim_finalize");
+  if (!(io[0] > 0 && io[0] < 10)) return fail("air density must be in (0, 10) kg/m^3");
+  air_.enabled = true;
+  air_.density = io[0];
+  air_.wind = {io[1], io[2], io[3]};
   return 0;
 }
 
@@ -782,6 +792,20 @@ void Simulation::applyWater() {
   }
 }
 
+void Simulation::applyAir() {
+  const double half = 0.5 * air_.density;
+  for (Body& b : bodies_) {
+    const Vec3 v = toVec(dBodyGetLinearVel(b.id)) - air_.wind;
+    const Vec3 axis = rotate(bodyQuat(static_cast<int>(&b - bodies_.data())), b.localAxis);
+    const Vec3 va = axis * dot(v, axis);
+    const Vec3 vn = v - va;
+    const double areaNormal = 2 * b.radius * 2 * b.halfSpan;
+    const double areaAxial = 3.14159265358979323846 * b.radius * b.radius;
+    const Vec3 drag = vn * (-half * b.def.cdNormal * areaNormal * length(vn)) + va * (-half * b.def.cdAxial * areaAxial * length(va));
+    dBodyAddForce(b.id, drag.x, drag.y, drag.z);
+  }
+}
+
 // The lowest (side -1) or highest (side +1) world y of a body's collision shape.
 double Simulation::verticalExtent(const Body& b, int side) const {
   const int i = static_cast<int>(&b - bodies_.data());
@@ -960,6 +984,7 @@ int Simulation::step(int count) {
     for (Body& b : bodies_) b.touching = false;
     applyJointServos();
     if (water_.enabled) applyWater();
+    if (air_.enabled) applyAir();
     updateGrips();
     collide();
     if (solverIterations_ > 0) dWorldQuickStep(world_, dt_);

@@ -97,6 +97,12 @@ struct WaterConfig {
   std::vector<int> upperBody;
 };
 
+struct AirConfig {
+  bool enabled = false;
+  double density = 1.2;
+  Vec3 wind;
+};
+
 struct BalanceConfig {
   bool configured = false;
   int ankleDofL = -1, ankleDofR = -1;
@@ -140,6 +146,7 @@ class Simulation {
   int addContactMaterial();
   double* buildData() { return build_.empty() ? nullptr : build_.data(); }
   int setWater();
+  int setAir();
   int setBalanceConfig();
   int setSelfCollision();
   int addGrip();
@@ -188,6 +195,7 @@ class Simulation {
   int fail(const std::string& message);
   void applyJointServos();
   void applyWater();
+  void applyAir();
   void updateGrips();
   void engageGrip(int i, bool on);
   void updateMetrics(double dt);
@@ -222,6 +230,7 @@ class Simulation {
   std::vector<std::pair<int, int>> fixedPairs_;  // parent, child
   std::vector<double> build_;                   // sim_build_ptr()
   WaterConfig water_;
+  AirConfig air_;
   BalanceConfig balance_;
   SelfCollisionConfig self_;
   // Per body, a bit per body index joined to it by a joint (never in self-contact).

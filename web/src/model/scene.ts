@@ -87,6 +87,8 @@ export interface SceneDef {
   contactMaterials: ContactMaterialDef[];
   scenery: SceneryDef[];
   water?: WaterDef;
+  /** Air drag on every segment (see the core's sim_set_air); none: no drag in the air. */
+  air?: { density: number; wind: [number, number, number] };
   camera: { follow: string; offset: [number, number, number] };
 }
 
@@ -150,7 +152,7 @@ export function parseScene(file: string, text: string): SceneDef {
   root.header('airtime-scene', 1); // before the field check: a wrong kind of file should say so
   root.object([
     'format', 'version', 'id', 'name', 'sport', 'description', 'character', 'palette', 'physics', 'duration',
-    'placements', 'defaultPlacement', 'statics', 'contactMaterials', 'scenery', 'water', 'camera',
+    'placements', 'defaultPlacement', 'statics', 'contactMaterials', 'scenery', 'water', 'air', 'camera',
   ]);
   const pf = root.get('physics').object(['dt', 'gravity', 'contactErp', 'contactCfm', 'jointErp', 'maxSpeed', 'solverIterations']);
   const physics = {
@@ -266,6 +268,8 @@ export function parseScene(file: string, text: string): SceneDef {
       color: color(wf.opt('color'), '#2f7fb8'),
     };
   }
+  const af = root.opt('air')?.object(['density', 'wind']);
+  const air = af && { density: af.get('density').number(0.01, 5), wind: (af.opt('wind')?.vec(3) ?? [0, 0, 0]) as [number, number, number] };
   const cf = root.get('camera').object(['follow', 'offset']);
   return {
     id: root.get('id').string(),
@@ -281,6 +285,7 @@ export function parseScene(file: string, text: string): SceneDef {
     contactMaterials,
     scenery,
     water,
+    air,
     camera: { follow: cf.get('follow').string(), offset: cf.get('offset').vec(3) as [number, number, number] },
   };
 }

@@ -127,6 +127,10 @@ export class SimCore {
         character.bodyIndex(w.axisFrom[1]), character.bodyIndex(w.axisTo), upper.length, ...upper]);
       this.check(m._sim_set_water(), 'water');
     }
+    if (scene.air) {
+      this.put([scene.air.density, ...scene.air.wind]);
+      this.check(m._sim_set_air(), 'air');
+    }
     if (character.balance) {
       const b = character.balance;
       this.put([character.dofIndex(b.ankles[0]), character.dofIndex(b.ankles[1]), b.kp, b.kd, b.maxOffset,

@@ -43,6 +43,7 @@ export interface AirtimeModule {
   _sim_add_static(): number;
   _sim_add_contact_material(): number;
   _sim_set_water(): number;
+  _sim_set_air(): number;
   _sim_set_balance_config(): number;
   _sim_set_self_collision(): number;
   _sim_add_grip(): number;
