@@ -131,8 +131,9 @@ int sim_finalize(void);
 
 // --- Running. ---
 
-// io: [0] root x, [1] root y offset, [2] root z, [3] yaw (rad about +Y). Puts the character in its
-// zero pose at that placement, at rest, with controller state cleared and time 0.
+// io: [0] root x, [1] root y offset, [2] root z, [3] yaw (rad about +Y), [4] pitch (rad about the
+// character's left, +X before the yaw: + leans it forward, as a skier stands square to a slope).
+// Puts the character in its zero pose at that placement, at rest, controller state cleared, time 0.
 int sim_reset(void);
 // io: [0] duration (s), [1..1+n) target angle per dof (NaN keeps that dof's current target).
 // Each changed dof interpolates linearly from its current target value to the new one.

@@ -506,10 +506,11 @@ int Simulation::finalize() {
 int Simulation::reset() {
   if (!finalized_) return fail("sim_finalize was not called");
   const Vec3 place{io[0], io[1], io[2]};
-  const Quat yaw = axisAngle({0, 1, 0}, io[3]);
-  dQuaternion q = {yaw.w, yaw.x, yaw.y, yaw.z};
+  // With no pitch the turn is the yaw alone, bit for bit (no product with an identity quaternion).
+  const Quat turn = io[4] == 0 ? axisAngle({0, 1, 0}, io[3]) : axisAngle({0, 1, 0}, io[3]) * axisAngle({1, 0, 0}, io[4]);
+  dQuaternion q = {turn.w, turn.x, turn.y, turn.z};
   for (Body& b : bodies_) {
-    const Vec3 p = rotate(yaw, b.def.zeroPos) + place;
+    const Vec3 p = rotate(turn, b.def.zeroPos) + place;
     dBodySetPosition(b.id, p.x, p.y, p.z);
     dBodySetQuaternion(b.id, q);
     dBodySetLinearVel(b.id, 0, 0, 0);

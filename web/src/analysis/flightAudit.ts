@@ -63,8 +63,9 @@ export interface FlightWindow {
 }
 
 /**
- * Free flight: from the first frame after the last contact with the surroundings that comes
- * before the water, to the last frame before any segment reaches the water surface (or the end).
+ * Free flight. Over water: from the first frame after the last contact with the surroundings that
+ * comes before the water, to the last frame before any segment reaches the water surface (or the
+ * end). Without water (surfaceY null): the longest run of frames that touch nothing.
  */
 export function freeFlight(character: CharacterDef, frames: readonly TrajectoryFrame[], surfaceY: number | null): FlightWindow | null {
   const n = character.bodies.length;
@@ -76,6 +77,19 @@ export function freeFlight(character: CharacterDef, frames: readonly TrajectoryF
       return false;
     });
     if (wet < 0) wet = frames.length;
+  }
+  if (surfaceY === null) {
+    // No water to end it: the flight is the longest run of frames touching nothing.
+    let best: FlightWindow | null = null;
+    for (let k = 0, start = -1; k <= frames.length; k++) {
+      const free = k < frames.length && frames[k].touching.length === 0;
+      if (free && start < 0) start = k;
+      if (!free && start >= 0) {
+        if (k - 1 - start >= 2 && (!best || k - 1 - start > best.to - best.from)) best = { from: start, to: k - 1 };
+        start = -1;
+      }
+    }
+    return best;
   }
   let lastContact = -1;
   for (let k = 0; k < wet; k++) if (frames[k].touching.length > 0) lastContact = k;

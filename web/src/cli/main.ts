@@ -231,6 +231,42 @@ async function cmdAudit(args: string[]): Promise<number> {
   return 0;
 }
 
+/** The motion each scene is timed with, and the real-time factor it must reach (one core, headless). */
+const BENCH_MOTIONS: Record<string, { file: string; target: number }> = {
+  'platform-5m': { file: 'motions/dive-101b.json', target: 50 },
+  'aerials-site': { file: 'bench/aerials-jump.json', target: 25 },
+};
+
+async function benchScenes() {
+  const index = await loadIndex(nodeReader);
+  const rows = [];
+  for (const scene of index.scenes) {
+    const entry = BENCH_MOTIONS[scene.id];
+    if (!entry) throw new Error(`bench: no benchmark motion for scene "${scene.id}" (add one to BENCH_MOTIONS)`);
+    const motion = parseMotion(entry.file, await nodeReader(entry.file));
+    const core = new SimCore(await loadModuleNode(), await loadSceneBundle(nodeReader, scene.id, index));
+    runMotion(core, motion); // warm-up
+    const runs: number[] = [];
+    let simTime = 0;
+    for (let i = 0; i < 5; i++) {
+      const t0 = performance.now();
+      simTime = runMotion(core, motion).simTime;
+      runs.push((performance.now() - t0) / 1000);
+    }
+    runs.sort((x, y) => x - y);
+    rows.push({
+      scene: scene.id,
+      motion: entry.file,
+      simTime: Number(simTime.toFixed(3)),
+      bodies: core.bodyCount,
+      realtimeFactor: Number((simTime / runs[2]).toFixed(1)),
+      microsecondsPerStep: Number(((runs[2] / (simTime / core.dt)) * 1e6).toFixed(2)),
+      target: entry.target,
+    });
+  }
+  return rows;
+}
+
 async function cmdBench(): Promise<number> {
   const file = MODELS_DIR + 'motions/dive-101b.json';
   const motion = parseMotion(file, await readFile(file, 'utf8'));
@@ -262,6 +298,7 @@ async function cmdBench(): Promise<number> {
     optimizationEvent: `${last} (${motion.events[last].action})`,
     optimizationWallTime: Number(optimizations[1].toFixed(4)),
     targets: 'realtimeFactor >= 50; optimizationWallTime < 1 s',
+    scenes: await benchScenes(),
   };
   process.stdout.write(JSON.stringify(out, null, 2) + '\n');
   return 0;

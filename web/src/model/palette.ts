@@ -10,7 +10,9 @@ export type ParamEffect =
   | { kind: 'duration'; range: [number, number] }
   | { kind: 'balance'; range: [number, number] }
   | { kind: 'dofs'; dofs: Record<string, [number, number]> }
-  | { kind: 'gainScale'; dofs: string[]; range: [number, number] };
+  | { kind: 'gainScale'; dofs: string[]; range: [number, number] }
+  /** Metres along the placement's run (down an in-run): where a start action puts the character. */
+  | { kind: 'start'; range: [number, number] };
 
 export interface AxisDef {
   label: string;
@@ -53,6 +55,8 @@ export interface ResolvedAction {
   gainScale?: Float64Array;
   /** Per grip of the character: 1 hold, 0 let go, NaN keep. Undefined when the action sets none. */
   grips?: Float64Array;
+  /** Metres along the placement's run from its position (a 'start' effect). */
+  startOffset?: number;
 }
 
 const DEG = Math.PI / 180;
@@ -89,7 +93,13 @@ export function parsePalette(file: string, text: string, character: CharacterDef
       const af = f.get(key).object(['label', 'effects']);
       const effects = (af.opt('effects')?.array(0, 8) ?? []).map((ef): ParamEffect => {
         ef.object(['kind', 'range', 'dofs']);
-        const kind = ef.get('kind').oneOf(['duration', 'balance', 'dofs', 'gainScale'] as const);
+        const kind = ef.get('kind').oneOf(['duration', 'balance', 'dofs', 'gainScale', 'start'] as const);
+        if (kind === 'start') {
+          if (!f.has('placement')) ef.fail('a start effect needs the action to have a placement');
+          const range = ef.get('range').vec(2) as [number, number];
+          if (range.some((v) => v < 0 || v > 500)) ef.get('range').fail('start offsets must be within [0, 500] m');
+          return { kind, range };
+        }
         if (kind === 'duration') {
           const range = ef.get('range').vec(2) as [number, number];
           if (range.some((v) => v < 0 || v > 10)) ef.get('range').fail('durations must be within [0, 10] s');
@@ -152,10 +162,13 @@ export function parsePalette(file: string, text: string, character: CharacterDef
   };
 }
 
-export function checkPlacements(file: string, palette: PaletteDef, placements: Record<string, unknown>): void {
+export function checkPlacements(file: string, palette: PaletteDef, placements: Record<string, { run?: unknown }>): void {
   palette.actions.forEach((a, i) => {
     if (a.placement && !(a.placement in placements))
       throw new ModelError(file, `actions[${i}].placement`, `the scene has no placement "${a.placement}"`);
+    const starts = [...a.x.effects, ...a.y.effects].some((e) => e.kind === 'start');
+    if (starts && !placements[a.placement!].run)
+      throw new ModelError(file, `actions[${i}]`, `a start effect moves along placement "${a.placement}"'s run, and it has none`);
   });
 }
 
@@ -168,10 +181,12 @@ export function resolveAction(action: ActionDef, x: number, y: number, character
   let duration = action.duration;
   let balance = action.balance ? { ...action.balance } : undefined;
   let gainScale: Float64Array | undefined;
+  let startOffset: number | undefined;
   const apply = (axis: AxisDef, t: number) => {
     for (const e of axis.effects) {
       if (e.kind === 'duration') duration = lerp(e.range, t);
       else if (e.kind === 'balance') balance = { enabled: true, lateral: balance?.lateral ?? 0, forward: lerp(e.range, t) };
+      else if (e.kind === 'start') startOffset = lerp(e.range, t);
       else if (e.kind === 'dofs') for (const [id, r] of Object.entries(e.dofs)) targets[character.dofIndex(id)] = lerp(r, t) * DEG;
       else {
         gainScale ??= new Float64Array(character.dofs.length).fill(NaN);
@@ -188,5 +203,5 @@ export function resolveAction(action: ActionDef, x: number, y: number, character
       if (g.name in action.grips) grips![i] = action.grips[g.name] ? 1 : 0;
     });
   }
-  return { placement: action.placement, duration, targets, balance, gainScale, grips };
+  return { placement: action.placement, duration, targets, balance, gainScale, grips, startOffset };
 }

@@ -51,6 +51,10 @@ export interface PlacementDef {
   position: [number, number, number];
   /** Radians about +Y; 0 faces +Z. */
   yaw: number;
+  /** Radians about the character's left (+X before the yaw): + leans forward, square to a slope. */
+  pitch: number;
+  /** Unit direction a start action's offset moves the placement along (down an in-run). */
+  run?: [number, number, number];
 }
 
 export interface WaterDef {
@@ -97,6 +101,44 @@ const DEG = Math.PI / 180;
 export const MAX_SURFACES = 16;
 export const MAX_HEIGHT_SAMPLES = 65536;
 
+/**
+ * A profile drawn as a skier meets it: from `start` [z, y], `segments` of straight runs
+ * {length (m along the ground), slope (deg, + up as z grows)} and arcs {radius, to: the slope
+ * (deg) at the arc's end}, the slope carrying on from the segment before (the first starts at
+ * the first straight's slope, or 0). Arcs are drawn in 1 degree steps.
+ */
+function profileFromSegments(pf: Field): number[][] {
+  pf.object(['start', 'segments']);
+  let [z, y] = pf.get('start').vec(2);
+  const out: number[][] = [[z, y]];
+  let slope: number | undefined;
+  for (const sf of pf.get('segments').array(1)) {
+    sf.object(['length', 'slope', 'radius', 'to']);
+    if (sf.has('length')) {
+      const length = sf.get('length').positive();
+      slope = sf.get('slope').number(-89, 89) * DEG;
+      z += length * Math.cos(slope);
+      y += length * Math.sin(slope);
+      out.push([z, y]);
+    } else {
+      const radius = sf.get('radius').positive();
+      const to = sf.get('to').number(-89, 89) * DEG;
+      const from = slope ?? 0;
+      const steps = Math.max(1, Math.ceil(Math.abs(to - from) / DEG));
+      for (let k = 1; k <= steps; k++) {
+        // An arc of the given radius: each step runs radius * dTheta at the mean slope of the step.
+        const a = from + ((to - from) * (k - 0.5)) / steps;
+        const run = (radius * Math.abs(to - from)) / steps;
+        z += run * Math.cos(a);
+        y += run * Math.sin(a);
+        out.push([z, y]);
+      }
+      slope = to;
+    }
+  }
+  return out;
+}
+
 /** A height field given sample by sample: "size": [width, depth], "heights": rows of columns. */
 function heightGrid(f: Field, thickness: number): HeightGrid {
   const [width, depth] = f.get('size').vec(2);
@@ -121,9 +163,12 @@ function sweptProfile(f: Field, thickness: number): { grid: HeightGrid; midZ: nu
   if (!(width > 0)) f.get('size').fail('width must be positive');
   if (!(spacing >= 0.01)) f.get('size').fail(`the sample spacing must be at least 0.01 m, got ${spacing}`);
   const pf = f.get('profile');
-  const points = pf.array(2).map((p) => p.vec(2));
+  const points = Array.isArray(pf.value) ? pf.array(2).map((p) => p.vec(2)) : profileFromSegments(pf);
   points.forEach((p, i) => {
-    if (i > 0 && !(p[0] > points[i - 1][0])) pf.array()[i].fail(`z must increase along the profile (${p[0]} after ${points[i - 1][0]})`);
+    if (i > 0 && !(p[0] > points[i - 1][0])) {
+      const where = Array.isArray(pf.value) ? pf.array()[i] : pf.get('segments');
+      where.fail(`z must increase along the profile (${p[0].toFixed(3)} after ${points[i - 1][0].toFixed(3)})`);
+    }
   });
   const z0 = points[0][0], z1 = points[points.length - 1][0];
   const rows = Math.round((z1 - z0) / spacing) + 1;
@@ -167,8 +212,15 @@ export function parseScene(file: string, text: string): SceneDef {
   const placements: Record<string, PlacementDef> = {};
   const plf = root.get('placements');
   for (const key of plf.keys()) {
-    const p = plf.get(key).object(['position', 'yaw']);
-    placements[key] = { position: p.get('position').vec(3) as [number, number, number], yaw: p.get('yaw').number(-360, 360) * DEG };
+    const p = plf.get(key).object(['position', 'yaw', 'pitch', 'run']);
+    const run = p.opt('run')?.vec(3) as [number, number, number] | undefined;
+    if (run && Math.abs(Math.hypot(...run) - 1) > 1e-6) p.get('run').fail('must be a unit vector');
+    placements[key] = {
+      position: p.get('position').vec(3) as [number, number, number],
+      yaw: p.get('yaw').number(-360, 360) * DEG,
+      pitch: (p.opt('pitch')?.number(-80, 80) ?? 0) * DEG,
+      run,
+    };
   }
   if (Object.keys(placements).length === 0) plf.fail('needs at least one placement');
   const defaultPlacement = root.get('defaultPlacement').string();

@@ -150,16 +150,18 @@ export class SimCore {
   }
 
   /** Back to time 0: the zero pose at a scene placement, at rest. */
-  reset(placement = this.bundle.scene.defaultPlacement): void {
+  reset(placement = this.bundle.scene.defaultPlacement, along = 0): void {
     const pl = this.bundle.scene.placements[placement];
     if (!pl) throw new SimError(`scene ${this.bundle.scene.id} has no placement "${placement}"`);
-    this.put([...pl.position, pl.yaw]);
+    const run = pl.run ?? [0, 0, 0];
+    this.put(along === 0 ? pl.position : pl.position.map((p, k) => p + run[k] * along));
+    this.put([pl.yaw, pl.pitch], 3);
     this.check(this.m._sim_reset(), 'reset');
   }
 
   /** Tells the controllers about an action, effective from the current step. */
   apply(action: ResolvedAction): void {
-    if (action.placement && this.stepCount === 0) this.reset(action.placement);
+    if (action.placement && this.stepCount === 0) this.reset(action.placement, action.startOffset ?? 0);
     this.io[0] = action.duration;
     this.put(action.targets, 1);
     this.check(this.m._sim_set_targets(), 'set targets');
