@@ -8,7 +8,9 @@ import { rotate } from '../web/src/analysis/geometry';
 import { loadSceneBundle, type SceneBundle } from '../web/src/model/bundle';
 import type { Motion } from '../web/src/model/motion';
 import { nodeReader } from '../web/src/model/nodeReader';
-import { runMotion } from '../web/src/sim/runMotion';
+import { durationSteps, runMotion } from '../web/src/sim/runMotion';
+import { Take } from '../web/src/sim/Take';
+import { judgeRun } from '../web/src/sports';
 import { newCore } from './helpers';
 
 const G = 9.81;
@@ -111,5 +113,14 @@ describe('the aerials site', async () => {
     const flight = auditFlight(c, frames, null)!;
     expect(flight.fall).toBeLessThan(G * 0.99);
     expect(flight.horizontalDrift).toBeGreaterThan(0.2);
+  });
+
+  it('is judged the same from the page\'s take as from the CLI\'s run', async () => {
+    const core = await newCore(bundle);
+    const cli = judgeRun(bundle, runMotion(core, JUMP, { trajectory: true }))!;
+    const take = new Take(core, durationSteps(core, JUMP));
+    take.simulate(JUMP.events);
+    expect(cli.summary).toMatch(/in the air/);
+    expect(take.judge()).toEqual(cli);
   });
 });

@@ -1,7 +1,7 @@
 // The aerials judge on hand-made jumps: rotations, twists, poses and contacts built here, so its
 // reading of the code grammar (research notes 2.1-2.3) is checked independently of the simulator.
 import { describe, expect, it } from 'vitest';
-import { aerialsDD, judgeAerials, type AerialsBodies, type AerialsSample } from '../web/src/judge/aerialsJudge';
+import { aerialsDD, judgeAerials, type AerialsBodies, type AerialsSample } from '../web/src/sports/aerials/aerialsJudge';
 
 type Q = [number, number, number, number];
 const axisAngle = (axis: [number, number, number], a: number): Q => [axis[0] * Math.sin(a / 2), axis[1] * Math.sin(a / 2), axis[2] * Math.sin(a / 2), Math.cos(a / 2)];

@@ -1,8 +1,8 @@
 // The dive judge on hand-made trajectories: rotations and poses built here, so its counting and
 // position rules are checked independently of the simulator.
 import { describe, expect, it } from 'vitest';
-import { degreeOfDifficulty5m, type Group, type Position } from '../web/src/judge/difficulty';
-import { diveCode, judgeDive, type JudgeBodies, type JudgeSample } from '../web/src/judge/diveJudge';
+import { degreeOfDifficulty5m, type Group, type Position } from '../web/src/sports/diving/difficulty';
+import { diveCode, judgeDive, type JudgeBodies, type JudgeSample } from '../web/src/sports/diving/diveJudge';
 
 type Q = [number, number, number, number]; // x y z w
 const axisAngle = (axis: [number, number, number], a: number): Q => [axis[0] * Math.sin(a / 2), axis[1] * Math.sin(a / 2), axis[2] * Math.sin(a / 2), Math.cos(a / 2)];
@@ -190,7 +190,7 @@ describe('degree of difficulty beyond the paper\'s dives', () => {
   ];
   for (const [code, dd, why] of table) {
     it(`${code}: ${dd ?? 'none'} (${why})`, async () => {
-      const { parseDiveCode } = await import('../web/src/judge/difficulty');
+      const { parseDiveCode } = await import('../web/src/sports/diving/difficulty');
       const p = parseDiveCode(code)!;
       expect(degreeOfDifficulty5m(p.group, p.halfSomersaults, p.halfTwists, p.position)).toBe(dd);
     });
@@ -199,7 +199,7 @@ describe('degree of difficulty beyond the paper\'s dives', () => {
 
 describe('dive codes', () => {
   it('split into group, somersaults, twists and position', async () => {
-    const { parseDiveCode } = await import('../web/src/judge/difficulty');
+    const { parseDiveCode } = await import('../web/src/sports/diving/difficulty');
     expect(parseDiveCode('105B')).toEqual({ group: 'forward', halfSomersaults: 5, halfTwists: 0, position: 'B' });
     expect(parseDiveCode('5132D')).toEqual({ group: 'forward', halfSomersaults: 3, halfTwists: 2, position: 'D' });
     expect(parseDiveCode('407c')?.group).toBe('inward');

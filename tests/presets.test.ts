@@ -5,7 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { armLineAtHeadEntry, auditFlight, deepestSelfOverlap } from '../web/src/analysis/flightAudit';
 import { angleBetween, rotate } from '../web/src/analysis/geometry';
-import { judgeRun } from '../web/src/judge/judgeRun';
+import { judgeRun } from '../web/src/sports/diving/judgeRun';
 import { loadIndex } from '../web/src/model/bundle';
 import { nodeReader } from '../web/src/model/nodeReader';
 import { durationSteps, runMotion } from '../web/src/sim/runMotion';

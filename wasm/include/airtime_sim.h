@@ -159,6 +159,7 @@ double* sim_state_ptr(void);     // SIM_STATE_DOUBLES_PER_BODY * body count; fil
 void sim_write_state(void);
 int* sim_touch_ptr(void);        // per body 1 if touching a static this step; filled by sim_write_state
 int sim_touching_count(void);    // bodies that touched a static in the last step (no copy)
+int sim_touching_mask(void);     // the same bodies as bits (body i: bit i; SIM_MAX_BODIES <= 31)
 double* sim_dof_angle_ptr(void); // current joint angle per dof; filled by sim_write_dof_angles
 void sim_write_dof_angles(void);
 double* sim_dof_target_ptr(void);// current interpolated target per dof; filled by sim_write_dof_angles

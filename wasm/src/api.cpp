@@ -49,6 +49,7 @@ double* sim_state_ptr(void) { return sim().state(); }
 void sim_write_state(void) { sim().writeState(); }
 int* sim_touch_ptr(void) { return sim().touch(); }
 int sim_touching_count(void) { return sim().touchingCount(); }
+int sim_touching_mask(void) { return sim().touchingMask(); }
 double* sim_dof_angle_ptr(void) { return sim().dofAngles(); }
 void sim_write_dof_angles(void) { sim().writeDofAngles(); }
 double* sim_dof_target_ptr(void) { return sim().dofTargets(); }

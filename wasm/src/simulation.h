@@ -185,6 +185,11 @@ class Simulation {
     for (const Body& b : bodies_) n += b.touching ? 1 : 0;
     return n;
   }
+  int touchingMask() const {
+    int mask = 0;
+    for (size_t i = 0; i < bodies_.size(); ++i) mask |= bodies_[i].touching ? 1 << i : 0;
+    return mask;
+  }
   double* dofAngles() { return dofAngles_.data(); }
   double* dofTargets() { return dofTargets_.data(); }
   double* metrics() { return ctl_.metrics; }

@@ -16,7 +16,8 @@ import { ModelError } from '../model/check';
 import { motionFromLink, motionToLink } from '../model/link';
 import { MAX_MOTION_BYTES, parseMotion, serializeMotion, type Motion, type MotionEvent } from '../model/motion';
 import { fetchReader } from '../model/readers';
-import type { DiveVerdict } from '../judge/diveJudge';
+import { sportById, sportOf } from '../sports';
+import type { Verdict } from '../sports/sport';
 import { pickBest, planTiming, firstAffectedStep, DEFAULT_RANGE, DEFAULT_SAMPLES } from '../sim/optimizeTiming';
 import type { EntryMetrics } from '../sim/SimCore';
 import { SceneView, WebGLUnavailableError } from '../render/SceneView';
@@ -140,7 +141,7 @@ export class App {
   private finalHash: string | null = null;
   private takeHash: string | null = null;
   private takeCost: number | null = null;
-  private verdict: DiveVerdict | null = null;
+  private verdict: Verdict | null = null;
   private metrics: EntryMetrics | null = null;
   private takeName = 'untitled take';
   private motionDuration: number | undefined;
@@ -224,7 +225,9 @@ export class App {
     m.replaceChildren();
     m.appendChild(option('', 'New take (empty)'));
     this.index.motions.forEach((mo, i) => m.appendChild(option(String(i), mo.code ? `${mo.code} — ${mo.name}` : mo.name)));
-    this.gallery.build(this.index.motions.map((mo, i) => ({ index: i, file: mo.file, code: mo.code, name: mo.name })));
+    const sportOfScene = new Map(this.index.scenes.map((s) => [s.id, s.sport]));
+    this.gallery.build(this.index.motions.map((mo, i) => ({ index: i, file: mo.file, code: mo.code, name: mo.name, scene: mo.scene })),
+      (e) => (e.code ? sportById(sportOfScene.get(e.scene) ?? '')?.readCode(e.code) : undefined));
 
     // What to open: a share link in the URL wins, then the motion saved in this browser.
     let motion: Motion | undefined;
@@ -916,7 +919,8 @@ export class App {
     el.stateHash.textContent = this.takeHash ?? '';
     const v = this.verdict;
     const box = el.verdict;
-    if (!this.bundle?.scene.water) {
+    const sport = this.bundle ? sportOf(this.bundle) : undefined;
+    if (!sport) {
       box.hidden = true;
       return;
     }
@@ -936,29 +940,22 @@ export class App {
       box.className = 'verdict none';
       const s = document.createElement('span');
       s.className = 'verdict-note';
-      s.textContent = this.events.length ? 'no dive: the diver never left the platform' : 'empty take: press palette buttons to dive';
+      s.textContent = this.events.length ? sport.noVerdict : 'empty take: press the palette\'s buttons';
       box.appendChild(s);
       return;
     }
+    const view = sport.view(v);
     box.dataset.code = v.code;
-    box.className = 'verdict' + (v.entry?.headFirst ? ' good' : '');
+    box.className = 'verdict' + (view.good ? ' good' : '');
     const code = document.createElement('span');
     code.className = 'verdict-code';
     code.textContent = v.code;
     const name = document.createElement('span');
     name.className = 'verdict-name';
     name.textContent = v.name;
-    const parts: string[] = [];
-    parts.push(v.dd !== undefined ? `DD ${v.dd.toFixed(1)}` : 'no DD');
-    // The position rule's evidence: what was held, and for how long.
-    parts.push(`held tuck ${v.held.tuck.toFixed(2)} s, pike ${v.held.pike.toFixed(2)} s, straight ${(v.held.straightShare * 100).toFixed(0)} % of the flight`);
-    if (v.entry) {
-      parts.push(`entry ${v.entry.headFirst ? 'head first' : 'feet first'} ${v.entry.angleDeg.toFixed(0)}° from vertical`);
-      if (v.entry.cost !== undefined) parts.push(`cost ${v.entry.cost.toFixed(3)}`);
-    } else parts.push('no entry');
     const detail = document.createElement('span');
     detail.className = 'verdict-detail';
-    detail.textContent = parts.join(' · ');
+    detail.textContent = view.details.join(' · ');
     box.append(code, sep(), name, sep(), detail);
     box.title = v.summary;
   }

@@ -2,8 +2,8 @@
 // angular momentum drift and fall over the free flight, the deepest self-overlap, the arm line at
 // the head's entry. Shared by the CLI and the tests.
 import { armLineAtHeadEntry, auditFlight, deepestSelfOverlap, type ArmLine, type FlightAudit } from '../analysis/flightAudit';
-import { judgeRun } from '../judge/judgeRun';
-import type { DiveVerdict } from '../judge/diveJudge';
+import { judgeRun } from '../sports/diving/judgeRun';
+import type { DiveVerdict } from '../sports/diving/diveJudge';
 import type { SceneBundle } from '../model/bundle';
 import type { Motion } from '../model/motion';
 import { runMotion } from '../sim/runMotion';

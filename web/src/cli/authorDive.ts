@@ -13,7 +13,7 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { armLineAtHeadEntry, auditFlight, deepestSelfOverlap } from '../analysis/flightAudit';
 import { angleBetween, rotate, type V3 } from '../analysis/geometry';
-import { judgeRun } from '../judge/judgeRun';
+import { judgeRun } from '../sports/diving/judgeRun';
 import { loadSceneBundle } from '../model/bundle';
 import { parseMotion, serializeMotion, type MotionEvent } from '../model/motion';
 import { nodeReader } from '../model/nodeReader';

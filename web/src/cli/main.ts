@@ -15,8 +15,7 @@ import { nodeReader, MODELS_DIR } from '../model/nodeReader';
 import { loadModuleNode } from '../sim/loadModuleNode';
 import { runMotion, TRAJECTORY_DT, type RunResult } from '../sim/runMotion';
 import { SimCore } from '../sim/SimCore';
-import type { DiveVerdict } from '../judge/diveJudge';
-import { judgeRun } from '../judge/judgeRun';
+import { judgeRun, sportOf } from '../sports';
 import { evaluateTiming, firstAffectedStep, pickBest, planTiming, DEFAULT_RANGE, DEFAULT_SAMPLES } from '../sim/optimizeTiming';
 import { MotionPlayer } from '../sim/MotionPlayer';
 import { durationSteps } from '../sim/runMotion';
@@ -100,23 +99,6 @@ function summary(result: RunResult, wallTime: number) {
   return out;
 }
 
-const round3 = (x: number) => Number(x.toFixed(3));
-
-function judgeJson(v: DiveVerdict) {
-  return {
-    code: v.code,
-    name: v.name,
-    dd: v.dd ?? null,
-    group: v.group,
-    halfSomersaults: v.halfSomersaults,
-    halfTwists: v.halfTwists,
-    position: v.position,
-    held: { tuck: round3(v.held.tuck), pike: round3(v.held.pike), straight: round3(v.held.straight), straightShare: round3(v.held.straightShare) },
-    entry: v.entry && { headFirst: v.entry.headFirst, angleDeg: Number(v.entry.angleDeg.toFixed(2)), cost: v.entry.cost ?? null },
-    summary: v.summary,
-  };
-}
-
 function trajectoryJson(bundle: SceneBundle, result: RunResult): string {
   const { character, scene } = bundle;
   const doc = {
@@ -137,12 +119,15 @@ async function cmdSim(args: string[]): Promise<number> {
   const { motion, source } = await readMotionArg(positional[0]);
   const bundle = await loadSceneBundle(nodeReader, motion.scene);
   const trajectoryOut = flags.get('trajectory');
-  // The judge reads the 10 ms trajectory, so diving runs always record it.
-  const { result, wallTime } = await simulate(bundle, motion, source, trajectoryOut !== undefined || bundle.scene.water !== undefined);
+  // A sport's judge reads the 10 ms trajectory, so runs of a judged sport always record it.
+  const sport = sportOf(bundle);
+  const { result, wallTime } = await simulate(bundle, motion, source, trajectoryOut !== undefined || sport !== undefined);
   if (trajectoryOut) await writeFile(trajectoryOut, trajectoryJson(bundle, result));
   const out = summary(result, wallTime);
-  const verdict = judgeRun(bundle, result);
-  if (bundle.scene.water) out.judge = verdict ? judgeJson(verdict) : null;
+  if (sport) {
+    const verdict = judgeRun(bundle, result);
+    out.judge = verdict ? sport.toJson(verdict) : null;
+  }
   process.stdout.write(JSON.stringify(out) + '\n');
   return result.blownUp ? 3 : 0;
 }

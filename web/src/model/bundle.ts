@@ -15,7 +15,8 @@ export interface SceneBundle {
 }
 
 export interface ModelIndex {
-  scenes: { id: string; file: string; name: string }[];
+  /** `sport` repeats the scene file's, so the gallery can read every preset's code before any scene loads. */
+  scenes: { id: string; file: string; name: string; sport: string }[];
   motions: { file: string; scene: string; name: string; code?: string }[];
 }
 
@@ -26,8 +27,8 @@ export async function loadIndex(read: ModelReader): Promise<ModelIndex> {
   root.header('airtime-index', 1);
   root.object(['format', 'version', 'scenes', 'motions']);
   const scenes = root.get('scenes').array(1).map((f) => {
-    f.object(['id', 'file', 'name']);
-    return { id: f.get('id').string(), file: f.get('file').string(), name: f.get('name').string() };
+    f.object(['id', 'file', 'name', 'sport']);
+    return { id: f.get('id').string(), file: f.get('file').string(), name: f.get('name').string(), sport: f.get('sport').string(40) };
   });
   const motions = root.get('motions').array().map((f: Field) => {
     f.object(['file', 'scene', 'name', 'code']);
@@ -42,6 +43,7 @@ export async function loadSceneBundle(read: ModelReader, sceneId: string, index?
   if (!entry) throw new ModelError(INDEX_FILE, 'scenes', `no scene "${sceneId}" (scenes: ${idx.scenes.map((s) => s.id).join(', ')})`);
   const scene = parseScene(entry.file, await read(entry.file));
   if (scene.id !== sceneId) throw new ModelError(entry.file, 'id', `is "${scene.id}", but the index lists it as "${sceneId}"`);
+  if (scene.sport !== entry.sport) throw new ModelError(entry.file, 'sport', `is "${scene.sport}", but the index lists the scene as "${entry.sport}"`);
   const character = parseCharacter(scene.character, await read(scene.character));
   checkSceneAgainstCharacter(entry.file, scene, character);
   const palette = parsePalette(scene.palette, await read(scene.palette), character);

@@ -227,6 +227,11 @@ export class SimCore {
   }
 
   /** Bodies that touched the surroundings in the last step. */
+  /** The bodies that touched the surroundings in the last step, body i as bit i. */
+  get touchingMask(): number {
+    return this.m._sim_touching_mask();
+  }
+
   get touchingCount(): number {
     return this.m._sim_touching_count();
   }

@@ -1,5 +1,5 @@
 // A take: one simulated run of a motion, kept as saved states every `snapshotEvery` steps, a
-// render frame and a contact flag for every step. An edit resimulates from the nearest saved state
+// render frame and a contact mask for every step. An edit resimulates from the nearest saved state
 // before its first changed event instead of from zero; the playhead can scrub the whole run; the
 // dive judge reads the recorded poses. A take is also played live (online authoring): `advance`
 // steps it a little at a time and `press` records an event at the current step.
@@ -7,8 +7,8 @@
 // A saved state at step k holds the events of step k (MotionPlayer's rule), so an edit resumes from
 // the latest saved state strictly before its first changed step, and replaying the edited events
 // from there gives the same bits as a run from zero.
-import type { DiveVerdict } from '../judge/diveJudge';
-import { judgeRecord } from '../judge/judgeRun';
+import { sportOf } from '../sports';
+import type { Verdict } from '../sports/sport';
 import type { MotionEvent } from '../model/motion';
 import { FRAME_FLOATS_PER_BODY } from './abi';
 import { MotionPlayer } from './MotionPlayer';
@@ -28,8 +28,8 @@ export class Take {
   private readonly snapshots = new Map<number, Uint8Array>();
   /** frames[k]: the pose after k steps (frames[0]: before any step). */
   private readonly frames: Float32Array;
-  /** contacts[k]: 1 when a body touched the surroundings in step k. */
-  private readonly contacts: Uint8Array;
+  /** touching[k]: the bodies that touched the surroundings in step k, body i as bit i. */
+  private readonly touching: Int32Array;
   /** costs[k]: the entry cost integrated up to step k (replays show it as it was). */
   private readonly costs: Float64Array;
   private framesValid = 0;
@@ -46,7 +46,7 @@ export class Take {
   ) {
     this.player = new MotionPlayer(core);
     this.frames = new Float32Array((durationSteps + 1) * core.bodyCount * FRAME_FLOATS_PER_BODY);
-    this.contacts = new Uint8Array(durationSteps + 1);
+    this.touching = new Int32Array(durationSteps + 1);
     this.costs = new Float64Array(durationSteps + 1);
   }
 
@@ -135,7 +135,7 @@ export class Take {
       this.player.advanceRun(1, this.durationSteps);
       const k = core.stepCount;
       core.readFrame(this.frames, k * this.stride);
-      this.contacts[k] = core.touchingCount > 0 ? 1 : 0;
+      this.touching[k] = core.touchingMask;
       this.costs[k] = core.entryCost;
       this.framesValid = k + 1;
     }
@@ -238,16 +238,19 @@ export class Take {
     return this.costs[Math.max(0, Math.min(step, this.framesValid - 1))];
   }
 
-  /** The dive judge's verdict on the simulated part of the take (null outside diving scenes). */
-  judge(): DiveVerdict | null {
-    return judgeRecord(this.core.bundle, {
+  /** The scene's sport's verdict on the simulated part of the take (null without a sport module). */
+  judge(): Verdict | null {
+    const bundle = this.core.bundle;
+    const sport = sportOf(bundle);
+    if (!sport) return null;
+    return sport.judge(bundle, {
       dt: this.core.dt,
       steps: this.framesValid - 1,
       bodyCount: this.core.bodyCount,
       pose: (k) => this.frame(k),
       stride: FRAME_FLOATS_PER_BODY,
-      contact: (k) => this.contacts[k] === 1,
-    }, this.core.entryMetrics());
+      touching: (k) => this.touching[k],
+    }, bundle.scene.water ? this.core.entryMetrics() : undefined);
   }
 
 }

@@ -67,6 +67,7 @@ export interface AirtimeModule {
   _sim_write_state(): void;
   _sim_touch_ptr(): number;
   _sim_touching_count(): number;
+  _sim_touching_mask(): number;
   _sim_dof_angle_ptr(): number;
   _sim_write_dof_angles(): void;
   _sim_dof_target_ptr(): number;

@@ -24,8 +24,9 @@ export interface RunResult {
   trajectory?: TrajectoryFrame[];
   /** Seconds between trajectory frames. */
   trajectoryDt: number;
-  /** With the trajectory: per step k, 1 when a body touched the surroundings in the step ending at k. */
-  contacts?: Uint8Array;
+  /** With the trajectory: per step k, the bodies that touched the surroundings in the step ending
+   *  at k, body i as bit i. */
+  touching?: Int32Array;
 }
 
 export function durationSteps(core: SimCore, motion: Motion): number {
@@ -50,12 +51,12 @@ export function runMotion(core: SimCore, motion: Motion, options: { trajectory?:
     trajectory!.push({ t: Number((core.stepCount * core.dt).toFixed(6)), touching, bodies });
   };
   // With a trajectory, the run goes one step at a time to record every step's contact.
-  const contacts = trajectory ? new Uint8Array(total + 1) : undefined;
+  const touchMasks = trajectory ? new Int32Array(total + 1) : undefined;
   if (trajectory) sample();
   while (!player.finished(total)) {
     player.advanceRun(trajectory ? 1 : 1000, total);
     if (!trajectory) continue;
-    contacts![core.stepCount] = core.touchingCount > 0 ? 1 : 0;
+    touchMasks![core.stepCount] = core.touchingMask;
     if (core.stepCount % sampleEvery === 0) sample();
   }
   const result: RunResult = {
@@ -65,7 +66,7 @@ export function runMotion(core: SimCore, motion: Motion, options: { trajectory?:
     blownUp: core.blownUp,
     trajectory,
     trajectoryDt: sampleEvery * core.dt,
-    contacts,
+    touching: touchMasks,
   };
   if (core.blownUp) result.error = core.blowUpMessage()!;
   if (core.bundle.scene.water) result.entry = core.entryMetrics();

@@ -1,8 +1,7 @@
-// The preset gallery: the index's dives listed by FINA number with their names and 5 m degree of
-// difficulty (from the code, via parseDiveCode / diveName / degreeOfDifficulty5m). Choosing one
-// loads and plays it. Built with createElement/textContent only.
-import { degreeOfDifficulty5m, parseDiveCode } from '../judge/difficulty';
-import { diveName } from '../judge/diveJudge';
+// The preset gallery: the index's presets listed by their codes with names and degree of
+// difficulty, each read by its scene's sport module (sport.readCode). Choosing one loads and plays
+// it. Built with createElement/textContent only.
+import type { GalleryReading } from '../sports/sport';
 
 export interface GalleryEntry {
   /** Index into the model index's motion list. */
@@ -10,6 +9,7 @@ export interface GalleryEntry {
   file: string;
   code?: string;
   name: string;
+  scene: string;
 }
 
 export interface GalleryItem extends GalleryEntry {
@@ -18,27 +18,18 @@ export interface GalleryItem extends GalleryEntry {
   group: string;
 }
 
-const GROUPS = ['forward', 'back', 'reverse', 'inward', 'twisting'];
+/** Reads a preset's code through its sport; undefined for no code or one its sport does not know. */
+export type CodeReader = (entry: GalleryEntry) => GalleryReading | undefined;
 
-/** Sort key: by group digit then number ("101B" < "105B" < "201A" < "5132D"); no code last. */
-function sortKey(code: string | undefined): string {
-  return code ? code.toUpperCase().padStart(5, '0') : 'zzzzz';
-}
-
-export function galleryItems(entries: GalleryEntry[]): GalleryItem[] {
+export function galleryItems(entries: GalleryEntry[], read: CodeReader): GalleryItem[] {
   return entries
-    .map((e): GalleryItem => {
-      const parts = e.code ? parseDiveCode(e.code) : undefined;
-      if (!parts) return { ...e, title: e.name, group: 'other' };
-      return {
-        ...e,
-        code: e.code!.toUpperCase(),
-        title: diveName(parts.group, parts.halfSomersaults, parts.halfTwists, parts.position),
-        dd: degreeOfDifficulty5m(parts.group, parts.halfSomersaults, parts.halfTwists, parts.position),
-        group: parts.halfTwists > 0 ? 'twisting' : parts.group,
-      };
-    })
-    .sort((a, b) => (sortKey(a.code) < sortKey(b.code) ? -1 : sortKey(a.code) > sortKey(b.code) ? 1 : 0));
+    .map((e) => ({ e, r: read(e) }))
+    .map(({ e, r }) => ({
+      item: r ? { ...e, code: r.code, title: r.title, dd: r.dd, group: r.group } : { ...e, title: e.name, group: 'other' },
+      key: r ? r.sortKey : '~' + e.name,
+    }))
+    .sort((a, b) => (a.key < b.key ? -1 : a.key > b.key ? 1 : 0))
+    .map(({ item }) => item);
 }
 
 export class Gallery {
@@ -55,7 +46,7 @@ export class Gallery {
     const head = document.createElement('header');
     head.className = 'gallery-head';
     const h = document.createElement('h2');
-    h.textContent = 'Dive gallery';
+    h.textContent = 'Preset gallery';
     this.count = document.createElement('span');
     this.count.className = 'gallery-count';
     const close = document.createElement('button');
@@ -66,19 +57,19 @@ export class Gallery {
     head.append(h, this.count, close);
     const note = document.createElement('p');
     note.className = 'gallery-note';
-    note.textContent = 'The paper’s 5 m platform dives. Choose one to load and play it; then edit it like any take.';
+    note.textContent = 'The paper’s motions, by sport. Choose one to load and play it; then edit it like any take.';
     this.list = document.createElement('ol');
     this.list.className = 'gallery-list';
     root.append(head, note, this.list);
   }
 
-  build(entries: GalleryEntry[]): void {
+  build(entries: GalleryEntry[], read: CodeReader): void {
     this.list.replaceChildren();
-    const items = galleryItems(entries);
+    const items = galleryItems(entries, read);
     this.count.textContent = `${items.length} preset${items.length === 1 ? '' : 's'}`;
     let lastGroup = '';
     for (const it of items) {
-      if (it.group !== lastGroup && GROUPS.includes(it.group)) {
+      if (it.group !== lastGroup && it.group !== 'other') {
         lastGroup = it.group;
         const g = document.createElement('li');
         g.className = 'gallery-group';
@@ -99,7 +90,8 @@ export class Gallery {
       name.textContent = it.title;
       const dd = document.createElement('span');
       dd.className = 'gallery-dd mono';
-      dd.textContent = it.dd !== undefined ? `DD ${it.dd.toFixed(1)}` : '';
+      // One decimal where the table has one (diving's 1.3), two where it has two (aerials' 2.05).
+      dd.textContent = it.dd !== undefined ? `DD ${it.dd.toFixed(Number.isInteger(Math.round(it.dd * 100) / 10) ? 1 : 2)}` : '';
       b.append(code, name, dd);
       b.title = `${it.name} (${it.file})`;
       b.addEventListener('click', () => this.onChoose(it.index));

@@ -17,7 +17,7 @@
 // next `step`, so in steady state nothing is allocated per frame. Other frames (load, seek, ...) do
 // not answer a step.
 import type { Motion, MotionEvent } from '../model/motion';
-import type { DiveVerdict } from '../judge/diveJudge';
+import type { Verdict } from '../sports/sport';
 import type { EntryMetrics } from '../sim/SimCore';
 
 export const PROTOCOL_VERSION = 2;
@@ -149,7 +149,7 @@ export interface TakeMsg {
   blownUp: boolean;
   error?: string;
   metrics: EntryMetrics;
-  verdict: DiveVerdict | null;
+  verdict: Verdict | null;
   /** The step the resimulation started from (its nearest saved state). */
   resumedFrom: number;
   /** Wall time of the resimulation, ms. */
@@ -196,7 +196,7 @@ export interface FinishedMsg {
   stepCount: number;
   blownUp: boolean;
   metrics: EntryMetrics;
-  verdict: DiveVerdict | null;
+  verdict: Verdict | null;
 }
 
 export interface StateBeforeReplyMsg {

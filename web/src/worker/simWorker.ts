@@ -11,7 +11,7 @@
 import { loadSceneBundle, type ModelReader } from '../model/bundle';
 import { ModelError } from '../model/check';
 import { checkMotionActions, type Motion, type MotionEvent } from '../model/motion';
-import type { DiveVerdict } from '../judge/diveJudge';
+import type { Verdict } from '../sports/sport';
 import type { AirtimeModule } from '../sim/abi';
 import { durationSteps } from '../sim/runMotion';
 import { SimCore, type EntryMetrics } from '../sim/SimCore';
@@ -46,7 +46,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
   let finishedSent = false;
   let blownUpSent = false;
   /** The verdict on the finished take, computed once per take. */
-  let verdict: DiveVerdict | null | undefined;
+  let verdict: Verdict | null | undefined;
   /** Entry metrics of the take's end (what the core reports), cached per take change. */
   let endMetrics: EntryMetrics = NO_METRICS;
   let endMetricsAt = -1;
@@ -136,7 +136,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     );
   };
 
-  const judge = (): DiveVerdict | null => {
+  const judge = (): Verdict | null => {
     if (verdict === undefined) {
       try {
         verdict = sim!.take.judge();

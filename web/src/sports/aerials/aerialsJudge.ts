@@ -16,7 +16,7 @@
 // - Landing, from what touches the snow in the first second after touchdown: only the skis,
 //   landed; a forearm, a hand drag; the pelvis, torso or upper arms with the skier upright again
 //   at the end of that second, a back slap; anything else (the head, or still down), a fall.
-import { angleBetween, dot, rotate, type V3 } from '../analysis/geometry';
+import { angleBetween, dot, rotate, type V3 } from '../../analysis/geometry';
 
 export interface AerialsSample {
   t: number;

@@ -1,0 +1,48 @@
+// Freestyle aerial skiing as a sport module: the aerials judge, its verdict panel, the gallery's
+// reading of jump codes (bLTL...) and the CLI's verdict JSON.
+import type { Sport } from '../sport';
+import { aerialsDD, type AerialsVerdict } from './aerialsJudge';
+import { judgeAerialsRecord } from './aerialsRun';
+
+const WORDS: Record<string, string> = { L: 'layout', T: 'tuck', P: 'pike', H: 'half', F: 'full', dF: 'double full' };
+const round3 = (x: number) => Number(x.toFixed(3));
+
+export const aerials: Sport<AerialsVerdict> = {
+  id: 'aerials',
+  judge: (bundle, record) => judgeAerialsRecord(bundle, record),
+  view(v) {
+    const details = [
+      v.dd !== undefined ? `DD ${v.dd.toFixed(2)}` : 'no published DD',
+      `${v.airtime.toFixed(2)} s in the air`,
+      ...v.flips.map((f, i) => `flip ${i + 1}: ${WORDS[f.position]}${Math.abs(f.twistDeg) >= 90 ? `, twist ${Math.abs(f.twistDeg).toFixed(0)}°` : ''}`),
+      v.landing ?? 'still in the air',
+    ];
+    return { good: v.landing === 'landed', details };
+  },
+  noVerdict: 'no jump: the skier never left the snow',
+  readCode(code) {
+    const m = /^([bf])((?:dF|[LTPFH]){1,3})$/.exec(code);
+    if (!m) return undefined;
+    const letters = m[2].match(/dF|[LTPFH]/g)!;
+    return {
+      code,
+      title: `${m[1] === 'b' ? 'back' : 'front'} ${letters.map((l) => WORDS[l]).join('-')}`,
+      dd: aerialsDD(m[1] as 'b' | 'f', letters),
+      group: `${letters.length} flip${letters.length > 1 ? 's' : ''}`,
+      sortKey: `${letters.length}${m[1]}${m[2]}`,
+    };
+  },
+  toJson: (v) => ({
+    code: v.code,
+    name: v.name,
+    dd: v.dd ?? null,
+    direction: v.direction,
+    flips: v.flips.map((f) => ({ letter: f.letter, position: f.position, twistDeg: round3(f.twistDeg) })),
+    rotationDeg: round3(v.rotationDeg),
+    takeoffTime: v.takeoffTime,
+    touchdownTime: v.touchdownTime,
+    airtime: round3(v.airtime),
+    landing: v.landing,
+    summary: v.summary,
+  }),
+};

@@ -1,0 +1,49 @@
+// Diving as a sport module: the dive judge, its verdict panel, the gallery's reading of FINA codes
+// and the CLI's verdict JSON.
+import type { Sport } from '../sport';
+import { degreeOfDifficulty5m, parseDiveCode } from './difficulty';
+import { diveName, type DiveVerdict } from './diveJudge';
+import { judgeRecord } from './judgeRun';
+
+const GROUPS = ['forward', 'back', 'reverse', 'inward', 'twisting'];
+const round3 = (x: number) => Number(x.toFixed(3));
+
+export const diving: Sport<DiveVerdict> = {
+  id: 'diving',
+  judge: judgeRecord,
+  view(v) {
+    const details: string[] = [v.dd !== undefined ? `DD ${v.dd.toFixed(1)}` : 'no DD'];
+    // The position rule's evidence: what was held, and for how long.
+    details.push(`held tuck ${v.held.tuck.toFixed(2)} s, pike ${v.held.pike.toFixed(2)} s, straight ${(v.held.straightShare * 100).toFixed(0)} % of the flight`);
+    if (v.entry) {
+      details.push(`entry ${v.entry.headFirst ? 'head first' : 'feet first'} ${v.entry.angleDeg.toFixed(0)}° from vertical`);
+      if (v.entry.cost !== undefined) details.push(`cost ${v.entry.cost.toFixed(3)}`);
+    } else details.push('no entry');
+    return { good: v.entry?.headFirst ?? false, details };
+  },
+  noVerdict: 'no dive: the diver never left the platform',
+  readCode(code) {
+    const p = parseDiveCode(code);
+    if (!p) return undefined;
+    return {
+      code: code.toUpperCase(),
+      title: diveName(p.group, p.halfSomersaults, p.halfTwists, p.position),
+      dd: degreeOfDifficulty5m(p.group, p.halfSomersaults, p.halfTwists, p.position),
+      group: p.halfTwists > 0 ? 'twisting' : p.group,
+      // By group digit then number: "101B" < "105B" < "201A" < "5132D".
+      sortKey: `${GROUPS.indexOf(p.halfTwists > 0 ? 'twisting' : p.group)}${code.toUpperCase().padStart(5, '0')}`,
+    };
+  },
+  toJson: (v) => ({
+    code: v.code,
+    name: v.name,
+    dd: v.dd ?? null,
+    group: v.group,
+    halfSomersaults: v.halfSomersaults,
+    halfTwists: v.halfTwists,
+    position: v.position,
+    held: { tuck: round3(v.held.tuck), pike: round3(v.held.pike), straight: round3(v.held.straight), straightShare: round3(v.held.straightShare) },
+    entry: v.entry && { headFirst: v.entry.headFirst, angleDeg: Number(v.entry.angleDeg.toFixed(2)), cost: v.entry.cost ?? null },
+    summary: v.summary,
+  }),
+};

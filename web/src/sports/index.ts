@@ -1,0 +1,27 @@
+// The sport modules by the id scene files name; the one place that lists them.
+import type { SceneBundle } from '../model/bundle';
+import type { RunResult } from '../sim/runMotion';
+import { aerials } from './aerials';
+import { diving } from './diving';
+import { recordOfRun } from './record';
+import type { Sport, Verdict } from './sport';
+
+const SPORTS: Record<string, Sport<any>> = { [diving.id]: diving, [aerials.id]: aerials }; // eslint-disable-line @typescript-eslint/no-explicit-any
+
+export const SPORT_IDS = Object.keys(SPORTS);
+
+/** The module of a scene's sport; undefined for a sport with none yet (nothing to judge). */
+export function sportOf(bundle: SceneBundle): Sport | undefined {
+  return SPORTS[bundle.scene.sport];
+}
+
+export function sportById(id: string): Sport | undefined {
+  return SPORTS[id];
+}
+
+/** The verdict on a runMotion result recorded with its trajectory, by the scene's sport. */
+export function judgeRun(bundle: SceneBundle, result: RunResult): Verdict | null {
+  const sport = sportOf(bundle);
+  const record = recordOfRun(bundle, result);
+  return sport && record ? sport.judge(bundle, record, result.entry) : null;
+}

@@ -1,0 +1,41 @@
+// A sport module: what a scene's sport adds to the sport-neutral core, page and CLI, through one
+// small interface (as three.js's physics adapters put many engines behind one). The judge, the
+// verdict panel's reading of a verdict, the gallery's reading of a preset's code, and how the CLI
+// prints a verdict. Registered in sports/index.ts by the id scene files name.
+import type { SceneBundle } from '../model/bundle';
+import type { EntryMetrics } from '../sim/SimCore';
+import type { RunRecord } from './record';
+
+/** What every sport's verdict has: the code, its name, one line, and the DD where one is known. */
+export interface Verdict {
+  code: string;
+  name: string;
+  summary: string;
+  dd?: number;
+}
+
+export interface GalleryReading {
+  /** The code as the gallery shows it ("101B", "bLTL"). */
+  code: string;
+  title: string;
+  dd?: number;
+  /** The gallery's section. */
+  group: string;
+  /** Orders presets within the gallery. */
+  sortKey: string;
+}
+
+export interface Sport<V extends Verdict = Verdict> {
+  id: string;
+  /** The verdict on a recorded run, from its poses and contacts (and the core's sensors); null when
+   *  there is nothing to judge (the character never left the ground). */
+  judge(bundle: SceneBundle, record: RunRecord, sensors: EntryMetrics | undefined): V | null;
+  /** The verdict panel beside the code and name: a good result, and the evidence, part by part. */
+  view(verdict: V): { good: boolean; details: string[] };
+  /** The panel's note when the run has no verdict. */
+  noVerdict: string;
+  /** A preset's code read for the gallery; undefined when it is not this sport's code. */
+  readCode(code: string): GalleryReading | undefined;
+  /** The verdict as `airtime sim` prints it (JSON). */
+  toJson(verdict: V): unknown;
+}
