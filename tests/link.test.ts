@@ -3,7 +3,7 @@
 import { deflateSync, strToU8 } from 'fflate';
 import { describe, expect, it } from 'vitest';
 import { INFLATE_SLICE, inflateCapped, motionFromLink, motionToLink } from '../web/src/model/link';
-import { MAX_MOTION_BYTES } from '../web/src/model/motion';
+import { MAX_MOTION_BYTES, serializeMotion } from '../web/src/model/motion';
 import { loadMotion, PRESET_DIVE } from './helpers';
 
 /** Deflate turns one input byte into at most this many output bytes (RFC 1951 length codes). */
@@ -41,5 +41,17 @@ describe('the link inflater', () => {
   it('round-trips a preset through a link', () => {
     const motion = loadMotion(PRESET_DIVE);
     expect(motionFromLink(motionToLink(motion, 'https://example.org/airtime/'))).toEqual(motion);
+  });
+
+  it('carries exactly the deflated motion, base64url without padding', () => {
+    const motion = loadMotion(PRESET_DIVE);
+    const data = motionToLink(motion, 'https://example.org/').split('#motion=')[1];
+    expect(data).toMatch(/^[A-Za-z0-9_-]+$/);
+    // Decoded independently (Node's Buffer), the link's bytes are the deflated JSON, no more, no less.
+    const bytes = Buffer.from(data, 'base64url');
+    const json = JSON.stringify(JSON.parse(serializeMotion(motion))); // the link's compact form
+    expect(new TextDecoder().decode(inflateCapped(new Uint8Array(bytes), MAX_MOTION_BYTES))).toBe(json);
+    expect([...bytes]).toEqual([...deflateSync(strToU8(json), { level: 9 })]);
+    expect(Buffer.from(bytes).toString('base64url')).toBe(data);
   });
 });

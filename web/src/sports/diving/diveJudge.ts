@@ -22,6 +22,7 @@
 //   not hold a position: its verdict says so and, like a failed dive, it has no DD.
 // - Entry: head first when the head is below the feet at the water; the angle is the body axis'
 //   (mid-feet to head) angle from vertical at first touch.
+import { angleBetween, dot, rotate as rotateBy, type V3 } from '../../analysis/geometry';
 import { degreeOfDifficulty5m, type Group, type Position } from './difficulty';
 
 export interface JudgeBodies {
@@ -75,16 +76,10 @@ export interface DiveVerdict {
   summary: string;
 }
 
-type V3 = [number, number, number];
 const DEG = 180 / Math.PI;
 
-function rotate(b: ArrayLike<number>, at: number, v: V3): V3 {
-  const x = b[at + 3], y = b[at + 4], z = b[at + 5], w = b[at + 6];
-  const tx = 2 * (y * v[2] - z * v[1]), ty = 2 * (z * v[0] - x * v[2]), tz = 2 * (x * v[1] - y * v[0]);
-  return [v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)];
-}
-const dot = (a: V3, b: V3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const angleBetween = (a: V3, b: V3) => Math.acos(Math.max(-1, Math.min(1, dot(a, b) / Math.sqrt(dot(a, a) * dot(b, b)))));
+/** v turned by the orientation of the body whose sample starts at `at` (position 3, quaternion 4). */
+const rotate = (b: ArrayLike<number>, at: number, v: V3): V3 => rotateBy(b, at + 3, v);
 const pos = (b: ArrayLike<number>, at: number): V3 => [b[at], b[at + 1], b[at + 2]];
 
 const HALF = '½';
