@@ -312,9 +312,10 @@ test('the gallery lists the presets by number with names and DD; playing one sho
   const items = page.locator('.gallery-item');
   const idx = await index(page);
   await expect(items).toHaveCount(idx.motions.length);
-  expect(idx.motions.length).toBe(26); // the paper's platform dives but 303B and 407C (README)
+  // The paper's platform dives but 303B and 407C (README), beside the other sports' presets.
+  expect(idx.motions.filter((m) => m.scene === 'platform-5m').length).toBe(26);
   const codes = await items.evaluateAll((els) => els.map((e) => e.getAttribute('data-code')));
-  expect([...codes].sort()).toEqual(idx.motions.map((m) => m.code!.toUpperCase()).sort());
+  expect([...codes].sort()).toEqual(idx.motions.map((m) => m.code!).sort());
   await expect(page.locator('.gallery-item[data-code="101B"]')).toContainText('forward dive pike');
   await expect(page.locator('.gallery-item[data-code="101B"]')).toContainText('DD 1.3');
   for (const code of ['105B', '201B']) {

@@ -5,13 +5,14 @@
 import { describe, expect, it } from 'vitest';
 import { auditFlight, momentumOf } from '../web/src/analysis/flightAudit';
 import { rotate } from '../web/src/analysis/geometry';
-import { loadSceneBundle, type SceneBundle } from '../web/src/model/bundle';
+import { loadIndex, loadSceneBundle, type SceneBundle } from '../web/src/model/bundle';
 import type { Motion } from '../web/src/model/motion';
 import { nodeReader } from '../web/src/model/nodeReader';
 import { durationSteps, runMotion } from '../web/src/sim/runMotion';
 import { Take } from '../web/src/sim/Take';
 import { judgeRun } from '../web/src/sports';
-import { newCore } from './helpers';
+import type { AerialsVerdict } from '../web/src/sports/aerials/aerialsJudge';
+import { loadMotion, newCore } from './helpers';
 
 const G = 9.81;
 const SLOPE = 25 * Math.PI / 180;
@@ -123,4 +124,35 @@ describe('the aerials site', async () => {
     expect(cli.summary).toMatch(/in the air/);
     expect(take.judge()).toEqual(cli);
   });
+});
+
+describe('the aerials presets', async () => {
+  const bundle = await loadSceneBundle(nodeReader, 'aerials-site');
+  const c = bundle.character;
+  const core = await newCore(bundle);
+  const index = await loadIndex(nodeReader);
+  const presets = index.motions.filter((m) => m.scene === 'aerials-site');
+
+  it('are in the index, each under its code', () => {
+    expect(presets.length).toBeGreaterThan(0);
+    for (const p of presets) expect(p.file).toBe(`motions/aerial-${p.code}.json`);
+  });
+
+  for (const preset of presets) {
+    it(`${preset.code}: is judged as its code, lands on the skis and rides away standing`, () => {
+      const motion = loadMotion(preset.file);
+      const result = runMotion(core, motion, { trajectory: true });
+      const verdict = judgeRun(bundle, result) as AerialsVerdict;
+      expect(result.blownUp).toBe(false);
+      expect(verdict.code).toBe(preset.code);
+      expect(verdict.landing).toBe('landed');
+      const last = result.trajectory!.at(-1)!;
+      const up = rotate(last.bodies.flat(), c.bodyIndex('torso') * 13 + 3, [0, 1, 0]);
+      expect(up[1]).toBeGreaterThan(Math.cos(30 * Math.PI / 180));
+      expect(last.touching.sort()).toEqual([c.bodyIndex('ski_l'), c.bodyIndex('ski_r')]);
+      const take = new Take(core, durationSteps(core, motion));
+      take.simulate(motion.events);
+      expect(take.judge()).toEqual(verdict);
+    });
+  }
 });

@@ -227,3 +227,15 @@ describe('air', () => {
     expect(s[8] / (-G * 2)).toBeCloseTo(1, 6);
   });
 });
+
+describe('a body that does not collide', () => {
+  it('passes through the ground (ODE pairs geoms when either side wants it: its category is empty)', async () => {
+    const ghost = { ...sphere('ghost', 1, 0.001, [0, 0.5, 0], false), shape: { type: 'sphere', radius: RADIUS } };
+    const solid = { ...sphere('solid', 1, 0.001, [1, 0.5, 0], true), shape: { type: 'sphere', radius: RADIUS } };
+    const core = await newCore(bench({ gravity: -G, bodies: [ghost, solid], joints: [], statics: [{ name: 'ground', shape: 'plane', normal: [0, 1, 0], offset: 0, friction: 1 }] }));
+    core.step(500);
+    const s = readAll(core);
+    expect(s[1]).toBeLessThan(-2); // fell through
+    expect(s[13 + 1]).toBeCloseTo(RADIUS, 2); // rests on the ground
+  });
+});

@@ -223,7 +223,9 @@ int Simulation::addBody() {
     default:
       return fail("unknown shape kind");
   }
-  dGeomSetCategoryBits(body.geom, kCharacterCategory);
+  // ODE pairs two geoms when either one's collide bits meet the other's category, so a body that
+  // touches nothing must show no category either (the statics collide with the character's).
+  dGeomSetCategoryBits(body.geom, d.collides ? kCharacterCategory : 0);
   dGeomSetCollideBits(body.geom, d.collides ? kStaticCategory : 0);
   dGeomSetData(body.geom, reinterpret_cast<void*>(static_cast<intptr_t>(bodies_.size())));
   bodies_.push_back(body);

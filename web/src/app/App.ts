@@ -98,7 +98,7 @@ export class App {
     eventDetail: $('event-detail'), play: $<HTMLButtonElement>('btn-play'), reset: $<HTMLButtonElement>('btn-reset'),
     retime: $<HTMLButtonElement>('btn-retime'), retimeStatus: $('retime-status'),
     undo: $<HTMLButtonElement>('btn-undo'), redo: $<HTMLButtonElement>('btn-redo'), clear: $<HTMLButtonElement>('btn-clear'),
-    del: $<HTMLButtonElement>('btn-delete'), speed: $<HTMLSelectElement>('speed'), motions: $<HTMLSelectElement>('motion-select'),
+    del: $<HTMLButtonElement>('btn-delete'), speed: $<HTMLSelectElement>('speed'), motions: $<HTMLSelectElement>('motion-select'), scenes: $<HTMLSelectElement>('scene-select'),
     galleryBtn: $<HTMLButtonElement>('btn-gallery'), gallery: $('gallery'),
     exportTake: $<HTMLButtonElement>('btn-export'), importTake: $<HTMLInputElement>('import-file'),
     share: $<HTMLButtonElement>('btn-share'), sharePanel: $('share-panel'), shareLink: $<HTMLInputElement>('share-link'),
@@ -221,6 +221,8 @@ export class App {
       this.showError(`Could not load the model index: ${errText(err)}`, false);
       return;
     }
+    const sc = this.el.scenes;
+    sc.replaceChildren(...this.index.scenes.map((s) => option(s.id, `${s.name} (${s.sport})`)));
     const m = this.el.motions;
     m.replaceChildren();
     m.appendChild(option('', 'New take (empty)'));
@@ -268,9 +270,11 @@ export class App {
         this.timeline.setPalette(bundle.palette);
         this.view?.build(bundle);
         this.el.sceneName.textContent = bundle.scene.name;
+        this.el.scenes.value = bundle.scene.id;
       }
     } catch (err) {
       this.showError(errText(err), false);
+      this.el.scenes.value = this.bundle?.scene.id ?? '';
       this.ready = this.workerHasSim;
       this.updateButtons();
       return;
@@ -1184,6 +1188,11 @@ export class App {
     el.speed.addEventListener('change', () => this.setSpeed(Number(el.speed.value)));
     el.optSamples.value = String(DEFAULT_SAMPLES);
     el.optRange.value = String(DEFAULT_RANGE);
+    el.scenes.addEventListener('change', () => {
+      if (!this.index) return;
+      this.el.motions.value = '';
+      void this.loadScene(el.scenes.value, undefined, undefined, false, -1);
+    });
     el.motions.addEventListener('change', () => {
       const v = el.motions.value;
       if (!this.index) return;
