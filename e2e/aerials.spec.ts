@@ -33,9 +33,10 @@ test('a preset jump from the gallery plays to the CLI\'s hash and shows the aeri
   const item = page.locator(`.gallery-item[data-code="${preset.code}"]`);
   await expect(item).toContainText(cli.judge.name);
   await item.click();
-  expect(await waitForHash(page)).toBe(cli.stateHash);
+  // The verdict comes with the new take (the empty dive take's hash is on screen until then).
   const verdict = page.locator('#judge-verdict');
-  await expect(verdict).toHaveAttribute('data-code', preset.code!, { timeout: 30_000 });
+  await expect(verdict).toHaveAttribute('data-code', preset.code!, { timeout: 60_000 });
+  expect(await waitForHash(page)).toBe(cli.stateHash);
   await expect(verdict).toContainText(cli.judge.landing);
   await expect(verdict).toContainText('s in the air');
 });

@@ -2,6 +2,7 @@
 // character touches, optional water, where the character starts, and what only the eye sees.
 import type { CharacterDef } from './character';
 import { Field, ModelError, parseJson } from './check';
+import { detCos, detSin } from './detmath';
 
 interface StaticCommon {
   name: string;
@@ -105,7 +106,8 @@ export const MAX_HEIGHT_SAMPLES = 65536;
  * A profile drawn as a skier meets it: from `start` [z, y], `segments` of straight runs
  * {length (m along the ground), slope (deg, + up as z grows)} and arcs {radius, to: the slope
  * (deg) at the arc's end}, the slope carrying on from the segment before (the first starts at
- * the first straight's slope, or 0). Arcs are drawn in 1 degree steps.
+ * the first straight's slope, or 0). Arcs are drawn in 1 degree steps. The trigonometry is
+ * detmath's, so the browser and Node sample the same heights to the bit.
  */
 function profileFromSegments(pf: Field): number[][] {
   pf.object(['start', 'segments']);
@@ -117,8 +119,8 @@ function profileFromSegments(pf: Field): number[][] {
     if (sf.has('length')) {
       const length = sf.get('length').positive();
       slope = sf.get('slope').number(-89, 89) * DEG;
-      z += length * Math.cos(slope);
-      y += length * Math.sin(slope);
+      z += length * detCos(slope);
+      y += length * detSin(slope);
       out.push([z, y]);
     } else {
       const radius = sf.get('radius').positive();
@@ -129,8 +131,8 @@ function profileFromSegments(pf: Field): number[][] {
         // An arc of the given radius: each step runs radius * dTheta at the mean slope of the step.
         const a = from + ((to - from) * (k - 0.5)) / steps;
         const run = (radius * Math.abs(to - from)) / steps;
-        z += run * Math.cos(a);
-        y += run * Math.sin(a);
+        z += run * detCos(a);
+        y += run * detSin(a);
         out.push([z, y]);
       }
       slope = to;
