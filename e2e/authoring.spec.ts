@@ -10,7 +10,7 @@ import { choosePreset, cliSim, HASH_RE, info, openApp, PRESET } from './helpers'
 
 const DT = 0.002;
 const preset = (): Motion => parseMotion(PRESET, readFileSync(PRESET, 'utf8'));
-type Index = { motions: { file: string; code?: string; name: string }[] };
+type Index = { motions: { file: string; scene: string; code?: string; name: string }[] };
 /** The index the page is served (the build's copy of public/models). */
 const index = async (page: Page): Promise<Index> => (await page.request.get('/models/index.json')).json();
 

@@ -8,6 +8,7 @@ import { rotate } from '../web/src/analysis/geometry';
 import { loadIndex, loadSceneBundle, type SceneBundle } from '../web/src/model/bundle';
 import type { Motion } from '../web/src/model/motion';
 import { nodeReader } from '../web/src/model/nodeReader';
+import { optimizeMotion } from '../web/src/cli/main';
 import { durationSteps, runMotion } from '../web/src/sim/runMotion';
 import { Take } from '../web/src/sim/Take';
 import { judgeRun } from '../web/src/sports';
@@ -155,4 +156,19 @@ describe('the aerials presets', async () => {
       expect(take.judge()).toEqual(verdict);
     });
   }
+
+  it('bL: the timing optimizer moves the landing press to a landing no worse, whose cost a full run confirms', async () => {
+    const motion = loadMotion('motions/aerial-bL.json');
+    const landing = motion.events.findIndex((e) => e.action === 'landing');
+    const { result } = await optimizeMotion(core, motion, landing, 0.3, 11);
+    expect(result.best).toBeDefined();
+    expect(result.previous.cost).not.toBeNull();
+    expect(result.best!.cost!).toBeLessThanOrEqual(result.previous.cost!);
+    // The cost is the body axis against the hill's normal at touchdown (+1 for another contact).
+    const check = { ...motion, events: motion.events.map((e, i) => (i === landing ? { ...e, t: result.best!.t } : e)) };
+    runMotion(core, check);
+    const t = core.touchdown()!;
+    expect(t.windowClosed).toBe(true);
+    expect((t.axisErrorDeg * Math.PI) / 180 + (t.otherContact ? 1 : 0)).toBe(result.best!.cost);
+  });
 });

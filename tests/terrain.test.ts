@@ -239,3 +239,50 @@ describe('a body that does not collide', () => {
     expect(s[13 + 1]).toBeCloseTo(RADIUS, 2); // rests on the ground
   });
 });
+
+describe('the touchdown sensor', () => {
+  // A sole with a mast welded 1 m above it, dropped from rest tilted 10 degrees; a loose "hand"
+  // above it lands 0.1 s later. The sensor sees the flight, the touchdown, the mast's angle to the
+  // ground's normal and the other body's contact in the window.
+  const rig = (hand: boolean) => {
+    const b = bench({
+      gravity: -G,
+      bodies: [
+        { name: 'sole', mass: 2, inertia: [0.02, 0.03, 0.02], com: [0, 1.25, 0], shape: { type: 'box', size: [0.3, 0.05, 0.3] } },
+        { ...sphere('top', 0.5, 0.001, [0, 2.25, 0], false), shape: { type: 'sphere', radius: RADIUS } },
+        ...(hand ? [{ ...sphere('hand', 0.5, 0.001, [1, 1.3, 0], true), shape: { type: 'sphere', radius: RADIUS } }] : []),
+      ],
+      joints: [{ name: 'mast', type: 'fixed', parent: 'sole', child: 'top', anchor: [0, 1.25, 0] }],
+      statics: [{ name: 'ground', shape: 'plane', normal: [0, 1, 0], offset: 0, friction: 1 }],
+      sceneExtra: { touchdown: { bodyAxis: { from: ['sole', 'sole'], to: 'top' }, landing: ['sole'], minAir: 0.3, window: 1 } },
+    });
+    b.scene.placements.start.pitch = 10 * Math.PI / 180;
+    return b;
+  };
+
+  it('records the landing: time, air time and the body axis against the normal of the ground', async () => {
+    const core = await newCore(rig(false));
+    core.reset();
+    // The placement turns the rig about the origin: the sole's centre comes to 1.25 cos 10° and its
+    // lowest corner half its depth and height lower.
+    const a = 10 * Math.PI / 180;
+    const drop = 1.25 * Math.cos(a) - (0.15 * Math.sin(a) + 0.025 * Math.cos(a));
+    core.step(300);
+    const t = core.touchdown()!;
+    expect(t.time).toBeCloseTo(Math.sqrt((2 * drop) / G), 2);
+    expect(t.airtime).toBeCloseTo(t.time, 6); // in the air from the start
+    expect(t.axisErrorDeg).toBeCloseTo(10, 0);
+    expect(t.otherContact).toBe(false);
+    core.step(600);
+    expect(core.touchdown()!.windowClosed).toBe(true);
+  });
+
+  it('flags another body touching within the window after touchdown', async () => {
+    const core = await newCore(rig(true));
+    core.reset();
+    core.step(800); // past the window: 0.49 s + 1 s
+    const t = core.touchdown()!;
+    expect(t.otherContact).toBe(true);
+    expect(t.windowClosed).toBe(true);
+  });
+});

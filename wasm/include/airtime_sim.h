@@ -118,6 +118,23 @@ int sim_set_air(void);
 //     [3] kd (rad per m/s), [4] max offset (rad), [5] heading body, [6] support body left,
 //     [7] support body right.
 int sim_set_balance_config(void);
+// A touchdown sensor, computed inside the step: after at least `min air` seconds with nothing of
+// the character touching the surroundings, the first step in which a landing body touches records
+// the time, the air time before it, and the angle between the body axis (from the midpoint of two
+// bodies to a third) and the contact normal under the landing bodies; then, for `window` seconds,
+// whether any other body touched (a hand, the back: not a clean landing).
+// io: [0] axis-from a, [1] axis-from b, [2] axis-to, [3] min air (s), [4] window (s),
+//     [5] landing body count k, [6..6+k) landing bodies.
+int sim_set_touchdown_sensor(void);
+// SIM_SENSOR_COUNT doubles, updated every step (part of snapshots when the sensor is set).
+#define SIM_SENSOR_TOUCHDOWN_TIME 0 /* -1 before */
+#define SIM_SENSOR_AIRTIME 1        /* seconds without contact before it */
+#define SIM_SENSOR_AXIS_ERROR 2     /* rad between the body axis and the contact normal */
+#define SIM_SENSOR_OTHER_CONTACT 3  /* 1 when a non-landing body touched within the window */
+#define SIM_SENSOR_WINDOW_CLOSED 4  /* 1 once the window after touchdown has passed */
+#define SIM_SENSOR_COUNT 8
+double* sim_sensor_ptr(void);
+
 // Makes segments that no joint connects collide with each other.
 // io: [0] friction mu, [1] soft ERP, [2] soft CFM.
 int sim_set_self_collision(void);

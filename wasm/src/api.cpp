@@ -26,6 +26,8 @@ int sim_set_water(void) { return sim().setWater(); }
 int sim_set_air(void) { return sim().setAir(); }
 int sim_set_balance_config(void) { return sim().setBalanceConfig(); }
 int sim_set_self_collision(void) { return sim().setSelfCollision(); }
+int sim_set_touchdown_sensor(void) { return sim().setTouchdownSensor(); }
+double* sim_sensor_ptr(void) { return sim().sensors(); }
 int sim_add_grip(void) { return sim().addGrip(); }
 int sim_finalize(void) { return sim().finalize(); }
 

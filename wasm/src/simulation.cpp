@@ -114,6 +114,8 @@ void Simulation::destroyWorld() {
   air_ = AirConfig{};
   balance_ = BalanceConfig{};
   self_ = SelfCollisionConfig{};
+  touchdown_ = TouchdownConfig{};
+  touchdownState_ = TouchdownState{};
   jointed_.clear();
   grips_.clear();
   gripState_.clear();
@@ -435,6 +437,30 @@ int Simulation::setBalanceConfig() {
   return 0;
 }
 
+int Simulation::setTouchdownSensor() {
+  if (!world_ || finalized_) return fail("sensors must be set between sim_begin and sim_finalize");
+  const int nb = static_cast<int>(bodies_.size());
+  TouchdownConfig c;
+  c.axisFromA = static_cast<int>(io[0]);
+  c.axisFromB = static_cast<int>(io[1]);
+  c.axisTo = static_cast<int>(io[2]);
+  c.minAir = io[3];
+  c.window = io[4];
+  const int k = static_cast<int>(io[5]);
+  for (int b : {c.axisFromA, c.axisFromB, c.axisTo})
+    if (b < 0 || b >= nb) return fail("touchdown sensor: axis body out of range");
+  if (!(c.minAir >= 0 && c.window >= 0)) return fail("touchdown sensor: times must not be negative");
+  if (k < 1 || k > nb) return fail("touchdown sensor: needs 1 to body-count landing bodies");
+  for (int i = 0; i < k; ++i) {
+    const int b = static_cast<int>(io[6 + i]);
+    if (b < 0 || b >= nb) return fail("touchdown sensor: landing body out of range");
+    c.landing |= 1u << b;
+  }
+  c.enabled = true;
+  touchdown_ = c;
+  return 0;
+}
+
 int Simulation::setSelfCollision() {
   if (!world_ || finalized_) return fail("self-collision must be set between sim_begin and sim_finalize");
   SelfCollisionConfig c;
@@ -498,7 +524,7 @@ int Simulation::finalize() {
   // Snapshot layout: header, per body (pos 3, q 4, R 12, lvel 3, avel 3), per dof (5), controller.
   const size_t size = 4 * sizeof(uint32_t) + bodies_.size() * 25 * sizeof(double) +
                       dofs_.size() * 5 * sizeof(double) + grips_.size() * sizeof(GripState) +
-                      sizeof(ControllerState);
+                      sizeof(ControllerState) + (touchdown_.enabled ? sizeof(TouchdownState) : 0);
   snapshot_.assign(size, 0);
   finalized_ = true;
   io[0] = 0; io[1] = 0; io[2] = 0; io[3] = 0;
@@ -531,6 +557,7 @@ int Simulation::reset() {
     gripState_[i] = GripState{};
   }
   ctl_ = ControllerState{};
+  touchdownState_ = TouchdownState{};
   blowUp_[0] = blowUp_[1] = blowUp_[2] = 0;
   dRandSetSeed(0);
   return 0;
@@ -941,6 +968,13 @@ void Simulation::collide() {
       if (row >= 0 && st.surface >= 0 && materials_[row * SIM_MAX_SURFACES + st.surface].set)
         material = &materials_[row * SIM_MAX_SURFACES + st.surface];
       mu = material ? material->muAcross : st.mu;
+      if (touchdown_.enabled && (touchdown_.landing >> pair.first & 1u))
+        for (int i = 0; i < n; ++i) {
+          // ODE's normal points from the second geom (the static) into the first: up, out of the ground.
+          touchdownState_.normal[0] += geoms[i].normal[0];
+          touchdownState_.normal[1] += geoms[i].normal[1];
+          touchdownState_.normal[2] += geoms[i].normal[2];
+        }
       erp = material ? material->softErp : contactErp_;
       cfm = material ? material->softCfm : contactCfm_;
     }
@@ -1006,8 +1040,41 @@ int Simulation::step(int count) {
       break;
     }
     updateMetrics(dt_);
+    if (touchdown_.enabled) updateTouchdown();
   }
   return ctl_.status;
+}
+
+void Simulation::updateTouchdown() {
+  TouchdownState& s = touchdownState_;
+  double* out = s.out;
+  bool any = false, landing = false, other = false;
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    if (!bodies_[i].touching) continue;
+    any = true;
+    if (touchdown_.landing >> i & 1u) landing = true;
+    else other = true;
+  }
+  if (out[SIM_SENSOR_TOUCHDOWN_TIME] < 0) {
+    if (!any) {
+      if (s.airSince < 0) s.airSince = ctl_.time - dt_;  // the step that just ended touched nothing
+    } else {
+      if (landing && s.airSince >= 0 && ctl_.time - s.airSince >= touchdown_.minAir) {
+        out[SIM_SENSOR_TOUCHDOWN_TIME] = ctl_.time;
+        out[SIM_SENSOR_AIRTIME] = ctl_.time - s.airSince;
+        const Vec3 axis = bodyPos(touchdown_.axisTo) - (bodyPos(touchdown_.axisFromA) + bodyPos(touchdown_.axisFromB)) * 0.5;
+        const Vec3 n{s.normal[0], s.normal[1], s.normal[2]};
+        const double len = length(axis) * length(n);
+        out[SIM_SENSOR_AXIS_ERROR] = len > 0 ? std::acos(std::max(-1.0, std::min(1.0, dot(axis, n) / len))) : 0;
+        if (other) out[SIM_SENSOR_OTHER_CONTACT] = 1;
+      }
+      s.airSince = -1;
+    }
+  } else if (out[SIM_SENSOR_WINDOW_CLOSED] == 0) {
+    if (other) out[SIM_SENSOR_OTHER_CONTACT] = 1;
+    if (ctl_.time >= out[SIM_SENSOR_TOUCHDOWN_TIME] + touchdown_.window - 1e-9) out[SIM_SENSOR_WINDOW_CLOSED] = 1;
+  }
+  s.normal[0] = s.normal[1] = s.normal[2] = 0;
 }
 
 void Simulation::writeFrame() {
@@ -1075,6 +1142,7 @@ void Simulation::transferState(size_t& at) {
   }
   for (GripState& g : gripState_) field(g);
   field(ctl_);
+  if (touchdown_.enabled) field(touchdownState_);
 }
 
 int Simulation::saveSnapshot() {

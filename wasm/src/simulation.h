@@ -1,6 +1,7 @@
-// The simulation: one ODE world holding one character, its static surroundings and optional water.
+// The simulation: one ODE world holding one character, its static surroundings and media.
 // Everything that happens inside a step lives here: PD servos, pose interpolation, the balance
-// controller, contacts, water forces, the entry metric and blow-up detection.
+// controller, contacts and contact materials, water and air forces, the sensors (the entry metric,
+// touchdown) and blow-up detection.
 #pragma once
 #include <ode/ode.h>
 
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "airtime_sim.h"
 #include "vecmath.h"
 
 namespace airtime {
@@ -124,6 +126,22 @@ struct ControllerState {
   int32_t reserved = 0;
 };
 
+// The touchdown sensor's configuration; its state (TouchdownState) is in snapshots when set.
+struct TouchdownConfig {
+  bool enabled = false;
+  int axisFromA = -1, axisFromB = -1, axisTo = -1;
+  double minAir = 0.3, window = 1;
+  uint32_t landing = 0;  // body i: bit i
+};
+
+// Doubles only: the sensor outputs (sim_sensor_ptr), the start of the current contact-free
+// stretch (-1 while touching), and the contact normal summed under the landing bodies this step.
+struct TouchdownState {
+  double out[SIM_SENSOR_COUNT] = {-1, 0, 0, 0, 0, 0, 0, 0};
+  double airSince = -1;
+  double normal[3] = {0, 0, 0};
+};
+
 // A grip's state in snapshots: doubles first (the joint's anchors in each body frame), then flags.
 struct GripState {
   double anchorA[3] = {0, 0, 0}, anchorB[3] = {0, 0, 0};
@@ -149,6 +167,8 @@ class Simulation {
   int setAir();
   int setBalanceConfig();
   int setSelfCollision();
+  int setTouchdownSensor();
+  double* sensors() { return touchdownState_.out; }
   int addGrip();
   int finalize();
 
@@ -204,6 +224,7 @@ class Simulation {
   void updateGrips();
   void engageGrip(int i, bool on);
   void updateMetrics(double dt);
+  void updateTouchdown();
   double verticalExtent(const Body& b, int side) const;
   bool checkBlownUp();
   bool blowUp(int reason, size_t body, double value);
@@ -238,6 +259,8 @@ class Simulation {
   AirConfig air_;
   BalanceConfig balance_;
   SelfCollisionConfig self_;
+  TouchdownConfig touchdown_;
+  TouchdownState touchdownState_;
   // Per body, a bit per body index joined to it by a joint (never in self-contact).
   std::vector<uint32_t> jointed_;
   std::vector<Grip> grips_;

@@ -58,6 +58,18 @@ export interface PlacementDef {
   run?: [number, number, number];
 }
 
+export interface TouchdownDef {
+  /** The body axis compared with the ground's normal at touchdown: from the midpoint of two bodies to a third. */
+  axisFrom: [string, string];
+  axisTo: string;
+  /** The bodies a landing is made on (the skis). */
+  landing: string[];
+  /** Seconds without contact that make a flight. */
+  minAir: number;
+  /** Seconds after touchdown in which another body's contact spoils the landing. */
+  window: number;
+}
+
 export interface WaterDef {
   surfaceY: number;
   density: number;
@@ -92,6 +104,8 @@ export interface SceneDef {
   contactMaterials: ContactMaterialDef[];
   scenery: SceneryDef[];
   water?: WaterDef;
+  /** A touchdown sensor (the core's sim_set_touchdown_sensor): the landing after a flight. */
+  touchdown?: TouchdownDef;
   /** Air drag on every segment (see the core's sim_set_air); none: no drag in the air. */
   air?: { density: number; wind: [number, number, number] };
   camera: { follow: string; offset: [number, number, number] };
@@ -199,7 +213,7 @@ export function parseScene(file: string, text: string): SceneDef {
   root.header('airtime-scene', 1); // before the field check: a wrong kind of file should say so
   root.object([
     'format', 'version', 'id', 'name', 'sport', 'description', 'character', 'palette', 'physics', 'duration',
-    'placements', 'defaultPlacement', 'statics', 'contactMaterials', 'scenery', 'water', 'air', 'camera',
+    'placements', 'defaultPlacement', 'statics', 'contactMaterials', 'scenery', 'water', 'air', 'touchdown', 'camera',
   ]);
   const pf = root.get('physics').object(['dt', 'gravity', 'contactErp', 'contactCfm', 'jointErp', 'maxSpeed', 'solverIterations']);
   const physics = {
@@ -322,6 +336,15 @@ export function parseScene(file: string, text: string): SceneDef {
       color: color(wf.opt('color'), '#2f7fb8'),
     };
   }
+  const tf = root.opt('touchdown')?.object(['bodyAxis', 'landing', 'minAir', 'window']);
+  const tax = tf?.get('bodyAxis').object(['from', 'to']);
+  const touchdown = tf && tax && {
+    axisFrom: tax.get('from').array(2, 2).map((f) => f.string()) as [string, string],
+    axisTo: tax.get('to').string(),
+    landing: tf.get('landing').array(1, 8).map((f) => f.string()),
+    minAir: tf.opt('minAir')?.number(0, 10) ?? 0.5,
+    window: tf.opt('window')?.number(0, 10) ?? 1,
+  };
   const af = root.opt('air')?.object(['density', 'wind']);
   const air = af && { density: af.get('density').number(0.01, 5), wind: (af.opt('wind')?.vec(3) ?? [0, 0, 0]) as [number, number, number] };
   const cf = root.get('camera').object(['follow', 'offset']);
@@ -339,6 +362,7 @@ export function parseScene(file: string, text: string): SceneDef {
     contactMaterials,
     scenery,
     water,
+    touchdown,
     air,
     camera: { follow: cf.get('follow').string(), offset: cf.get('offset').vec(3) as [number, number, number] },
   };
@@ -356,6 +380,11 @@ export function checkSceneAgainstCharacter(file: string, scene: SceneDef, charac
     if (!materials.has(m.material))
       throw new ModelError(file, `contactMaterials[${i}].material`, `no body of character "${character.name}" is made of "${m.material}" (materials: ${[...materials].join(', ') || 'none'})`);
   });
+  if (scene.touchdown) {
+    scene.touchdown.axisFrom.forEach((n) => need(n, 'touchdown.bodyAxis.from'));
+    need(scene.touchdown.axisTo, 'touchdown.bodyAxis.to');
+    scene.touchdown.landing.forEach((n) => need(n, 'touchdown.landing'));
+  }
   if (scene.water) {
     scene.water.axisFrom.forEach((n) => need(n, 'water.bodyAxis.from'));
     need(scene.water.axisTo, 'water.bodyAxis.to');

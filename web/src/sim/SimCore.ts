@@ -4,7 +4,7 @@
 import type { SceneBundle } from '../model/bundle';
 import type { ResolvedAction } from '../model/palette';
 import {
-  BLOWUP, FRAME_FLOATS_PER_BODY, JOINT, METRIC, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
+  BLOWUP, FRAME_FLOATS_PER_BODY, JOINT, METRIC, SENSOR, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
   type AirtimeModule,
 } from './abi';
 
@@ -26,6 +26,16 @@ function indexOf(names: (string | undefined)[]): Map<string, number> {
   return out;
 }
 
+export interface TouchdownReading {
+  time: number;
+  airtime: number;
+  /** The body axis against the ground's normal under the landing bodies, degrees. */
+  axisErrorDeg: number;
+  /** Another body touched within the window after touchdown. */
+  otherContact: boolean;
+  windowClosed: boolean;
+}
+
 export class SimError extends Error {
   override name = 'SimError';
 }
@@ -42,6 +52,7 @@ export class SimCore {
   private readonly touchView: Int32Array;
   private readonly metricsView: Float64Array;
   private readonly blowUpView: Float64Array;
+  private readonly sensorView: Float64Array;
   private readonly snapshotView: Uint8Array;
   private readonly angleView: Float64Array;
   private readonly targetView: Float64Array;
@@ -64,6 +75,7 @@ export class SimCore {
     this.touchView = new Int32Array(heap, m._sim_touch_ptr(), this.bodyCount);
     this.metricsView = new Float64Array(heap, m._sim_metrics_ptr(), METRIC.count);
     this.blowUpView = new Float64Array(heap, m._sim_blowup_ptr(), 3);
+    this.sensorView = new Float64Array(heap, m._sim_sensor_ptr(), SENSOR.count);
     this.snapshotView = new Uint8Array(heap, m._sim_snapshot_ptr(), m._sim_snapshot_size());
     this.angleView = new Float64Array(heap, m._sim_dof_angle_ptr(), this.dofCount);
     this.targetView = new Float64Array(heap, m._sim_dof_target_ptr(), this.dofCount);
@@ -126,6 +138,12 @@ export class SimCore {
       this.put([w.surfaceY, w.density, w.dragScale, w.angularDamping, character.bodyIndex(w.axisFrom[0]),
         character.bodyIndex(w.axisFrom[1]), character.bodyIndex(w.axisTo), upper.length, ...upper]);
       this.check(m._sim_set_water(), 'water');
+    }
+    if (scene.touchdown) {
+      const t = scene.touchdown;
+      const landing = t.landing.map((n) => character.bodyIndex(n));
+      this.put([character.bodyIndex(t.axisFrom[0]), character.bodyIndex(t.axisFrom[1]), character.bodyIndex(t.axisTo), t.minAir, t.window, landing.length, ...landing]);
+      this.check(m._sim_set_touchdown_sensor(), 'touchdown sensor');
     }
     if (scene.air) {
       this.put([scene.air.density, ...scene.air.wind]);
@@ -227,6 +245,19 @@ export class SimCore {
   }
 
   /** Bodies that touched the surroundings in the last step. */
+  /** The touchdown sensor (scene.touchdown): undefined before the landing. */
+  touchdown(): TouchdownReading | undefined {
+    const v = this.sensorView;
+    if (!this.bundle.scene.touchdown || v[SENSOR.touchdownTime] < 0) return undefined;
+    return {
+      time: v[SENSOR.touchdownTime],
+      airtime: v[SENSOR.airtime],
+      axisErrorDeg: v[SENSOR.axisError] * RAD_TO_DEG,
+      otherContact: v[SENSOR.otherContact] === 1,
+      windowClosed: v[SENSOR.windowClosed] === 1,
+    };
+  }
+
   /** The bodies that touched the surroundings in the last step, body i as bit i. */
   get touchingMask(): number {
     return this.m._sim_touching_mask();

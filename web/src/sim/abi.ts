@@ -13,6 +13,9 @@ export const SHAPE = { capsule: 0, box: 1, sphere: 2, plane: 3, heightfield: 4 }
 export const JOINT = { ball: 0, hinge: 1, universal: 2, fixed: 3 } as const;
 export const STATUS = { ok: 0, blownUp: 1, notReady: 2 } as const;
 
+/** The touchdown sensor's outputs: sim_sensor_ptr()[...]. */
+export const SENSOR = { touchdownTime: 0, airtime: 1, axisError: 2, otherContact: 3, windowClosed: 4, count: 8 } as const;
+
 /** Why stepping stopped: sim_blowup_ptr()[0]. */
 export const BLOWUP = { none: 0, notFinite: 1, speed: 2, spin: 3 } as const;
 
@@ -46,6 +49,8 @@ export interface AirtimeModule {
   _sim_set_air(): number;
   _sim_set_balance_config(): number;
   _sim_set_self_collision(): number;
+  _sim_set_touchdown_sensor(): number;
+  _sim_sensor_ptr(): number;
   _sim_add_grip(): number;
   _sim_finalize(): number;
   _sim_reset(): number;

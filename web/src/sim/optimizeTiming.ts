@@ -2,6 +2,7 @@
 // its current value, simulate each from the saved state at the earliest affected step to the end
 // of the scene's cost window, and pick the cheapest. The evaluation is split from the planning so
 // that a pool of workers (one module each) can share the samples.
+import { sportOf } from '../sports';
 import type { MotionEvent } from '../model/motion';
 import { MotionPlayer } from './MotionPlayer';
 import type { SimCore } from './SimCore';
@@ -62,13 +63,9 @@ export function firstAffectedStep(plan: TimingPlan, events: readonly MotionEvent
   return Math.round(Math.min(...ts) / dt);
 }
 
-/**
- * The scene's cost of the run on `core` so far, or null while its cost window is open.
- * Diving: the entry cost once the upper body is under water.
- */
+/** The scene's sport's cost of the run on `core` so far, or null while it is not known yet. */
 export function sceneCost(core: SimCore): number | null {
-  if (core.bundle.scene.water) return core.submergedTime >= 0 ? core.entryMetrics().cost : null;
-  return null;
+  return sportOf(core.bundle)?.timingCost(core) ?? null;
 }
 
 /**

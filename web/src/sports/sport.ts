@@ -3,7 +3,7 @@
 // verdict panel's reading of a verdict, the gallery's reading of a preset's code, and how the CLI
 // prints a verdict. Registered in sports/index.ts by the id scene files name.
 import type { SceneBundle } from '../model/bundle';
-import type { EntryMetrics } from '../sim/SimCore';
+import type { EntryMetrics, SimCore } from '../sim/SimCore';
 import type { RunRecord } from './record';
 
 /** What every sport's verdict has: the code, its name, one line, and the DD where one is known. */
@@ -38,4 +38,7 @@ export interface Sport<V extends Verdict = Verdict> {
   readCode(code: string): GalleryReading | undefined;
   /** The verdict as `airtime sim` prints it (JSON). */
   toJson(verdict: V): unknown;
+  /** What the timing optimizer minimises, read from the core's sensors as the run goes; null
+   *  until it is known (the optimizer steps on until then, or the run ends without one). */
+  timingCost(core: SimCore): number | null;
 }

@@ -32,6 +32,13 @@ export const aerials: Sport<AerialsVerdict> = {
       sortKey: `${letters.length}${m[1]}${m[2]}`,
     };
   },
+  // The landing: the body axis against the hill's normal at touchdown (rad), plus 1 when another
+  // body than the skis touched the snow in the second after it (a hand drag, a back slap, a fall).
+  timingCost(core) {
+    const t = core.touchdown();
+    if (!t || !t.windowClosed) return null;
+    return (t.axisErrorDeg * Math.PI) / 180 + (t.otherContact ? 1 : 0);
+  },
   toJson: (v) => ({
     code: v.code,
     name: v.name,

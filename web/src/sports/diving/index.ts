@@ -34,6 +34,8 @@ export const diving: Sport<DiveVerdict> = {
       sortKey: `${GROUPS.indexOf(p.halfTwists > 0 ? 'twisting' : p.group)}${code.toUpperCase().padStart(5, '0')}`,
     };
   },
+  // The entry cost, once the upper body is under water.
+  timingCost: (core) => (core.submergedTime >= 0 ? core.entryMetrics().cost : null),
   toJson: (v) => ({
     code: v.code,
     name: v.name,
