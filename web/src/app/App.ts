@@ -280,6 +280,10 @@ export class App {
       return;
     }
     this.pendingTake = { name: motion?.name ?? 'untitled take', duration: motion?.duration, preset };
+    // The take on screen is going: no hash or verdict of it may stand for the one loading.
+    this.takeHash = null;
+    this.verdict = null;
+    this.showTakeState();
     this.autoplay = autoplay;
     this.view?.recenter();
     this.say('Starting the simulation…');

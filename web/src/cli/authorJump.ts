@@ -44,7 +44,7 @@ function score(events: MotionEvent[]) {
   const last = result.trajectory![result.trajectory!.length - 1];
   const up = rotate(last.bodies.flat(), C.bodyIndex('torso') * 13 + 3, [0, 1, 0]);
   const skis = [C.bodyIndex('ski_l'), C.bodyIndex('ski_r')];
-  const standing = dot(up, [0, 1, 0]) > Math.cos((30 * Math.PI) / 180) && last.touching.every((b) => skis.includes(b));
+  const standing = dot(up, [0, 1, 0]) > Math.cos((30 * Math.PI) / 180) && last.touching.length > 0 && last.touching.every((b) => skis.includes(b));
   if (!standing) value += 2;
   const ok = v.code === code && v.landing === 'landed' && standing;
   return { value: ok ? Math.min(0.99, Math.abs(v.rotationDeg - direction * 360 * flips.length) / 1000) : 1 + value, v, notes: `standing ${standing}` };
