@@ -21,7 +21,7 @@ export interface GalleryReading {
   dd?: number;
   /** The gallery's section. */
   group: string;
-  /** Orders presets within the gallery. */
+  /** Orders presets in the gallery: the sport's digit first (1 diving, 2 aerials...), then its own order. */
   sortKey: string;
 }
 

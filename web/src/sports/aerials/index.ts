@@ -28,8 +28,9 @@ export const aerials: Sport<AerialsVerdict> = {
       code,
       title: `${m[1] === 'b' ? 'back' : 'front'} ${letters.map((l) => WORDS[l]).join('-')}`,
       dd: aerialsDD(m[1] as 'b' | 'f', letters),
-      group: `${letters.length} flip${letters.length > 1 ? 's' : ''}`,
-      sortKey: `${letters.length}${m[1]}${m[2]}`,
+      group: `aerials, ${letters.length} flip${letters.length > 1 ? 's' : ''}`,
+      // After the dives (the paper's order), by flips, then back before front.
+      sortKey: `2${letters.length}${m[1]}${m[2]}`,
     };
   },
   // The landing: the body axis against the hill's normal at touchdown (rad), plus 1 when another

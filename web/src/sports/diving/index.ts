@@ -30,8 +30,8 @@ export const diving: Sport<DiveVerdict> = {
       title: diveName(p.group, p.halfSomersaults, p.halfTwists, p.position),
       dd: degreeOfDifficulty5m(p.group, p.halfSomersaults, p.halfTwists, p.position),
       group: p.halfTwists > 0 ? 'twisting' : p.group,
-      // By group digit then number: "101B" < "105B" < "201A" < "5132D".
-      sortKey: `${GROUPS.indexOf(p.halfTwists > 0 ? 'twisting' : p.group)}${code.toUpperCase().padStart(5, '0')}`,
+      // First in the gallery (the paper's order), by group digit then number: "101B" < "105B" < "201A" < "5132D".
+      sortKey: `1${GROUPS.indexOf(p.halfTwists > 0 ? 'twisting' : p.group)}${code.toUpperCase().padStart(5, '0')}`,
     };
   },
   // The entry cost, once the upper body is under water.
