@@ -286,3 +286,46 @@ describe('the touchdown sensor', () => {
     expect(t.windowClosed).toBe(true);
   });
 });
+
+describe('the stabilizer', () => {
+  // A 1 m, 10 kg post on a 0.2 m base, started 30 degrees off upright: its centre of mass is 0.15 m
+  // past the edge it pivots on, so gravity topples it with 14.7 N m unless the stabilizer holds it;
+  // a 5 N m bound cannot.
+  const rig = (maxTorque: number) => {
+    const b = bench({
+      gravity: -G,
+      bodies: [{ name: 'post', mass: 10, inertia: [0.867, 0.0667, 0.867], com: [0, 0.5, 0], shape: { type: 'box', size: [0.2, 1, 0.2] } }],
+      joints: [],
+      statics: [{ name: 'ground', shape: 'plane', normal: [0, 1, 0], offset: 0, friction: 1 }],
+      sceneExtra: { stabilizer: { body: 'post', kp: 200, kd: 20, maxTorque } },
+    });
+    b.scene.placements.start = { position: [0, 0.06, 0], yaw: 0, pitch: 30 * Math.PI / 180 };
+    return b;
+  };
+  const tiltAfter = async (maxTorque: number, on: boolean) => {
+    const core = await newCore(rig(maxTorque));
+    core.reset();
+    core.setStabilizer(on);
+    core.step(1000);
+    const s = readAll(core);
+    const up = [2 * (s[3] * s[4] - s[6] * s[5]), 1 - 2 * (s[3] * s[3] + s[5] * s[5]), 2 * (s[4] * s[5] + s[6] * s[3])];
+    return Math.acos(Math.min(1, up[1])) * 180 / Math.PI;
+  };
+
+  it('is off until turned on: the post topples', async () => {
+    expect(await tiltAfter(100, false)).toBeGreaterThan(60);
+  });
+
+  it('holds the post upright when on', async () => {
+    expect(await tiltAfter(100, true)).toBeLessThan(2);
+  });
+
+  it('cannot hold it with a bound below the toppling torque', async () => {
+    expect(await tiltAfter(5, true)).toBeGreaterThan(60);
+  });
+
+  it('is refused when the scene has none', async () => {
+    const core = await newCore(bench({ bodies: [sphere('b', 1, 0.01, [0, 1, 0])], joints: [] }));
+    expect(() => core.setStabilizer(true)).toThrow(/no stabilizer/);
+  });
+});

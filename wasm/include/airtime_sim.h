@@ -135,6 +135,13 @@ int sim_set_touchdown_sensor(void);
 #define SIM_SENSOR_COUNT 8
 double* sim_sensor_ptr(void);
 
+// The stabilizer: an external PD torque that tips one body's up axis (local +Y) toward world up,
+// damping only its tilt rates (never its yaw), bounded in magnitude. The paper's stabilizing
+// force for a snowboarder; off until sim_enable_stabilizer(1). Its on/off flag is in snapshots.
+// io: [0] body, [1] kp (N*m/rad), [2] kd (N*m*s/rad), [3] max torque (N*m).
+int sim_set_stabilizer(void);
+int sim_enable_stabilizer(int on);
+
 // Makes segments that no joint connects collide with each other.
 // io: [0] friction mu, [1] soft ERP, [2] soft CFM.
 int sim_set_self_collision(void);

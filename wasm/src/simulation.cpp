@@ -112,6 +112,7 @@ void Simulation::destroyWorld() {
   build_.clear();
   water_ = WaterConfig{};
   air_ = AirConfig{};
+  stabilizer_ = StabilizerConfig{};
   balance_ = BalanceConfig{};
   self_ = SelfCollisionConfig{};
   touchdown_ = TouchdownConfig{};
@@ -435,6 +436,37 @@ int Simulation::setBalanceConfig() {
     if (b < 0 || b >= nb) return fail("balance body index out of range");
   balance_ = c;
   return 0;
+}
+
+int Simulation::setStabilizer() {
+  if (!world_ || finalized_) return fail("the stabilizer must be set between sim_begin and sim_finalize");
+  const int body = static_cast<int>(io[0]);
+  if (body < 0 || body >= static_cast<int>(bodies_.size())) return fail("stabilizer: body out of range");
+  if (!(io[1] >= 0 && io[2] >= 0 && io[3] > 0)) return fail("stabilizer: gains must not be negative and the torque bound positive");
+  stabilizer_ = StabilizerConfig{true, body, io[1], io[2], io[3]};
+  return 0;
+}
+
+int Simulation::enableStabilizer(int on) {
+  if (!finalized_) return fail("sim_finalize was not called");
+  if (on && !stabilizer_.configured) return fail("the scene has no stabilizer");
+  ctl_.stabilizerOn = on ? 1 : 0;
+  return 0;
+}
+
+void Simulation::applyStabilizer() {
+  const Body& b = bodies_[stabilizer_.body];
+  const Vec3 up = rotate(bodyQuat(stabilizer_.body), {0, 1, 0});
+  const Vec3 world{0, 1, 0};
+  const Vec3 axis = cross(up, world);
+  const double s = length(axis), c = dot(up, world);
+  const double angle = std::atan2(s, c);
+  const Vec3 w = toVec(dBodyGetAngularVel(b.id));
+  const Vec3 tilt = w - world * dot(w, world);  // yaw is the rider's, not the stabilizer's
+  Vec3 torque = (s > 1e-12 ? axis * (stabilizer_.kp * angle / s) : Vec3{}) - tilt * stabilizer_.kd;
+  const double mag = length(torque);
+  if (mag > stabilizer_.maxTorque) torque = torque * (stabilizer_.maxTorque / mag);
+  dBodyAddTorque(b.id, torque.x, torque.y, torque.z);
 }
 
 int Simulation::setTouchdownSensor() {
@@ -1022,6 +1054,7 @@ int Simulation::step(int count) {
     applyJointServos();
     if (water_.enabled) applyWater();
     if (air_.enabled) applyAir();
+    if (ctl_.stabilizerOn) applyStabilizer();
     updateGrips();
     collide();
     if (solverIterations_ > 0) dWorldQuickStep(world_, dt_);

@@ -105,6 +105,12 @@ struct AirConfig {
   Vec3 wind;
 };
 
+struct StabilizerConfig {
+  bool configured = false;
+  int body = -1;
+  double kp = 0, kd = 0, maxTorque = 0;
+};
+
 struct BalanceConfig {
   bool configured = false;
   int ankleDofL = -1, ankleDofR = -1;
@@ -123,7 +129,7 @@ struct ControllerState {
   int32_t balanceEnabled = 0;
   int32_t touchedWater = 0;
   int32_t upperSubmerged = 0;
-  int32_t reserved = 0;
+  int32_t stabilizerOn = 0;
 };
 
 // The touchdown sensor's configuration; its state (TouchdownState) is in snapshots when set.
@@ -168,6 +174,8 @@ class Simulation {
   int setBalanceConfig();
   int setSelfCollision();
   int setTouchdownSensor();
+  int setStabilizer();
+  int enableStabilizer(int on);
   double* sensors() { return touchdownState_.out; }
   int addGrip();
   int finalize();
@@ -221,6 +229,7 @@ class Simulation {
   void applyJointServos();
   void applyWater();
   void applyAir();
+  void applyStabilizer();
   void updateGrips();
   void engageGrip(int i, bool on);
   void updateMetrics(double dt);
@@ -257,6 +266,7 @@ class Simulation {
   std::vector<double> build_;                   // sim_build_ptr()
   WaterConfig water_;
   AirConfig air_;
+  StabilizerConfig stabilizer_;
   BalanceConfig balance_;
   SelfCollisionConfig self_;
   TouchdownConfig touchdown_;

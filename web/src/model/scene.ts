@@ -104,6 +104,8 @@ export interface SceneDef {
   contactMaterials: ContactMaterialDef[];
   scenery: SceneryDef[];
   water?: WaterDef;
+  /** The stabilizer (the core's sim_set_stabilizer): an external torque holding one body upright. */
+  stabilizer?: { body: string; kp: number; kd: number; maxTorque: number };
   /** A touchdown sensor (the core's sim_set_touchdown_sensor): the landing after a flight. */
   touchdown?: TouchdownDef;
   /** Air drag on every segment (see the core's sim_set_air); none: no drag in the air. */
@@ -213,7 +215,7 @@ export function parseScene(file: string, text: string): SceneDef {
   root.header('airtime-scene', 1); // before the field check: a wrong kind of file should say so
   root.object([
     'format', 'version', 'id', 'name', 'sport', 'description', 'character', 'palette', 'physics', 'duration',
-    'placements', 'defaultPlacement', 'statics', 'contactMaterials', 'scenery', 'water', 'air', 'touchdown', 'camera',
+    'placements', 'defaultPlacement', 'statics', 'contactMaterials', 'scenery', 'water', 'air', 'touchdown', 'stabilizer', 'camera',
   ]);
   const pf = root.get('physics').object(['dt', 'gravity', 'contactErp', 'contactCfm', 'jointErp', 'maxSpeed', 'solverIterations']);
   const physics = {
@@ -345,6 +347,8 @@ export function parseScene(file: string, text: string): SceneDef {
     minAir: tf.opt('minAir')?.number(0, 10) ?? 0.5,
     window: tf.opt('window')?.number(0, 10) ?? 1,
   };
+  const sf = root.opt('stabilizer')?.object(['body', 'kp', 'kd', 'maxTorque']);
+  const stabilizer = sf && { body: sf.get('body').string(), kp: sf.get('kp').number(0, 1e5), kd: sf.get('kd').number(0, 1e4), maxTorque: sf.get('maxTorque').number(0.001, 1e5) };
   const af = root.opt('air')?.object(['density', 'wind']);
   const air = af && { density: af.get('density').number(0.01, 5), wind: (af.opt('wind')?.vec(3) ?? [0, 0, 0]) as [number, number, number] };
   const cf = root.get('camera').object(['follow', 'offset']);
@@ -363,6 +367,7 @@ export function parseScene(file: string, text: string): SceneDef {
     scenery,
     water,
     touchdown,
+    stabilizer,
     air,
     camera: { follow: cf.get('follow').string(), offset: cf.get('offset').vec(3) as [number, number, number] },
   };
@@ -380,6 +385,7 @@ export function checkSceneAgainstCharacter(file: string, scene: SceneDef, charac
     if (!materials.has(m.material))
       throw new ModelError(file, `contactMaterials[${i}].material`, `no body of character "${character.name}" is made of "${m.material}" (materials: ${[...materials].join(', ') || 'none'})`);
   });
+  if (scene.stabilizer) need(scene.stabilizer.body, 'stabilizer.body');
   if (scene.touchdown) {
     scene.touchdown.axisFrom.forEach((n) => need(n, 'touchdown.bodyAxis.from'));
     need(scene.touchdown.axisTo, 'touchdown.bodyAxis.to');

@@ -145,6 +145,11 @@ export class SimCore {
       this.put([character.bodyIndex(t.axisFrom[0]), character.bodyIndex(t.axisFrom[1]), character.bodyIndex(t.axisTo), t.minAir, t.window, landing.length, ...landing]);
       this.check(m._sim_set_touchdown_sensor(), 'touchdown sensor');
     }
+    if (scene.stabilizer) {
+      const s = scene.stabilizer;
+      this.put([character.bodyIndex(s.body), s.kp, s.kd, s.maxTorque]);
+      this.check(m._sim_set_stabilizer(), 'stabilizer');
+    }
     if (scene.air) {
       this.put([scene.air.density, ...scene.air.wind]);
       this.check(m._sim_set_air(), 'air');
@@ -245,6 +250,11 @@ export class SimCore {
   }
 
   /** Bodies that touched the surroundings in the last step. */
+  /** Turns the scene's stabilizer on or off from the current step (kept in snapshots). */
+  setStabilizer(on: boolean): void {
+    this.check(this.m._sim_enable_stabilizer(on ? 1 : 0), 'stabilizer');
+  }
+
   /** The touchdown sensor (scene.touchdown): undefined before the landing. */
   touchdown(): TouchdownReading | undefined {
     const v = this.sensorView;

@@ -50,6 +50,8 @@ export interface AirtimeModule {
   _sim_set_balance_config(): number;
   _sim_set_self_collision(): number;
   _sim_set_touchdown_sensor(): number;
+  _sim_set_stabilizer(): number;
+  _sim_enable_stabilizer(on: number): number;
   _sim_sensor_ptr(): number;
   _sim_add_grip(): number;
   _sim_finalize(): number;
