@@ -329,3 +329,14 @@ describe('the stabilizer', () => {
     expect(() => core.setStabilizer(true)).toThrow(/no stabilizer/);
   });
 });
+
+describe('scene references to bodies', () => {
+  it('name a stabilizer or touchdown body the character lacks', () => {
+    const make = (extra: Record<string, unknown>) => bench({ bodies: [sphere('pelvis', 1, 0.01, [0, 1, 0]), sphere('ski', 1, 0.01, [0, 0, 0])], joints: [], sceneExtra: extra });
+    const stab = make({ stabilizer: { body: 'pelvs', kp: 1, kd: 1, maxTorque: 1 } });
+    expect(() => checkSceneAgainstCharacter('s.json', stab.scene, stab.character)).toThrow(/stabilizer\.body.*no body named "pelvs"/);
+    const td = make({ touchdown: { bodyAxis: { from: ['ski', 'ski'], to: 'head' }, landing: ['ski'] } });
+    expect(() => checkSceneAgainstCharacter('s.json', td.scene, td.character)).toThrow(/touchdown\.bodyAxis\.to.*no body named "head"/);
+    expect(() => make({ touchdown: { bodyAxis: { from: ['ski', 'ski'], to: 'pelvis' }, landing: ['ski'], windw: 1 } })).toThrow(/unknown field "windw" \(did you mean "window"\?\)/);
+  });
+});
