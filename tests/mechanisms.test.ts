@@ -106,7 +106,7 @@ describe('a hinge stop', () => {
 describe('a blown-up run', () => {
   it('stops when a state is no longer a finite number, and names the body', async () => {
     const b = await platformBundle();
-    const floating = { ...b, scene: { ...b.scene, physics: { ...b.scene.physics, gravity: 0 }, statics: [], water: undefined } };
+    const floating = { ...b, scene: { ...b.scene, physics: { ...b.scene.physics, gravity: 0 }, statics: [], water: undefined, runEnd: undefined } };
     const core = await newCore(floating);
     // An infinite gain scale (no file can hold one; the core must still catch what it does).
     const gainScale = new Float64Array(core.dofCount).fill(NaN);

@@ -13,7 +13,7 @@ async function floatingBundle(): Promise<SceneBundle> {
   const b = await platformBundle();
   return {
     ...b,
-    scene: { ...b.scene, physics: { ...b.scene.physics, gravity: 0 }, statics: [], water: undefined },
+    scene: { ...b.scene, physics: { ...b.scene.physics, gravity: 0 }, statics: [], water: undefined, runEnd: undefined },
   };
 }
 

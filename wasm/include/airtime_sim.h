@@ -52,6 +52,7 @@ extern "C" {
 #define SIM_STATUS_OK 0
 #define SIM_STATUS_BLOWN_UP 1   /* NaN, or speeds beyond any plausible motion: stepping stopped */
 #define SIM_STATUS_NOT_READY 2  /* sim_finalize has not run */
+#define SIM_STATUS_RUN_ENDED 4  /* the scene's run-end rule is met: stepping stops there */
 
 // Why stepping stopped (sim_blowup_ptr()[0]); [1] the body, [2] its speed (m/s) or spin (rad/s).
 #define SIM_BLOWUP_NONE 0
@@ -141,6 +142,14 @@ double* sim_sensor_ptr(void);
 // io: [0] body, [1] kp (N*m/rad), [2] kd (N*m*s/rad), [3] max torque (N*m).
 int sim_set_stabilizer(void);
 int sim_enable_stabilizer(int on);
+
+// The run's end, decided inside the step: the step the rule is met on is the last one taken.
+// io: [0] rule: 0 none (the caller's duration), 1 the upper body all under water (the water
+//     sensor), 2 the touchdown sensor's window closed; [1] delay after it (s).
+#define SIM_RUN_END_NONE 0
+#define SIM_RUN_END_SUBMERGED 1
+#define SIM_RUN_END_LANDED 2
+int sim_set_run_end(void);
 
 // Makes segments that no joint connects collide with each other.
 // io: [0] friction mu, [1] soft ERP, [2] soft CFM.

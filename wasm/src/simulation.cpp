@@ -113,6 +113,8 @@ void Simulation::destroyWorld() {
   water_ = WaterConfig{};
   air_ = AirConfig{};
   stabilizer_ = StabilizerConfig{};
+  runEndRule_ = SIM_RUN_END_NONE;
+  runEndDelaySteps_ = 0;
   balance_ = BalanceConfig{};
   self_ = SelfCollisionConfig{};
   touchdown_ = TouchdownConfig{};
@@ -436,6 +438,31 @@ int Simulation::setBalanceConfig() {
     if (b < 0 || b >= nb) return fail("balance body index out of range");
   balance_ = c;
   return 0;
+}
+
+int Simulation::setRunEnd() {
+  if (!world_ || finalized_) return fail("the run end must be set between sim_begin and sim_finalize");
+  const int rule = static_cast<int>(io[0]);
+  if (rule < SIM_RUN_END_NONE || rule > SIM_RUN_END_LANDED) return fail("unknown run-end rule");
+  if (rule == SIM_RUN_END_SUBMERGED && !water_.enabled) return fail("run end 'submerged' needs water (set it first)");
+  if (rule == SIM_RUN_END_LANDED && !touchdown_.enabled) return fail("run end 'landed' needs the touchdown sensor (set it first)");
+  if (!(io[1] >= 0 && io[1] <= 60)) return fail("run-end delay must be in [0, 60] s");
+  runEndRule_ = rule;
+  runEndDelaySteps_ = static_cast<int>(std::lround(io[1] / dt_));
+  return 0;
+}
+
+bool Simulation::runEnded() const {
+  if (runEndRule_ == SIM_RUN_END_SUBMERGED) {
+    const double at = ctl_.metrics[SIM_METRIC_UPPER_SUBMERGED];
+    return at >= 0 && ctl_.steps >= std::lround(at / dt_) + runEndDelaySteps_;
+  }
+  if (runEndRule_ == SIM_RUN_END_LANDED) {
+    const double* out = touchdownState_.out;
+    if (out[SIM_SENSOR_WINDOW_CLOSED] != 1) return false;
+    return ctl_.steps >= std::lround((out[SIM_SENSOR_TOUCHDOWN_TIME] + touchdown_.window) / dt_) + runEndDelaySteps_;
+  }
+  return false;
 }
 
 int Simulation::setStabilizer() {
@@ -1049,7 +1076,7 @@ void Simulation::collide() {
 
 int Simulation::step(int count) {
   if (!finalized_) return SIM_STATUS_NOT_READY;
-  for (int s = 0; s < count && ctl_.status == SIM_STATUS_OK; ++s) {
+  for (int s = 0; s < count && ctl_.status == SIM_STATUS_OK && !runEnded(); ++s) {
     for (Body& b : bodies_) b.touching = false;
     applyJointServos();
     if (water_.enabled) applyWater();
@@ -1075,7 +1102,7 @@ int Simulation::step(int count) {
     updateMetrics(dt_);
     if (touchdown_.enabled) updateTouchdown();
   }
-  return ctl_.status;
+  return status();
 }
 
 void Simulation::updateTouchdown() {

@@ -175,6 +175,9 @@ class Simulation {
   int setSelfCollision();
   int setTouchdownSensor();
   int setStabilizer();
+  int setRunEnd();
+  // Derived from the sensors' state (already in snapshots), so a restored run ends on the same step.
+  bool runEnded() const;
   int enableStabilizer(int on);
   double* sensors() { return touchdownState_.out; }
   int addGrip();
@@ -197,7 +200,7 @@ class Simulation {
   const char* stateHash();
 
   bool ready() const { return finalized_; }
-  int status() const { return finalized_ ? ctl_.status : 2; }
+  int status() const { return !finalized_ ? 2 : ctl_.status != 0 ? ctl_.status : runEnded() ? SIM_STATUS_RUN_ENDED : 0; }
   double time() const { return ctl_.time; }
   int stepCount() const { return ctl_.steps; }
   int bodyCount() const { return static_cast<int>(bodies_.size()); }
@@ -267,6 +270,8 @@ class Simulation {
   WaterConfig water_;
   AirConfig air_;
   StabilizerConfig stabilizer_;
+  int runEndRule_ = SIM_RUN_END_NONE;
+  int runEndDelaySteps_ = 0;
   BalanceConfig balance_;
   SelfCollisionConfig self_;
   TouchdownConfig touchdown_;

@@ -80,8 +80,6 @@ export interface WaterDef {
   axisTo: string;
   /** Bodies that must all be under water to close the cost window. */
   upperBody: string[];
-  /** Simulated seconds kept after the cost window closes, so the entry can be watched. */
-  stopAfterSubmerged: number;
   /** Horizontal unit vector from the platform toward the water (the dive judge's "facing the water"). */
   outward: [number, number, number];
   color: string;
@@ -104,6 +102,9 @@ export interface SceneDef {
   contactMaterials: ContactMaterialDef[];
   scenery: SceneryDef[];
   water?: WaterDef;
+  /** Where a run ends before its duration, decided inside the step (the core's sim_set_run_end):
+   *  `delay` seconds after the upper body is under water, or after the touchdown window closes. */
+  runEnd?: { after: 'submerged' | 'landed'; delay: number };
   /** The stabilizer (the core's sim_set_stabilizer): an external torque holding one body upright. */
   stabilizer?: { body: string; kp: number; kd: number; maxTorque: number };
   /** A touchdown sensor (the core's sim_set_touchdown_sensor): the landing after a flight. */
@@ -215,7 +216,7 @@ export function parseScene(file: string, text: string): SceneDef {
   root.header('airtime-scene', 1); // before the field check: a wrong kind of file should say so
   root.object([
     'format', 'version', 'id', 'name', 'sport', 'description', 'character', 'palette', 'physics', 'duration',
-    'placements', 'defaultPlacement', 'statics', 'contactMaterials', 'scenery', 'water', 'air', 'touchdown', 'stabilizer', 'camera',
+    'placements', 'defaultPlacement', 'statics', 'contactMaterials', 'scenery', 'water', 'air', 'touchdown', 'stabilizer', 'runEnd', 'camera',
   ]);
   const pf = root.get('physics').object(['dt', 'gravity', 'contactErp', 'contactCfm', 'jointErp', 'maxSpeed', 'solverIterations']);
   const physics = {
@@ -321,7 +322,7 @@ export function parseScene(file: string, text: string): SceneDef {
   let water: WaterDef | undefined;
   const wf = root.opt('water');
   if (wf) {
-    wf.object(['surfaceY', 'density', 'dragScale', 'angularDamping', 'bodyAxis', 'upperBody', 'stopAfterSubmerged', 'outward', 'color']);
+    wf.object(['surfaceY', 'density', 'dragScale', 'angularDamping', 'bodyAxis', 'upperBody', 'outward', 'color']);
     const outward = wf.get('outward').vec(3) as [number, number, number];
     if (outward[1] !== 0 || Math.abs(Math.hypot(...outward) - 1) > 1e-9) wf.get('outward').fail('must be a horizontal unit vector');
     const ax = wf.get('bodyAxis').object(['from', 'to']);
@@ -333,7 +334,6 @@ export function parseScene(file: string, text: string): SceneDef {
       axisFrom: ax.get('from').array(2, 2).map((f) => f.string()) as [string, string],
       axisTo: ax.get('to').string(),
       upperBody: wf.get('upperBody').array(1).map((f) => f.string()),
-      stopAfterSubmerged: wf.get('stopAfterSubmerged').number(0, 10),
       outward,
       color: color(wf.opt('color'), '#2f7fb8'),
     };
@@ -347,6 +347,10 @@ export function parseScene(file: string, text: string): SceneDef {
     minAir: tf.opt('minAir')?.number(0, 10) ?? 0.5,
     window: tf.opt('window')?.number(0, 10) ?? 1,
   };
+  const ref = root.opt('runEnd')?.object(['after', 'delay']);
+  const runEnd = ref && { after: ref.get('after').oneOf(['submerged', 'landed'] as const), delay: ref.opt('delay')?.number(0, 60) ?? 0 };
+  if (runEnd?.after === 'submerged' && !root.has('water')) ref!.get('after').fail('"submerged" needs the scene\'s water');
+  if (runEnd?.after === 'landed' && !root.has('touchdown')) ref!.get('after').fail('"landed" needs the scene\'s touchdown sensor');
   const sf = root.opt('stabilizer')?.object(['body', 'kp', 'kd', 'maxTorque']);
   const stabilizer = sf && { body: sf.get('body').string(), kp: sf.get('kp').number(0, 1e5), kd: sf.get('kd').number(0, 1e4), maxTorque: sf.get('maxTorque').number(0.001, 1e5) };
   const af = root.opt('air')?.object(['density', 'wind']);
@@ -368,6 +372,7 @@ export function parseScene(file: string, text: string): SceneDef {
     water,
     touchdown,
     stabilizer,
+    runEnd,
     air,
     camera: { follow: cf.get('follow').string(), offset: cf.get('offset').vec(3) as [number, number, number] },
   };

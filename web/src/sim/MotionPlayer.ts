@@ -85,33 +85,17 @@ export class MotionPlayer {
     return status;
   }
 
-  /**
-   * The step a run of `durationSteps` ends at: its duration, or stopAfterSubmerged after the upper
-   * body went under water, whichever comes first. Exact to the step whatever chunks the caller
-   * advances in, so a page and the CLI end on the same state.
-   */
-  endStep(durationSteps: number): number {
-    const water = this.core.bundle.scene.water;
-    const submerged = water ? this.core.submergedTime : -1;
-    if (submerged < 0) return durationSteps;
-    return Math.min(durationSteps, Math.round(submerged / this.core.dt) + Math.round(water!.stopAfterSubmerged / this.core.dt));
-  }
-
+  /** The run is over: blown up, its scene's run-end rule met (decided in the core, exact to the
+   *  step whatever chunks the caller advances in), or its duration reached. */
   finished(durationSteps: number): boolean {
-    return this.core.blownUp || this.core.stepCount >= this.endStep(durationSteps);
+    const core = this.core;
+    return core.blownUp || core.runEnded || core.stepCount >= durationSteps;
   }
 
-  /** Advances toward the end of the run, at most n steps, never past endStep. */
+  /** Advances toward the end of the run, at most n steps; the core stops on its own at a run end. */
   advanceRun(n: number, durationSteps: number): number {
-    const water = this.core.bundle.scene.water;
-    // Chunks no longer than the after-entry margin: the end cannot be passed before it is known.
-    const margin = water ? Math.max(1, Math.round(water.stopAfterSubmerged / this.core.dt)) : Infinity;
-    let left = n;
-    while (left > 0 && !this.finished(durationSteps)) {
-      const chunk = Math.min(left, margin, this.endStep(durationSteps) - this.core.stepCount);
-      this.advance(chunk);
-      left -= chunk;
-    }
-    return this.core.status;
+    const core = this.core;
+    if (!this.finished(durationSteps)) this.advance(Math.min(n, durationSteps - core.stepCount));
+    return core.status;
   }
 }

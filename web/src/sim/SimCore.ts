@@ -4,7 +4,7 @@
 import type { SceneBundle } from '../model/bundle';
 import type { ResolvedAction } from '../model/palette';
 import {
-  BLOWUP, FRAME_FLOATS_PER_BODY, JOINT, METRIC, SENSOR, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
+  BLOWUP, FRAME_FLOATS_PER_BODY, JOINT, METRIC, RUN_END, SENSOR, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
   type AirtimeModule,
 } from './abi';
 
@@ -169,6 +169,10 @@ export class SimCore {
       this.put([character.bodyIndex(g.a.body), ...g.a.point, character.bodyIndex(g.b.body), ...g.b.point, g.reach]);
       this.check(m._sim_add_grip(), `grip ${g.name}`);
     }
+    if (scene.runEnd) {
+      this.put([RUN_END[scene.runEnd.after], scene.runEnd.delay]);
+      this.check(m._sim_set_run_end(), 'run end');
+    }
     this.check(m._sim_finalize(), 'finalize');
   }
 
@@ -214,6 +218,10 @@ export class SimCore {
 
   get status(): number {
     return this.m._sim_status();
+  }
+  /** The scene's run-end rule was met: the core takes no further step. */
+  get runEnded(): boolean {
+    return this.status === STATUS.runEnded;
   }
   get blownUp(): boolean {
     return this.status === STATUS.blownUp;

@@ -11,7 +11,8 @@ export const STATE_DOUBLES_PER_BODY = 13; // px py pz qx qy qz qw vx vy vz wx wy
 
 export const SHAPE = { capsule: 0, box: 1, sphere: 2, plane: 3, heightfield: 4 } as const;
 export const JOINT = { ball: 0, hinge: 1, universal: 2, fixed: 3 } as const;
-export const STATUS = { ok: 0, blownUp: 1, notReady: 2 } as const;
+export const STATUS = { ok: 0, blownUp: 1, notReady: 2, runEnded: 4 } as const;
+export const RUN_END = { none: 0, submerged: 1, landed: 2 } as const;
 
 /** The touchdown sensor's outputs: sim_sensor_ptr()[...]. */
 export const SENSOR = { touchdownTime: 0, airtime: 1, axisError: 2, otherContact: 3, windowClosed: 4, count: 8 } as const;
@@ -51,6 +52,7 @@ export interface AirtimeModule {
   _sim_set_self_collision(): number;
   _sim_set_touchdown_sensor(): number;
   _sim_set_stabilizer(): number;
+  _sim_set_run_end(): number;
   _sim_enable_stabilizer(on: number): number;
   _sim_sensor_ptr(): number;
   _sim_add_grip(): number;
