@@ -2,7 +2,7 @@
 // play a preset jump from the gallery and see the aerials judge's verdict, the same state hash as
 // the CLI's; and author a jump with the palette.
 import { expect, test } from '@playwright/test';
-import { readFileSync } from 'node:fs';
+import { readFileSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { info, openApp, waitForHash } from './helpers';
 
@@ -39,4 +39,41 @@ test('a preset jump from the gallery plays to the CLI\'s hash and shows the aeri
   expect(await waitForHash(page)).toBe(cli.stateHash);
   await expect(verdict).toContainText(cli.judge.landing);
   await expect(verdict).toContainText('s in the air');
+});
+
+test('a jump authored with the palette: presses at scrubbed times, judged, and the CLI replays its file to the page\'s hash', async ({ page }) => {
+  test.setTimeout(240_000);
+  await openApp(page);
+  await page.locator('#scene-select').selectOption('aerials-site');
+  await expect(page.locator('.pbutton')).toHaveCount(14);
+  const press = async (action: string, x: number, y: number) => {
+    const face = (await page.locator(`.pbutton[data-action="${action}"] .pbutton-face`).boundingBox())!;
+    await page.mouse.click(face.x + x * face.width, face.y + (1 - y) * face.height);
+  };
+  const takeHash = () => page.evaluate(() => window.__airtime!.takeHash);
+  await press('start-big', 0.97, 0.25);
+  await expect.poll(takeHash, { timeout: 60_000 }).not.toBeNull();
+  // The back layout's presses (motions/aerial-bL.json), each at the playhead scrubbed to its time.
+  const presses: [number, string, number, number][] = [
+    [6.56, 'crouch-backward', 0.31, 0.37], [6.85, 'takeoff-backward', 0.21, 0.58], [7.55, 'layout', 0.44, 0.87],
+    [9.43, 'landing', 0.98, 0.02], [10.64, 'finish', 0.02, 0.78],
+  ];
+  const svg = (await page.locator('.timeline-svg').boundingBox())!;
+  for (const [t, action, x, y] of presses) {
+    const before = await takeHash();
+    await page.mouse.click(svg.x + 14 + (t / 12) * (svg.width - 28), svg.y + 90);
+    await expect.poll(async () => Math.abs((await info(page)).time - t), { timeout: 20_000 }).toBeLessThan(0.05);
+    await press(action, x, y);
+    await expect(page.locator(`.marker[data-action="${action}"]`)).toHaveCount(1);
+    await expect.poll(async () => { const h = await takeHash(); return h !== null && h !== before; }, { timeout: 60_000 }).toBe(true);
+  }
+  const events = (await info(page)).events;
+  expect(events.map((e) => e.action)).toEqual(['start-big', ...presses.map((p) => p[1])]);
+  // The aerials judge has spoken on the take.
+  await expect(page.locator('#judge-verdict')).toContainText('s in the air', { timeout: 30_000 });
+  // The same presses as a motion file replay in the CLI to the page's state.
+  const file = test.info().outputPath('authored-jump.json');
+  writeFileSync(file, JSON.stringify({ format: 'airtime-motion', version: 1, scene: 'aerials-site', name: 'authored', events }));
+  const cli = JSON.parse(execFileSync(process.execPath, ['bin/airtime.mjs', 'sim', file], { encoding: 'utf8' }).trim());
+  expect(await takeHash()).toBe(cli.stateHash);
 });
