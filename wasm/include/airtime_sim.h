@@ -138,7 +138,7 @@ double* sim_sensor_ptr(void);
 
 // The stabilizer: an external PD torque that tips one body's up axis (local +Y) toward world up,
 // damping only its tilt rates (never its yaw), bounded in magnitude. The paper's stabilizing
-// force for a snowboarder; off until sim_enable_stabilizer(1). Its on/off flag is in snapshots.
+// force for a rider on a board; off until sim_enable_stabilizer(1). Its on/off flag is in snapshots.
 // io: [0] body, [1] kp (N*m/rad), [2] kd (N*m*s/rad), [3] max torque (N*m).
 int sim_set_stabilizer(void);
 int sim_enable_stabilizer(int on);
@@ -165,7 +165,7 @@ int sim_finalize(void);
 // --- Running. ---
 
 // io: [0] root x, [1] root y offset, [2] root z, [3] yaw (rad about +Y), [4] pitch (rad about the
-// character's left, +X before the yaw: + leans it forward, as a skier stands square to a slope).
+// character's left, +X before the yaw: + leans it forward, as a rider stands square to a slope).
 // Puts the character in its zero pose at that placement, at rest, controller state cleared, time 0.
 int sim_reset(void);
 // io: [0] duration (s), [1..1+n) target angle per dof (NaN keeps that dof's current target).

@@ -82,7 +82,7 @@ struct SelfCollisionConfig {
 };
 
 // A grip: two body points joined by a ball joint while an action holds it and once the points have
-// come within reach (hands clasped overhead for a dive's entry, a hand on the board for a grab).
+// come within reach (hands clasped overhead for a water entry, a hand on the board for a grab).
 // The joint exists from finalize on, disabled until it engages, so the world's joint order (and
 // with it the solver's) never depends on when grips engaged.
 struct Grip {

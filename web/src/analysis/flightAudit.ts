@@ -169,7 +169,7 @@ export interface ArmBodies {
 }
 
 /**
- * The arm line at the first frame where the head reaches the water: a diver enters with the arms
+ * The arm line at the first frame where the head reaches the water: an entry is made with the arms
  * locked overhead in line with the body and the hands together.
  */
 export function armLineAtHeadEntry(character: CharacterDef, frames: readonly TrajectoryFrame[], surfaceY: number, names: ArmBodies): ArmLine | null {

@@ -6,8 +6,7 @@
 //   airtime bench
 import { readFile, writeFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
-import { loadIndex, loadSceneBundle, type SceneBundle } from '../model/bundle';
-import { AUDIT_HEADER, auditLine, auditMotion } from './audit';
+import { loadIndex, loadSceneBundle, type ModelIndex, type SceneBundle } from '../model/bundle';
 import { ModelError } from '../model/check';
 import { motionFromLink, motionToLink } from '../model/link';
 import { parseMotion, serializeMotion, type Motion } from '../model/motion';
@@ -201,8 +200,9 @@ async function cmdAudit(args: string[]): Promise<number> {
   const items = positional.length
     ? await Promise.all(positional.map(async (f) => ({ name: f, ...(await readMotionArg(f)) })))
     : await Promise.all(index.motions.map(async (m) => ({ name: m.code ?? m.name, motion: parseMotion(m.file, await nodeReader(m.file)), source: m.file })));
-  process.stdout.write(AUDIT_HEADER + '\n');
   const cores = new Map<string, { core: SimCore; bundle: SceneBundle }>();
+  let header = '';
+  let skipped = 0;
   for (const item of items) {
     let c = cores.get(item.motion.scene);
     if (!c) {
@@ -211,24 +211,31 @@ async function cmdAudit(args: string[]): Promise<number> {
       cores.set(item.motion.scene, c);
     }
     checkMotionActions(item.source, item.motion, c.bundle.palette);
-    process.stdout.write(auditLine(item.name, auditMotion(c.core, c.bundle, item.motion)) + '\n');
+    // Each sport audits its own presets; a new table starts where the sport changes.
+    const audit = sportOf(c.bundle)?.audit;
+    if (!audit) {
+      skipped++;
+      continue;
+    }
+    if (audit.header !== header) process.stdout.write((header ? '\n' : '') + (header = audit.header) + '\n');
+    process.stdout.write(audit.line(c.core, c.bundle, item.motion, item.name) + '\n');
   }
+  if (skipped) process.stderr.write(`audit: ${skipped} motion${skipped === 1 ? '' : 's'} of sports without an audit left out\n`);
   return 0;
 }
 
-/** The motion each scene is timed with, and the real-time factor it must reach (one core, headless). */
-const BENCH_MOTIONS: Record<string, { file: string; target: number }> = {
-  'platform-5m': { file: 'motions/dive-101b.json', target: 50 },
-  'aerials-site': { file: 'bench/aerials-jump.json', target: 25 },
-};
+/** Each scene's benchmark motion and target (index.json's scenes[].bench). */
+function benchOf(scene: ModelIndex['scenes'][number]) {
+  if (!scene.bench) throw new Error(`bench: index.json gives scene "${scene.id}" no "bench" {motion, realtimeTarget}`);
+  return scene.bench;
+}
 
 async function benchScenes() {
   const index = await loadIndex(nodeReader);
   const rows = [];
   for (const scene of index.scenes) {
-    const entry = BENCH_MOTIONS[scene.id];
-    if (!entry) throw new Error(`bench: no benchmark motion for scene "${scene.id}" (add one to BENCH_MOTIONS)`);
-    const motion = parseMotion(entry.file, await nodeReader(entry.file));
+    const entry = benchOf(scene);
+    const motion = parseMotion(entry.motion, await nodeReader(entry.motion));
     const core = new SimCore(await loadModuleNode(), await loadSceneBundle(nodeReader, scene.id, index));
     runMotion(core, motion); // warm-up
     const runs: number[] = [];
@@ -241,19 +248,21 @@ async function benchScenes() {
     runs.sort((x, y) => x - y);
     rows.push({
       scene: scene.id,
-      motion: entry.file,
+      motion: entry.motion,
       simTime: Number(simTime.toFixed(3)),
       bodies: core.bodyCount,
       realtimeFactor: Number((simTime / runs[2]).toFixed(1)),
       microsecondsPerStep: Number(((runs[2] / (simTime / core.dt)) * 1e6).toFixed(2)),
-      target: entry.target,
+      target: entry.realtimeTarget,
     });
   }
   return rows;
 }
 
 async function cmdBench(): Promise<number> {
-  const file = MODELS_DIR + 'motions/dive-101b.json';
+  // The headline figures: the first scene's benchmark motion, and the optimizer on its last event.
+  const first = benchOf((await loadIndex(nodeReader)).scenes[0]);
+  const file = MODELS_DIR + first.motion;
   const motion = parseMotion(file, await readFile(file, 'utf8'));
   const bundle = await loadSceneBundle(nodeReader, motion.scene);
   const core = new SimCore(await loadModuleNode(), bundle);
@@ -273,7 +282,7 @@ async function cmdBench(): Promise<number> {
   for (let i = 0; i < 3; i++) optimizations.push((await optimizeMotion(core, motion, last, DEFAULT_RANGE, DEFAULT_SAMPLES)).wallTime);
   optimizations.sort((a, b) => a - b);
   const out = {
-    benchmark: 'preset dive 101B, headless, one core',
+    benchmark: `${first.motion}, headless, one core`,
     simTime: Number(simTime.toFixed(3)),
     steps: Math.round(simTime / core.dt),
     wallTimeMedian: Number(median.toFixed(4)),

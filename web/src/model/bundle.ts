@@ -16,7 +16,7 @@ export interface SceneBundle {
 
 export interface ModelIndex {
   /** `sport` repeats the scene file's, so the gallery can read every preset's code before any scene loads. */
-  scenes: { id: string; file: string; name: string; sport: string }[];
+  scenes: { id: string; file: string; name: string; sport: string; bench?: { motion: string; realtimeTarget: number } }[];
   motions: { file: string; scene: string; name: string; code?: string }[];
 }
 
@@ -27,8 +27,13 @@ export async function loadIndex(read: ModelReader): Promise<ModelIndex> {
   root.header('airtime-index', 1);
   root.object(['format', 'version', 'scenes', 'motions']);
   const scenes = root.get('scenes').array(1).map((f) => {
-    f.object(['id', 'file', 'name', 'sport']);
-    return { id: f.get('id').string(), file: f.get('file').string(), name: f.get('name').string(), sport: f.get('sport').string(40) };
+    f.object(['id', 'file', 'name', 'sport', 'bench']);
+    const bf = f.opt('bench')?.object(['motion', 'realtimeTarget']);
+    return {
+      id: f.get('id').string(), file: f.get('file').string(), name: f.get('name').string(), sport: f.get('sport').string(40),
+      // `airtime bench` times the scene with this motion and holds it to this real-time factor.
+      bench: bf && { motion: bf.get('motion').string(), realtimeTarget: bf.get('realtimeTarget').number(1, 10000) },
+    };
   });
   const motions = root.get('motions').array().map((f: Field) => {
     f.object(['file', 'scene', 'name', 'code']);

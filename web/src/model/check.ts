@@ -1,6 +1,6 @@
 // Reading untrusted JSON (model files, motion files, share links) field by field. Every failure
 // throws a ModelError naming the file, the field path and what is wrong, e.g.
-//   characters/diver.json: joints[3].dofs[0].range: lo (40) is above hi (10)
+//   characters/example.json: joints[3].dofs[0].range: lo (40) is above hi (10)
 
 export class ModelError extends Error {
   constructor(

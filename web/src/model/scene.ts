@@ -7,7 +7,7 @@ import { detCos, detSin } from './detmath';
 interface StaticCommon {
   name: string;
   friction: number;
-  /** The surface the contact materials name (snow, platform...); none: the scene's contact settings. */
+  /** The surface the contact materials name (snow, ice...); none: the scene's contact settings. */
   surface?: string;
   color: string;
 }
@@ -80,7 +80,7 @@ export interface WaterDef {
   axisTo: string;
   /** Bodies that must all be under water to close the cost window. */
   upperBody: string[];
-  /** Horizontal unit vector from the platform toward the water (the dive judge's "facing the water"). */
+  /** Horizontal unit vector from the shore toward open water: a judge's "facing the water". */
   outward: [number, number, number];
   color: string;
 }
@@ -120,7 +120,7 @@ export const MAX_SURFACES = 16;
 export const MAX_HEIGHT_SAMPLES = 65536;
 
 /**
- * A profile drawn as a skier meets it: from `start` [z, y], `segments` of straight runs
+ * A profile drawn as a rider meets it: from `start` [z, y], `segments` of straight runs
  * {length (m along the ground), slope (deg, + up as z grows)} and arcs {radius, to: the slope
  * (deg) at the arc's end}, the slope carrying on from the segment before (the first starts at
  * the first straight's slope, or 0). Arcs are drawn in 1 degree steps. The trigonometry is
@@ -175,7 +175,7 @@ function heightGrid(f: Field, thickness: number): HeightGrid {
 /**
  * A profile swept across its width (X): "profile" is a list of [z, y] points with z increasing, the
  * ground's height along the run; "size": [width, spacing] samples it every `spacing` metres in z
- * (linear between points). The aerials site, a slope, a kicker: anything without overhangs.
+ * (linear between points). A slope, a kicker, a landing hill: anything without overhangs.
  */
 function sweptProfile(f: Field, thickness: number): { grid: HeightGrid; midZ: number } {
   const [width, spacing] = f.get('size').vec(2);
@@ -359,7 +359,8 @@ export function parseScene(file: string, text: string): SceneDef {
   return {
     id: root.get('id').string(),
     name: root.get('name').string(),
-    sport: root.get('sport').oneOf(['diving', 'aerials', 'halfpipe', 'snowboard'] as const),
+    // The sport module of this id judges the scene (web/src/sports/index.ts); without one, nothing does.
+    sport: root.get('sport').string(40),
     character: root.get('character').string(),
     palette: root.get('palette').string(),
     physics,

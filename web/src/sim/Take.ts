@@ -1,7 +1,7 @@
 // A take: one simulated run of a motion, kept as saved states every `snapshotEvery` steps, a
 // render frame and a contact mask for every step. An edit resimulates from the nearest saved state
 // before its first changed event instead of from zero; the playhead can scrub the whole run; the
-// dive judge reads the recorded poses. A take is also played live (online authoring): `advance`
+// scene's sport judges the recorded poses. A take is also played live (online authoring): `advance`
 // steps it a little at a time and `press` records an event at the current step.
 //
 // A saved state at step k holds the events of step k (MotionPlayer's rule), so an edit resumes from

@@ -3,6 +3,7 @@
 // verdict panel's reading of a verdict, the gallery's reading of a preset's code, and how the CLI
 // prints a verdict. Registered in sports/index.ts by the id scene files name.
 import type { SceneBundle } from '../model/bundle';
+import type { Motion } from '../model/motion';
 import type { EntryMetrics, SimCore } from '../sim/SimCore';
 import type { RunRecord } from './record';
 
@@ -41,4 +42,6 @@ export interface Sport<V extends Verdict = Verdict> {
   /** What the timing optimizer minimises, read from the core's sensors as the run goes; null
    *  until it is known (the optimizer steps on until then, or the run ends without one). */
   timingCost(core: SimCore): number | null;
+  /** `airtime audit`: a Markdown table of the physics checks the sport's presets are held to. */
+  audit?: { header: string; line(core: SimCore, bundle: SceneBundle, motion: Motion, name: string): string };
 }

@@ -90,7 +90,7 @@ export class Gallery {
       name.textContent = it.title;
       const dd = document.createElement('span');
       dd.className = 'gallery-dd mono';
-      // One decimal where the table has one (diving's 1.3), two where it has two (aerials' 2.05).
+      // One decimal where the table has one (1.3), two where it has two (2.05).
       dd.textContent = it.dd !== undefined ? `DD ${it.dd.toFixed(Number.isInteger(Math.round(it.dd * 100) / 10) ? 1 : 2)}` : '';
       b.append(code, name, dd);
       b.title = `${it.name} (${it.file})`;

@@ -3,6 +3,7 @@
 import type { Sport } from '../sport';
 import { degreeOfDifficulty5m, parseDiveCode } from './difficulty';
 import { diveName, type DiveVerdict } from './diveJudge';
+import { AUDIT_HEADER, auditLine, auditMotion } from './audit';
 import { judgeRecord } from './judgeRun';
 
 const GROUPS = ['forward', 'back', 'reverse', 'inward', 'twisting'];
@@ -34,6 +35,7 @@ export const diving: Sport<DiveVerdict> = {
       sortKey: `1${GROUPS.indexOf(p.halfTwists > 0 ? 'twisting' : p.group)}${code.toUpperCase().padStart(5, '0')}`,
     };
   },
+  audit: { header: AUDIT_HEADER, line: (core, bundle, motion, name) => auditLine(name, auditMotion(core, bundle, motion)) },
   // The entry cost, once the upper body is under water.
   timingCost: (core) => (core.submergedTime >= 0 ? core.entryMetrics().cost : null),
   toJson: (v) => ({

@@ -1,23 +1,23 @@
 // Preset authoring aid for aerial jumps: searches the times and (x, y) of a jump's palette events
 // until the aerials judge calls it the target code, landed on the skis, and the skier rides away
 // standing. It only moves palette events, so what it writes is a motion a user could have pressed.
-//   npx tsx web/src/cli/authorJump.ts --from <motion.json> --code <bLTL> [--iterations n] [--spread s] [--out file] [seed]
+//   npx tsx web/src/sports/aerials/author.ts --from <motion.json> --code <bLTL> [--iterations n] [--spread s] [--out file] [seed]
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { dot, rotate } from '../analysis/geometry';
-import { judgeAerialsRun } from '../sports/aerials/aerialsRun';
-import { loadSceneBundle } from '../model/bundle';
-import { parseMotion, serializeMotion, type Motion, type MotionEvent } from '../model/motion';
-import { nodeReader } from '../model/nodeReader';
-import { loadModuleNode } from '../sim/loadModuleNode';
-import { runMotion } from '../sim/runMotion';
-import { SimCore } from '../sim/SimCore';
+import { dot, rotate } from '../../analysis/geometry';
+import { judgeAerialsRun } from './aerialsRun';
+import { loadSceneBundle } from '../../model/bundle';
+import { parseMotion, serializeMotion, type Motion, type MotionEvent } from '../../model/motion';
+import { nodeReader } from '../../model/nodeReader';
+import { loadModuleNode } from '../../sim/loadModuleNode';
+import { runMotion } from '../../sim/runMotion';
+import { SimCore } from '../../sim/SimCore';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
   options: { from: { type: 'string' }, code: { type: 'string' }, iterations: { type: 'string' }, out: { type: 'string' }, spread: { type: 'string' } },
 });
-if (!values.from || !values.code) throw new Error('usage: authorJump.ts --from <motion.json> --code <code> [--iterations n] [--spread s] [--out file] [seed]');
+if (!values.from || !values.code) throw new Error('usage: sports/aerials/author.ts --from <motion.json> --code <code> [--iterations n] [--spread s] [--out file] [seed]');
 const motion = parseMotion(values.from, readFileSync(values.from, 'utf8'));
 const code = values.code;
 const spread = Number(values.spread ?? 0.3);

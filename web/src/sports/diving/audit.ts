@@ -1,13 +1,13 @@
 // `airtime audit`: the physics audit of motions (default: every preset in the index), one row each:
 // angular momentum drift and fall over the free flight, the deepest self-overlap, the arm line at
 // the head's entry. Shared by the CLI and the tests.
-import { armLineAtHeadEntry, auditFlight, deepestSelfOverlap, type ArmLine, type FlightAudit } from '../analysis/flightAudit';
-import { judgeRun } from '../sports/diving/judgeRun';
-import type { DiveVerdict } from '../sports/diving/diveJudge';
-import type { SceneBundle } from '../model/bundle';
-import type { Motion } from '../model/motion';
-import { runMotion } from '../sim/runMotion';
-import type { SimCore } from '../sim/SimCore';
+import { armLineAtHeadEntry, auditFlight, deepestSelfOverlap, type ArmLine, type FlightAudit } from '../../analysis/flightAudit';
+import { judgeRun } from './judgeRun';
+import type { DiveVerdict } from './diveJudge';
+import type { SceneBundle } from '../../model/bundle';
+import type { Motion } from '../../model/motion';
+import { runMotion } from '../../sim/runMotion';
+import type { SimCore } from '../../sim/SimCore';
 
 export interface AuditRow {
   flight: FlightAudit | null;

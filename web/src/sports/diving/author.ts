@@ -2,8 +2,8 @@
 // judge calls it the target code with a clean head-first entry, the legs extended at take-off and
 // the arms locked overhead at the entry. It only moves palette events, so what it writes is a
 // motion a user could have pressed. How the platform presets were made.
-//   npx tsx web/src/cli/authorDive.ts <spec.json> [seed]
-//   npx tsx web/src/cli/authorDive.ts --from <motion.json> --code <code> [--iterations n] [--spread s]
+//   npx tsx web/src/sports/diving/author.ts <spec.json> [seed]
+//   npx tsx web/src/sports/diving/author.ts --from <motion.json> --code <code> [--iterations n] [--spread s]
 //                                     [--focus rotation] [--out file] [seed]
 // spec: { code, name, out, iterations?, events: [{t, action, x, y, vary?: {t?: [lo,hi], x?: [lo,hi], y?: [lo,hi]}}] }
 // With --from, the motion's events are the start and every event but those at t = 0 may move by up
@@ -11,15 +11,15 @@
 // somersault count alone, leaving the arms for a second, normal run from its result.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { armLineAtHeadEntry, auditFlight, deepestSelfOverlap } from '../analysis/flightAudit';
-import { angleBetween, rotate, type V3 } from '../analysis/geometry';
-import { judgeRun } from '../sports/diving/judgeRun';
-import { loadSceneBundle } from '../model/bundle';
-import { parseMotion, serializeMotion, type MotionEvent } from '../model/motion';
-import { nodeReader } from '../model/nodeReader';
-import { loadModuleNode } from '../sim/loadModuleNode';
-import { runMotion } from '../sim/runMotion';
-import { SimCore } from '../sim/SimCore';
+import { armLineAtHeadEntry, auditFlight, deepestSelfOverlap } from '../../analysis/flightAudit';
+import { angleBetween, rotate, type V3 } from '../../analysis/geometry';
+import { judgeRun } from './judgeRun';
+import { loadSceneBundle } from '../../model/bundle';
+import { parseMotion, serializeMotion, type MotionEvent } from '../../model/motion';
+import { nodeReader } from '../../model/nodeReader';
+import { loadModuleNode } from '../../sim/loadModuleNode';
+import { runMotion } from '../../sim/runMotion';
+import { SimCore } from '../../sim/SimCore';
 
 interface SpecEvent extends MotionEvent {
   vary?: { t?: [number, number]; x?: [number, number]; y?: [number, number] };
