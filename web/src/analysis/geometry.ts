@@ -90,3 +90,20 @@ export function segmentBoxSignedDistance(a: V3, b: V3, h: V3): number {
 function clamp01(v: number): number {
   return v < 0 ? 0 : v > 1 ? 1 : v;
 }
+
+/** The rotation from orientation q0 to q1 (x, y, z, w), projected on the mean of the body's long
+ *  axes a0 and a1 at the two poses (radians, signed): the twist turned between two samples. */
+export function twistBetween(q0: number[], q1: number[], a0: V3, a1: V3): number {
+  const [x1, y1, z1, w1] = q1, [x0, y0, z0, w0] = [-q0[0], -q0[1], -q0[2], q0[3]];
+  let rw = w1 * w0 - x1 * x0 - y1 * y0 - z1 * z0;
+  let rx = w1 * x0 + x1 * w0 + y1 * z0 - z1 * y0;
+  let ry = w1 * y0 - x1 * z0 + y1 * w0 + z1 * x0;
+  let rz = w1 * z0 + x1 * y0 - y1 * x0 + z1 * w0;
+  if (rw < 0) [rw, rx, ry, rz] = [-rw, -rx, -ry, -rz];
+  const s = Math.hypot(rx, ry, rz);
+  if (s < 1e-12) return 0;
+  const angle = 2 * Math.atan2(s, rw);
+  const mid: V3 = [a0[0] + a1[0], a0[1] + a1[1], a0[2] + a1[2]];
+  const len = Math.hypot(...mid);
+  return len > 0 ? (angle * dot([rx / s, ry / s, rz / s], mid)) / len : 0;
+}

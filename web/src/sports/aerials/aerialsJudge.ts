@@ -16,7 +16,7 @@
 // - Landing, from what touches the snow in the first second after touchdown: only the skis,
 //   landed; a forearm, a hand drag; the pelvis, torso or upper arms with the skier upright again
 //   at the end of that second, a back slap; anything else (the head, or still down), a fall.
-import { angleBetween, dot, rotate, type V3 } from '../../analysis/geometry';
+import { angleBetween, dot, rotate, twistBetween, type V3 } from '../../analysis/geometry';
 
 export interface AerialsSample {
   t: number;
@@ -197,20 +197,4 @@ export function judgeAerials(input: { samples: readonly AerialsSample[]; stride:
 
 function quat(b: ArrayLike<number>, at: number): [number, number, number, number] {
   return [b[at], b[at + 1], b[at + 2], b[at + 3]];
-}
-
-/** The rotation from q0 to q1, projected on the mean of the two long axes (radians, signed). */
-function twistBetween(q0: number[], q1: number[], a0: V3, a1: V3): number {
-  const [x1, y1, z1, w1] = q1, [x0, y0, z0, w0] = [-q0[0], -q0[1], -q0[2], q0[3]];
-  let rw = w1 * w0 - x1 * x0 - y1 * y0 - z1 * z0;
-  let rx = w1 * x0 + x1 * w0 + y1 * z0 - z1 * y0;
-  let ry = w1 * y0 - x1 * z0 + y1 * w0 + z1 * x0;
-  let rz = w1 * z0 + x1 * y0 - y1 * x0 + z1 * w0;
-  if (rw < 0) [rw, rx, ry, rz] = [-rw, -rx, -ry, -rz];
-  const s = Math.hypot(rx, ry, rz);
-  if (s < 1e-12) return 0;
-  const angle = 2 * Math.atan2(s, rw);
-  const mid: V3 = [a0[0] + a1[0], a0[1] + a1[1], a0[2] + a1[2]];
-  const len = Math.hypot(...mid);
-  return len > 0 ? (angle * dot([rx / s, ry / s, rz / s], mid)) / len : 0;
 }

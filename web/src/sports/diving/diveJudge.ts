@@ -22,7 +22,7 @@
 //   not hold a position: its verdict says so and, like a failed dive, it has no DD.
 // - Entry: head first when the head is below the feet at the water; the angle is the body axis'
 //   (mid-feet to head) angle from vertical at first touch.
-import { angleBetween, dot, rotate as rotateBy, type V3 } from '../../analysis/geometry';
+import { angleBetween, dot, rotate as rotateBy, twistBetween, type V3 } from '../../analysis/geometry';
 import { degreeOfDifficulty5m, type Group, type Position } from './difficulty';
 
 export interface JudgeBodies {
@@ -155,18 +155,8 @@ export function judgeDive(input: JudgeInput): DiveVerdict | null {
     prev = a;
     // Twist: the relative rotation between poses, projected on the long axis.
     const q = [b[at(B.torso) + 3], b[at(B.torso) + 4], b[at(B.torso) + 5], b[at(B.torso) + 6]];
-    // r = q * conj(prevQ): the world-frame rotation from the previous pose.
-    const [x1, y1, z1, w1] = q, [x0, y0, z0, w0] = [-prevQ[0], -prevQ[1], -prevQ[2], prevQ[3]];
-    let rw = w1 * w0 - x1 * x0 - y1 * y0 - z1 * z0;
-    let rx = w1 * x0 + x1 * w0 + y1 * z0 - z1 * y0;
-    let ry = w1 * y0 - x1 * z0 + y1 * w0 + z1 * x0;
-    let rz = w1 * z0 + x1 * y0 - y1 * x0 + z1 * w0;
-    if (rw < 0) [rw, rx, ry, rz] = [-rw, -rx, -ry, -rz];
-    const s = Math.hypot(rx, ry, rz);
-    const angle = 2 * Math.atan2(s, rw);
     const axis = rotate(b, at(B.torso), [0, 1, 0]);
-    const mid: V3 = [axis[0] + prevAxis[0], axis[1] + prevAxis[1], axis[2] + prevAxis[2]];
-    if (s > 1e-12) twist += (angle * dot([rx / s, ry / s, rz / s], mid)) / Math.hypot(...mid);
+    twist += twistBetween(prevQ, q, prevAxis, axis);
     prevQ = q;
     prevAxis = axis;
     // Position: hip and knee bends.
