@@ -65,7 +65,19 @@ export interface AerialsVerdict {
 
 export const AERIALS_RULES = { bent: 90, pikeKnee: 35, hold: 0.15, half: 90, full: 270, doubleFull: 630, upright: 45, landingWindow: 1 } as const;
 const DEG = 180 / Math.PI;
-const WORDS: Record<string, string> = { L: 'layout', T: 'tuck', P: 'pike', H: 'half', F: 'full', dF: 'double full' };
+/** The word for each letter of the code. */
+export const FLIP_WORDS: Record<string, string> = { L: 'layout', T: 'tuck', P: 'pike', H: 'half', F: 'full', dF: 'double full' };
+
+/** "back layout-tuck-layout" for b + [L, T, L]. */
+export function jumpName(direction: 'b' | 'f', letters: readonly string[]): string {
+  return `${direction === 'b' ? 'back' : 'front'} ${letters.map((l) => FLIP_WORDS[l]).join('-')}`;
+}
+
+/** A jump code read back: "bLTL" is b and [L, T, L]; undefined when it is not one (1 to 3 flips). */
+export function parseJumpCode(code: string): { direction: 'b' | 'f'; letters: string[] } | undefined {
+  const m = /^([bf])((?:dF|[LTPFH]){1,3})$/.exec(code);
+  return m ? { direction: m[1] as 'b' | 'f', letters: m[2].match(/dF|[LTPFH]/g)! } : undefined;
+}
 
 /** The DD of a back jump by the additive rule; undefined where no value is published. */
 export function aerialsDD(direction: 'b' | 'f', letters: readonly string[]): number | undefined {
@@ -162,7 +174,7 @@ export function judgeAerials(input: { samples: readonly AerialsSample[]; stride:
   }
   const letters = flips.map((f) => f.letter);
   const code = direction ? direction + letters.join('') : '';
-  const name = direction ? `${direction === 'b' ? 'back' : 'front'} ${letters.map((l) => WORDS[l]).join('-')}` : 'no whole flip';
+  const name = direction ? jumpName(direction, letters) : 'no whole flip';
   const dd = direction ? aerialsDD(direction, letters) : undefined;
 
   let landing: Landing | null = null;

@@ -5,6 +5,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { dot, rotate } from '../../analysis/geometry';
+import { parseJumpCode } from './aerialsJudge';
 import { judgeAerialsRun } from './aerialsRun';
 import { loadSceneBundle } from '../../model/bundle';
 import { parseMotion, serializeMotion, type Motion, type MotionEvent } from '../../model/motion';
@@ -12,6 +13,7 @@ import { nodeReader } from '../../model/nodeReader';
 import { loadModuleNode } from '../../sim/loadModuleNode';
 import { runMotion } from '../../sim/runMotion';
 import { SimCore } from '../../sim/SimCore';
+import { perturbPresses } from '../pressSearch';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
@@ -28,8 +30,10 @@ const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 214748
 const bundle = await loadSceneBundle(nodeReader, motion.scene);
 const core = new SimCore(await loadModuleNode(), bundle);
 const C = bundle.character;
-const flips = code.slice(1).match(/dF|[LTPFH]/g) ?? [];
-const direction = code[0] === 'b' ? -1 : 1;
+const jump = parseJumpCode(code);
+if (!jump) throw new Error(`"${code}" is not a jump code (b or f, then 1 to 3 of L, T, P, H, F, dF)`);
+const flips = jump.letters;
+const direction = jump.direction === 'b' ? -1 : 1;
 const LANDING_COST = { landed: 0, 'hand drag': 2, 'back slap': 3, fall: 5 } as const;
 const onStep = (t: number) => Number((Math.round(t / core.dt) * core.dt).toFixed(6));
 
@@ -56,19 +60,13 @@ console.log('start', bestScore.value.toFixed(3), bestScore.v?.summary, bestScore
 let scale = 1;
 for (let i = 0; i < iterations && bestScore.value >= 1; i++) {
   if (i % 100 === 99) scale *= 0.6;
-  const trial = best.map((e) => {
-    const out = { ...e };
-    for (const key of ['t', 'x', 'y'] as const) {
-      if (key === 't' && e.t === 0) continue;
-      if (random() < 0.5) continue;
-      const [lo, hi] = key === 't' ? [Math.max(0.02, e.t - spread), e.t + spread] : [0, 1];
-      const v = random() < 0.08 ? lo + random() * (hi - lo) : out[key] + (random() - 0.5) * (hi - lo) * 0.5 * scale;
-      const c = Math.min(hi, Math.max(lo, v));
-      out[key] = key === 't' ? onStep(c) : Math.round(c * 1000) / 1000;
-    }
-    return out;
+  const trial = perturbPresses(best, scale, {
+    // Times move within the spread of where they are (a t = 0 press stays there); x and y anywhere.
+    range: (k, key) => (key !== 't' ? [0, 1] : best[k].t === 0 ? null : [Math.max(0.02, best[k].t - spread), best[k].t + spread]),
+    keep: 0.5,
+    random,
+    onStep,
   });
-  for (let k = 1; k < trial.length; k++) if (trial[k].t <= trial[k - 1].t) trial[k].t = onStep(trial[k - 1].t + 0.02);
   const s = score(trial);
   if (s.value < bestScore.value) {
     best = trial;

@@ -1,10 +1,9 @@
 // Freestyle aerial skiing as a sport module: the aerials judge, its verdict panel, the gallery's
 // reading of jump codes (bLTL...) and the CLI's verdict JSON.
 import type { Sport } from '../sport';
-import { aerialsDD, type AerialsVerdict } from './aerialsJudge';
+import { aerialsDD, FLIP_WORDS, jumpName, parseJumpCode, type AerialsVerdict } from './aerialsJudge';
 import { judgeAerialsRecord } from './aerialsRun';
 
-const WORDS: Record<string, string> = { L: 'layout', T: 'tuck', P: 'pike', H: 'half', F: 'full', dF: 'double full' };
 const round3 = (x: number) => Number(x.toFixed(3));
 
 export const aerials: Sport<AerialsVerdict> = {
@@ -14,23 +13,23 @@ export const aerials: Sport<AerialsVerdict> = {
     const details = [
       v.dd !== undefined ? `DD ${v.dd.toFixed(2)}` : 'no published DD',
       `${v.airtime.toFixed(2)} s in the air`,
-      ...v.flips.map((f, i) => `flip ${i + 1}: ${WORDS[f.position]}${Math.abs(f.twistDeg) >= 90 ? `, twist ${Math.abs(f.twistDeg).toFixed(0)}°` : ''}`),
+      ...v.flips.map((f, i) => `flip ${i + 1}: ${FLIP_WORDS[f.position]}${Math.abs(f.twistDeg) >= 90 ? `, twist ${Math.abs(f.twistDeg).toFixed(0)}°` : ''}`),
       v.landing ?? 'still in the air',
     ];
     return { good: v.landing === 'landed', details };
   },
   noVerdict: 'no jump: the skier never left the snow',
   readCode(code) {
-    const m = /^([bf])((?:dF|[LTPFH]){1,3})$/.exec(code);
-    if (!m) return undefined;
-    const letters = m[2].match(/dF|[LTPFH]/g)!;
+    const jump = parseJumpCode(code);
+    if (!jump) return undefined;
+    const { direction, letters } = jump;
     return {
       code,
-      title: `${m[1] === 'b' ? 'back' : 'front'} ${letters.map((l) => WORDS[l]).join('-')}`,
-      dd: aerialsDD(m[1] as 'b' | 'f', letters),
+      title: jumpName(direction, letters),
+      dd: aerialsDD(direction, letters),
       group: `aerials, ${letters.length} flip${letters.length > 1 ? 's' : ''}`,
       // After the dives (the paper's order), by flips, then back before front.
-      sortKey: `2${letters.length}${m[1]}${m[2]}`,
+      sortKey: `2${letters.length}${direction}${letters.join('')}`,
     };
   },
   // The landing: the body axis against the hill's normal at touchdown (rad), plus 1 when another

@@ -20,6 +20,7 @@ import { nodeReader } from '../../model/nodeReader';
 import { loadModuleNode } from '../../sim/loadModuleNode';
 import { runMotion } from '../../sim/runMotion';
 import { SimCore } from '../../sim/SimCore';
+import { perturbPresses } from '../pressSearch';
 
 interface SpecEvent extends MotionEvent {
   vary?: { t?: [number, number]; x?: [number, number]; y?: [number, number] };
@@ -157,20 +158,7 @@ const iterations = spec.iterations ?? 400;
 let scale = 1;
 for (let i = 0; i < iterations; i++) {
   if (i % 100 === 99) scale *= 0.6;
-  const trial = best.map((e, k) => {
-    const vary = spec.events[k].vary ?? {};
-    const out = { ...e };
-    for (const key of ['t', 'x', 'y'] as const) {
-      const r = vary[key];
-      if (!r || random() < 0.4) continue;
-      // Mostly local steps that shrink over the run; now and then a jump anywhere in the range.
-      const v = random() < 0.08 ? r[0] + random() * (r[1] - r[0]) : out[key] + (random() - 0.5) * (r[1] - r[0]) * 0.5 * scale;
-      const clamped = Math.min(r[1], Math.max(r[0], v));
-      out[key] = key === 't' ? onStep(clamped) : Math.round(clamped * 1000) / 1000;
-    }
-    return out;
-  });
-  for (let k = 1; k < trial.length; k++) if (trial[k].t <= trial[k - 1].t) trial[k].t = onStep(trial[k - 1].t + 0.02);
+  const trial = perturbPresses(best, scale, { range: (k, key) => spec.events[k].vary?.[key] ?? null, keep: 0.4, random, onStep });
   const s = score(trial);
   if (s.value < bestScore.value) {
     best = trial;
