@@ -18,7 +18,7 @@
 extern "C" {
 #endif
 
-#define SIM_ABI_VERSION 3
+#define SIM_ABI_VERSION 4
 #define SIM_IO_DOUBLES 512
 #define SIM_MAX_BODIES 24
 #define SIM_MAX_JOINTS 24
@@ -27,7 +27,9 @@ extern "C" {
 #define SIM_MAX_GRIPS 8
 #define SIM_MAX_MATERIALS 8     /* body materials (contact material rows) */
 #define SIM_MAX_SURFACES 16     /* static surfaces (contact material columns) */
-#define SIM_BUILD_DOUBLES 65536 /* bulk data for one sim_add_* call (height samples) */
+#define SIM_BUILD_DOUBLES 65536 /* bulk data for one sim_add_* call (height samples, mesh) */
+#define SIM_MAX_CHANNELS 8      /* continuous control channels (a gamepad's sticks) */
+#define SIM_MAX_CHANNEL_DRIVES 64
 
 // Frame: per body px py pz qx qy qz qw (floats), for rendering.
 #define SIM_FRAME_FLOATS_PER_BODY 7
@@ -41,6 +43,7 @@ extern "C" {
 // Static-only kinds.
 #define SIM_STATIC_PLANE 3       /* normal x y z, offset */
 #define SIM_STATIC_HEIGHTFIELD 4 /* a height per grid sample (sim_add_static) */
+#define SIM_STATIC_MESH 5        /* a triangle mesh (sim_add_static) */
 
 // Joint kinds.
 #define SIM_JOINT_BALL 0
@@ -93,13 +96,16 @@ int sim_add_body(void);
 //     then at 7 + 7*n: torque limit (N*m, magnitude of the joint torque vector).
 // Returns the index of the joint's first dof, or -1.
 int sim_add_joint(void);
-// io: [0] kind (SIM_SHAPE_BOX, SIM_STATIC_PLANE or SIM_STATIC_HEIGHTFIELD), [5..7] centre (not for
+// io: [0] kind (SIM_SHAPE_BOX, SIM_STATIC_PLANE, SIM_STATIC_HEIGHTFIELD or SIM_STATIC_MESH), [5..7] centre (not for
 //     a plane), [8] friction mu, [9] surface (-1 none: the scene's contact ERP/CFM and mu apply).
 //     box: [1..3] full sides.  plane: [1..3] unit normal, [4] offset.
 //     height field: [1] width along X, [2] depth along Z, [3] columns (samples along X),
 //     [4] rows (samples along Z), [10] thickness below the lowest sample; the heights are at
 //     sim_build_ptr(), rows * columns doubles, row r (z = -depth/2 + r * depth / (rows - 1)) after
 //     row r - 1, each from x = -width/2 to +width/2.
+//     mesh: [1] vertex count v, [2] triangle count t; at sim_build_ptr() 3v vertex coordinates
+//     (x y z, relative to the centre) then 3t vertex indices, each triangle counter-clockwise seen
+//     from the side bodies stand on. The core keeps its own copy.
 // Returns the static's index, or -1.
 int sim_add_static(void);
 // Friction and give between a body material and a static surface (each an index the scene chose).
@@ -150,6 +156,20 @@ int sim_enable_stabilizer(int on);
 #define SIM_RUN_END_SUBMERGED 1
 #define SIM_RUN_END_LANDED 2
 int sim_set_run_end(void);
+
+// Continuous control channels: values an input device sets between steps (a stick's axis, in
+// [-1, 1] by convention), each driving, through gains declared in data, offsets added to dof
+// targets or to the balance target. The take records the values with their step, so a replay sets
+// them at the same step; they are in snapshots once a drive is declared. Without drives, nothing
+// in the step changes (the shipped scenes, which declare none, keep their state hashes).
+#define SIM_CHANNEL_DRIVE_DOF 0              /* adds gain * value (rad) to a dof's target */
+#define SIM_CHANNEL_DRIVE_BALANCE_FORWARD 1  /* adds gain * value (m) to the balance target, forward */
+// io: [0] channel, [1] drive kind, [2] dof (SIM_CHANNEL_DRIVE_DOF only), [3] gain for values
+//     above 0, [4] gain for values below 0 (a crouch bends the knee one way only).
+int sim_add_channel_drive(void);
+// io: [0..SIM_MAX_CHANNELS) value per channel (NaN keeps it). Takes effect at the next step.
+int sim_set_channels(void);
+double* sim_channel_ptr(void); // SIM_MAX_CHANNELS current values (read-only view)
 
 // Makes segments that no joint connects collide with each other.
 // io: [0] friction mu, [1] soft ERP, [2] soft CFM.

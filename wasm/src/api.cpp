@@ -32,6 +32,9 @@ int sim_set_run_end(void) { return sim().setRunEnd(); }
 int sim_enable_stabilizer(int on) { return sim().enableStabilizer(on); }
 double* sim_sensor_ptr(void) { return sim().sensors(); }
 int sim_add_grip(void) { return sim().addGrip(); }
+int sim_add_channel_drive(void) { return sim().addChannelDrive(); }
+int sim_set_channels(void) { return sim().setChannels(); }
+double* sim_channel_ptr(void) { return sim().channels(); }
 int sim_finalize(void) { return sim().finalize(); }
 
 int sim_reset(void) { return sim().reset(); }

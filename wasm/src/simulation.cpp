@@ -96,8 +96,10 @@ Simulation::~Simulation() {
 void Simulation::destroyWorld() {
   if (contacts_) dJointGroupDestroy(contacts_);
   if (space_) dSpaceDestroy(space_);  // destroys the geoms it holds
-  for (Static& st : statics_)
+  for (Static& st : statics_) {
     if (st.heights) dGeomHeightfieldDataDestroy(st.heights);
+    if (st.mesh) dGeomTriMeshDataDestroy(st.mesh);
+  }
   if (world_) dWorldDestroy(world_);  // destroys bodies and joints
   contacts_ = nullptr;
   space_ = nullptr;
@@ -122,6 +124,10 @@ void Simulation::destroyWorld() {
   jointed_.clear();
   grips_.clear();
   gripState_.clear();
+  drives_.clear();
+  std::fill(std::begin(channels_), std::end(channels_), 0.0);
+  channelDofOffset_.clear();
+  channelBalanceForward_ = 0;
   ctl_ = ControllerState{};
   finalized_ = false;
 }
@@ -352,8 +358,28 @@ int Simulation::addStatic() {
     dGeomHeightfieldDataSetBounds(s.heights, lo - thickness, hi);
     s.geom = dCreateHeightfield(space_, s.heights, 1);
     dGeomSetPosition(s.geom, io[5], io[6], io[7]);
+  } else if (kind == SIM_STATIC_MESH) {
+    const int nv = static_cast<int>(io[1]), nt = static_cast<int>(io[2]);
+    if (nv < 3 || nt < 1 || 3 * static_cast<size_t>(nv + nt) > build_.size())
+      return fail("a mesh needs at least 3 vertices and 1 triangle, and fits " + std::to_string(SIM_BUILD_DOUBLES) + " numbers");
+    s.vertices.assign(build_.begin(), build_.begin() + 3 * nv);
+    for (double v : s.vertices)
+      if (!std::isfinite(v)) return fail("a mesh vertex is not a number");
+    s.triangles.resize(3 * static_cast<size_t>(nt));
+    for (int i = 0; i < 3 * nt; ++i) {
+      const double index = build_[3 * nv + i];
+      if (!(index >= 0 && index < nv && index == std::floor(index)))
+        return fail("mesh triangle " + std::to_string(i / 3) + " has a vertex index out of range");
+      s.triangles[i] = static_cast<dTriIndex>(index);
+    }
+    // ODE (OPCODE) reads the vertices and indices in place, so the static keeps them.
+    s.mesh = dGeomTriMeshDataCreate();
+    dGeomTriMeshDataBuildDouble(s.mesh, s.vertices.data(), 3 * sizeof(double), nv, s.triangles.data(), 3 * nt,
+                                3 * sizeof(dTriIndex));
+    s.geom = dCreateTriMesh(space_, s.mesh, nullptr, nullptr, nullptr);
+    dGeomSetPosition(s.geom, io[5], io[6], io[7]);
   } else {
-    return fail("static shape must be a box, a plane or a height field");
+    return fail("static shape must be a box, a plane, a height field or a mesh");
   }
   s.mu = io[8];
   s.surface = static_cast<int>(io[9]);
@@ -551,6 +577,46 @@ int Simulation::addGrip() {
   return static_cast<int>(grips_.size()) - 1;
 }
 
+int Simulation::addChannelDrive() {
+  if (!world_ || finalized_) return fail("channel drives must be added between sim_begin and sim_finalize");
+  if (drives_.size() >= SIM_MAX_CHANNEL_DRIVES) return fail("too many channel drives");
+  ChannelDrive d;
+  d.channel = static_cast<int>(io[0]);
+  d.kind = static_cast<int>(io[1]);
+  d.dof = static_cast<int>(io[2]);
+  d.gainUp = io[3];
+  d.gainDown = io[4];
+  if (d.channel < 0 || d.channel >= SIM_MAX_CHANNELS) return fail("channel out of range");
+  if (d.kind != SIM_CHANNEL_DRIVE_DOF && d.kind != SIM_CHANNEL_DRIVE_BALANCE_FORWARD) return fail("unknown channel drive kind");
+  if (d.kind == SIM_CHANNEL_DRIVE_DOF && (d.dof < 0 || d.dof >= static_cast<int>(dofs_.size())))
+    return fail("channel drive dof out of range");
+  if (!std::isfinite(d.gainUp) || !std::isfinite(d.gainDown)) return fail("channel drive gains must be numbers");
+  drives_.push_back(d);
+  return static_cast<int>(drives_.size()) - 1;
+}
+
+int Simulation::setChannels() {
+  if (!finalized_) return fail("sim_finalize was not called");
+  for (int i = 0; i < SIM_MAX_CHANNELS; ++i) {
+    if (std::isnan(io[i])) continue;
+    if (!std::isfinite(io[i])) return fail("channel " + std::to_string(i) + " is not a finite number");
+    channels_[i] = io[i];
+  }
+  applyChannels();
+  return 0;
+}
+
+void Simulation::applyChannels() {
+  std::fill(channelDofOffset_.begin(), channelDofOffset_.end(), 0.0);
+  channelBalanceForward_ = 0;
+  for (const ChannelDrive& d : drives_) {
+    const double v = channels_[d.channel];
+    const double offset = v * (v > 0 ? d.gainUp : d.gainDown);
+    if (d.kind == SIM_CHANNEL_DRIVE_DOF) channelDofOffset_[d.dof] += offset;
+    else channelBalanceForward_ += offset;
+  }
+}
+
 int Simulation::finalize() {
   if (!world_) return fail("sim_begin was not called");
   if (bodies_.empty()) return fail("the scene has no bodies");
@@ -580,10 +646,12 @@ int Simulation::finalize() {
   touch_.assign(bodies_.size(), 0);
   dofAngles_.assign(dofs_.size(), 0.0);
   dofTargets_.assign(dofs_.size(), 0.0);
+  channelDofOffset_.assign(dofs_.size(), 0.0);
   // Snapshot layout: header, per body (pos 3, q 4, R 12, lvel 3, avel 3), per dof (5), controller.
   const size_t size = 4 * sizeof(uint32_t) + bodies_.size() * 25 * sizeof(double) +
                       dofs_.size() * 5 * sizeof(double) + grips_.size() * sizeof(GripState) +
-                      sizeof(ControllerState) + (touchdown_.enabled ? sizeof(TouchdownState) : 0);
+                      sizeof(ControllerState) + (touchdown_.enabled ? sizeof(TouchdownState) : 0) +
+                      (drives_.empty() ? 0 : sizeof(channels_));
   snapshot_.assign(size, 0);
   finalized_ = true;
   io[0] = 0; io[1] = 0; io[2] = 0; io[3] = 0;
@@ -617,6 +685,8 @@ int Simulation::reset() {
   }
   ctl_ = ControllerState{};
   touchdownState_ = TouchdownState{};
+  std::fill(std::begin(channels_), std::end(channels_), 0.0);
+  applyChannels();
   blowUp_[0] = blowUp_[1] = blowUp_[2] = 0;
   dRandSetSeed(0);
   return 0;
@@ -777,7 +847,7 @@ double Simulation::balanceOffset() {
   com = com * (1.0 / mass);
   vel = vel * (1.0 / mass);
   const Vec3 support = (bodyPos(c.supportL) + bodyPos(c.supportR)) * 0.5;
-  const double error = dot(com - support, fwd) - ctl_.balanceForward;
+  const double error = dot(com - support, fwd) - (drives_.empty() ? ctl_.balanceForward : ctl_.balanceForward + channelBalanceForward_);
   const double offset = c.kp * error + c.kd * dot(vel, fwd);
   return std::max(-c.maxOffset, std::min(c.maxOffset, offset));
 }
@@ -799,6 +869,7 @@ void Simulation::applyJointServos() {
     for (int i = 0; i < j.dofCount; ++i) {
       const int di = j.firstDof + i;
       double angle = dofs_[di].current();
+      if (!drives_.empty()) angle += channelDofOffset_[di];  // only then: a +0.0 could flip a zero's sign
       if (di == balance_.ankleDofL || di == balance_.ankleDofR) angle += ankleOffset;
       angle = std::max(dofs_[di].lo, std::min(dofs_[di].hi, angle));
       target = target * axisAngle(dofs_[di].axis, angle);
@@ -1172,7 +1243,8 @@ void Simulation::writeState() {
 
 void Simulation::writeDofAngles() {
   for (const Joint& j : joints_) jointAngles(j, dofAngles_.data() + j.firstDof);
-  for (size_t i = 0; i < dofs_.size(); ++i) dofTargets_[i] = dofs_[i].current();
+  for (size_t i = 0; i < dofs_.size(); ++i)
+    dofTargets_[i] = drives_.empty() ? dofs_[i].current() : dofs_[i].current() + channelDofOffset_[i];
 }
 
 // One description of the snapshot layout, used in both directions: header (magic, body and dof
@@ -1203,6 +1275,7 @@ void Simulation::transferState(size_t& at) {
   for (GripState& g : gripState_) field(g);
   field(ctl_);
   if (touchdown_.enabled) field(touchdownState_);
+  if (!drives_.empty()) field(channels_);
 }
 
 int Simulation::saveSnapshot() {
@@ -1227,6 +1300,7 @@ int Simulation::loadSnapshot() {
   if (magic != kSnapshotMagic || nb != bodies_.size() || nd != dofs_.size())
     return fail("the snapshot does not belong to this scene");
   transferState<true>(at);
+  applyChannels();
   for (size_t i = 0; i < grips_.size(); ++i) engageGrip(static_cast<int>(i), gripState_[i].engaged != 0);
   for (Body& b : bodies_) {
     for (dGeomID g = dBodyGetFirstGeom(b.id); g; g = dBodyGetNextGeom(g)) dGeomMoved(g);

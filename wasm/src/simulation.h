@@ -62,6 +62,9 @@ struct Joint {
 struct Static {
   dGeomID geom = nullptr;
   dHeightfieldDataID heights = nullptr;  // owned; height fields only
+  dTriMeshDataID mesh = nullptr;         // owned; meshes only
+  std::vector<double> vertices;          // a mesh's data: ODE reads these in place
+  std::vector<dTriIndex> triangles;
   double mu = 1;
   int surface = -1;  // contact material column, -1 none
 };
@@ -148,6 +151,12 @@ struct TouchdownState {
   double normal[3] = {0, 0, 0};
 };
 
+// One continuous channel's effect: gain * value on a dof's target or on the balance target.
+struct ChannelDrive {
+  int channel = 0, kind = SIM_CHANNEL_DRIVE_DOF, dof = -1;
+  double gainUp = 0, gainDown = 0;  // for values above and below 0
+};
+
 // A grip's state in snapshots: doubles first (the joint's anchors in each body frame), then flags.
 struct GripState {
   double anchorA[3] = {0, 0, 0}, anchorB[3] = {0, 0, 0};
@@ -181,6 +190,9 @@ class Simulation {
   int enableStabilizer(int on);
   double* sensors() { return touchdownState_.out; }
   int addGrip();
+  int addChannelDrive();
+  int setChannels();
+  double* channels() { return channels_; }
   int finalize();
 
   int reset();
@@ -288,6 +300,13 @@ class Simulation {
   std::vector<Pair> pairs_;
   size_t pairCount_ = 0;
   ControllerState ctl_;
+  // Continuous channels: their values (in snapshots once a drive exists) and, derived from them,
+  // the offsets each dof's target and the balance target get (recomputed on set and on load).
+  std::vector<ChannelDrive> drives_;
+  double channels_[SIM_MAX_CHANNELS] = {};
+  std::vector<double> channelDofOffset_;
+  double channelBalanceForward_ = 0;
+  void applyChannels();
 
   std::vector<float> frame_;
   std::vector<double> state_;

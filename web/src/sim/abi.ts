@@ -1,17 +1,21 @@
 // Mirrors wasm/include/airtime_sim.h: constants and the module's exported functions.
 // tests/abi.test.ts checks these against the built module.
 
-export const SIM_ABI_VERSION = 3;
+export const SIM_ABI_VERSION = 4;
 export const SIM_IO_DOUBLES = 512;
 export const SIM_BUILD_DOUBLES = 65536;
 export const SIM_MAX_MATERIALS = 8;
 export const SIM_MAX_SURFACES = 16;
+export const SIM_MAX_CHANNELS = 8;
+export const SIM_MAX_CHANNEL_DRIVES = 64;
 export const FRAME_FLOATS_PER_BODY = 7; // px py pz qx qy qz qw
 export const STATE_DOUBLES_PER_BODY = 13; // px py pz qx qy qz qw vx vy vz wx wy wz
 
-export const SHAPE = { capsule: 0, box: 1, sphere: 2, plane: 3, heightfield: 4 } as const;
+export const SHAPE = { capsule: 0, box: 1, sphere: 2, plane: 3, heightfield: 4, mesh: 5 } as const;
 export const JOINT = { ball: 0, hinge: 1, universal: 2, fixed: 3 } as const;
 export const STATUS = { ok: 0, blownUp: 1, notReady: 2, runEnded: 4 } as const;
+/** What a continuous channel drives (sim_add_channel_drive io[1]). */
+export const CHANNEL_DRIVE = { dof: 0, balanceForward: 1 } as const;
 export const RUN_END = { none: 0, submerged: 1, landed: 2 } as const;
 
 /** The touchdown sensor's outputs: sim_sensor_ptr()[...]. */
@@ -56,6 +60,9 @@ export interface AirtimeModule {
   _sim_enable_stabilizer(on: number): number;
   _sim_sensor_ptr(): number;
   _sim_add_grip(): number;
+  _sim_add_channel_drive(): number;
+  _sim_set_channels(): number;
+  _sim_channel_ptr(): number;
   _sim_finalize(): number;
   _sim_reset(): number;
   _sim_set_targets(): number;
