@@ -22,6 +22,21 @@ describe('the preset gallery', () => {
     expect(items[5].dd).toBeUndefined();
   });
 
+  it('splits a sport\'s groups by scene when its presets come from several scenes', () => {
+    const SCENE_SPORT: Record<string, string> = { ...SPORT, 'aerials-water-ramp': 'aerials' };
+    const readAny = (e: GalleryEntry) => (e.code ? sportById(SCENE_SPORT[e.scene])?.readCode(e.code) : undefined);
+    const named = (code: string, scene: string, index: number, sceneName: string) => ({ ...entry(code, scene, index), sceneName });
+    const items = galleryItems([
+      named('bTT', 'aerials-site', 0, 'Aerials site'), named('bL', 'aerials-water-ramp', 1, 'Aerials water ramp'),
+      named('101B', 'platform-5m', 2, '5 m platform'), named('bL', 'aerials-site', 3, 'Aerials site'),
+    ], readAny);
+    expect(items.map((i) => [i.code, i.group])).toEqual([
+      ['101B', 'forward'],
+      ['bL', 'aerials, 1 flip · Aerials site'], ['bTT', 'aerials, 2 flips · Aerials site'],
+      ['bL', 'aerials, 1 flip · Aerials water ramp'],
+    ]);
+  });
+
   it('keeps a code its sport cannot read under its own name, last', () => {
     const items = galleryItems([entry('bX', 'aerials-site', 0), entry('101A', 'platform-5m', 1)], read);
     expect(items.map((i) => [i.code, i.title, i.group])).toEqual([['101A', 'forward dive straight', 'forward'], ['bX', 'bX', 'other']]);

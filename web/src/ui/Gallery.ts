@@ -10,6 +10,8 @@ export interface GalleryEntry {
   code?: string;
   name: string;
   scene: string;
+  /** The scene's name, shown beside the group when a sport's presets come from several scenes. */
+  sceneName?: string;
 }
 
 export interface GalleryItem extends GalleryEntry {
@@ -22,12 +24,25 @@ export interface GalleryItem extends GalleryEntry {
 export type CodeReader = (entry: GalleryEntry) => GalleryReading | undefined;
 
 export function galleryItems(entries: GalleryEntry[], read: CodeReader): GalleryItem[] {
-  return entries
-    .map((e) => ({ e, r: read(e) }))
-    .map(({ e, r }) => ({
-      item: r ? { ...e, code: r.code, title: r.title, dd: r.dd, group: r.group } : { ...e, title: e.name, group: 'other' },
-      key: r ? r.sortKey : '~' + e.name,
-    }))
+  const read0 = entries.map((e) => ({ e, r: read(e) }));
+  // A sport (the sort key's first character) with presets in several scenes: its groups are per
+  // scene, in the index's scene order ("2 flips · Summer site" after "2 flips · Winter site").
+  const scenesOf = new Map<string, string[]>();
+  for (const { e, r } of read0) {
+    if (!r) continue;
+    const list = scenesOf.get(r.sortKey[0]) ?? [];
+    if (!list.includes(e.scene)) list.push(e.scene);
+    scenesOf.set(r.sortKey[0], list);
+  }
+  return read0
+    .map(({ e, r }) => {
+      if (!r) return { item: { ...e, title: e.name, group: 'other' }, key: '~' + e.name };
+      const scenes = scenesOf.get(r.sortKey[0])!;
+      const split = scenes.length > 1;
+      const group = split ? `${r.group} · ${e.sceneName ?? e.scene}` : r.group;
+      const key = split ? `${r.sortKey[0]}${String(scenes.indexOf(e.scene)).padStart(2, '0')}${r.sortKey}` : r.sortKey;
+      return { item: { ...e, code: r.code, title: r.title, dd: r.dd, group }, key };
+    })
     .sort((a, b) => (a.key < b.key ? -1 : a.key > b.key ? 1 : 0))
     .map(({ item }) => item);
 }

@@ -16,6 +16,9 @@
 // - Landing, from what touches the snow in the first second after touchdown: only the skis,
 //   landed; a forearm, a hand drag; the pelvis, torso or upper arms with the skier upright again
 //   at the end of that second, a back slap; anything else (the head, or still down), a fall.
+//   Into water (summer training), from the entry alone, since everything goes under in that
+//   second: the skis in first with the torso within 30° of upright, landed; within 75°, a back
+//   slap (the body meets the water flat); beyond, or head first, a fall.
 import { angleBetween, dot, rotate, twistBetween, type V3 } from '../../analysis/geometry';
 
 export interface AerialsSample {
@@ -63,7 +66,10 @@ export interface AerialsVerdict {
   summary: string;
 }
 
-export const AERIALS_RULES = { bent: 90, pikeKnee: 35, hold: 0.15, half: 90, full: 270, doubleFull: 630, upright: 45, landingWindow: 1 } as const;
+export const AERIALS_RULES = {
+  bent: 90, pikeKnee: 35, hold: 0.15, half: 90, full: 270, doubleFull: 630, upright: 45, landingWindow: 1,
+  waterUpright: 30, waterSlap: 75,
+} as const;
 const DEG = 180 / Math.PI;
 /** The word for each letter of the code. */
 export const FLIP_WORDS: Record<string, string> = { L: 'layout', T: 'tuck', P: 'pike', H: 'half', F: 'full', dF: 'double full' };
@@ -88,7 +94,14 @@ export function aerialsDD(direction: 'b' | 'f', letters: readonly string[]): num
   return Math.round(dd * 100) / 100;
 }
 
-export function judgeAerials(input: { samples: readonly AerialsSample[]; stride: number; bodies: AerialsBodies }): AerialsVerdict | null {
+/** `into` says what the skier lands in: snow (the default) or water, where `touching` marks the
+ * bodies in the water. */
+export function judgeAerials(input: {
+  samples: readonly AerialsSample[];
+  stride: number;
+  bodies: AerialsBodies;
+  into?: 'snow' | 'water';
+}): AerialsVerdict | null {
   const { samples, stride, bodies: B } = input;
   const R = AERIALS_RULES;
   // The flight: the longest run of samples touching nothing.
@@ -178,7 +191,12 @@ export function judgeAerials(input: { samples: readonly AerialsSample[]; stride:
   const dd = direction ? aerialsDD(direction, letters) : undefined;
 
   let landing: Landing | null = null;
-  if (touchdown !== null) {
+  if (touchdown !== null && input.into === 'water') {
+    const tilt = angleBetween(axisOf(touchdown), up) * DEG;
+    const first = samples[touchdown].touching;
+    const feetFirst = first.some((b) => B.skis.includes(b)) && !first.includes(B.head);
+    landing = feetFirst && tilt <= R.waterUpright ? 'landed' : feetFirst && tilt <= R.waterSlap ? 'back slap' : 'fall';
+  } else if (touchdown !== null) {
     const end = samples.findIndex((s) => s.t > samples[touchdown].t + R.landingWindow - 1e-9);
     const last = end < 0 ? samples.length - 1 : end - 1;
     const touched = new Set<number>();

@@ -14,9 +14,18 @@ export function aerialsBodies(bundle: SceneBundle): AerialsBodies {
   };
 }
 
+/** Over a pool (summer training), a body whose centre of mass is under the surface touches it. */
 export function judgeAerialsRecord(bundle: SceneBundle, record: RunRecord): AerialsVerdict | null {
-  const samples = sampleRecord(record).map((s) => ({ t: s.t, bodies: s.bodies, touching: bodiesIn(s.touching) }));
-  return judgeAerials({ samples, stride: SAMPLE_STRIDE, bodies: aerialsBodies(bundle) });
+  const water = bundle.scene.water;
+  const count = bundle.character.bodies.length;
+  const samples = sampleRecord(record).map((s) => {
+    const touching = bodiesIn(s.touching);
+    if (water)
+      for (let b = 0; b < count; b++)
+        if (s.bodies[b * SAMPLE_STRIDE + 1] < water.surfaceY && !touching.includes(b)) touching.push(b);
+    return { t: s.t, bodies: s.bodies, touching };
+  });
+  return judgeAerials({ samples, stride: SAMPLE_STRIDE, bodies: aerialsBodies(bundle), into: water ? 'water' : 'snow' });
 }
 
 /** The verdict on a runMotion result recorded with its trajectory. */

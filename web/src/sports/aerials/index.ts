@@ -34,7 +34,12 @@ export const aerials: Sport<AerialsVerdict> = {
   },
   // The landing: the body axis against the hill's normal at touchdown (rad), plus 1 when another
   // body than the skis touched the snow in the second after it (a hand drag, a back slap, a fall).
+  // Into water: the body axis (skis to head) against upright at the first touch of the water (rad).
   timingCost(core) {
+    if (core.bundle.scene.water) {
+      const e = core.entryMetrics();
+      return core.submergedTime >= 0 && e.angleAtTouchDeg !== undefined ? ((180 - e.angleAtTouchDeg) * Math.PI) / 180 : null;
+    }
     const t = core.touchdown();
     if (!t || !t.windowClosed) return null;
     return (t.axisErrorDeg * Math.PI) / 180 + (t.otherContact ? 1 : 0);
