@@ -3,6 +3,7 @@
 import type { Sport } from '../sport';
 import { aerialsDD, FLIP_WORDS, jumpName, parseJumpCode, type AerialsVerdict } from './aerialsJudge';
 import { judgeAerialsRecord } from './aerialsRun';
+import { AERIALS_AUDIT_HEADER, aerialsAuditLine, auditJump } from './audit';
 
 const round3 = (x: number) => Number(x.toFixed(3));
 
@@ -44,6 +45,7 @@ export const aerials: Sport<AerialsVerdict> = {
     if (!t || !t.windowClosed) return null;
     return (t.axisErrorDeg * Math.PI) / 180 + (t.otherContact ? 1 : 0);
   },
+  audit: { header: AERIALS_AUDIT_HEADER, line: (core, bundle, motion, name) => aerialsAuditLine(name, auditJump(core, bundle, motion)) },
   toJson: (v) => ({
     code: v.code,
     name: v.name,
