@@ -100,6 +100,16 @@ describe('airtime sim', () => {
     expect(u.code).toBe(2);
     expect(u.stderr).toMatch(/unknown command "fly"/);
   });
+
+  it('names an unknown option and an option without its value, with the usage', async () => {
+    const a = await airtime('sim', PRESET, '--trajectroy', 'out.json');
+    expect(a.code).toBe(2);
+    expect(a.stderr).toMatch(/^airtime: Unknown option '--trajectroy'/);
+    expect(a.stderr).toMatch(/usage:/);
+    const b = await airtime('optimize', PRESET, '--event');
+    expect(b.code).toBe(2);
+    expect(b.stderr).toMatch(/^airtime: Option '--event <value>' argument missing/);
+  });
 });
 
 describe('airtime link and optimize', () => {

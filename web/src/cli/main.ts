@@ -6,6 +6,7 @@
 //   airtime bench
 import { readFile, writeFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
+import { parseArgs as parseNodeArgs } from 'node:util';
 import { loadIndex, loadSceneBundle, type ModelIndex, type SceneBundle } from '../model/bundle';
 import { ModelError } from '../model/check';
 import { motionFromLink, motionToLink } from '../model/link';
@@ -38,20 +39,21 @@ interface Options {
   flags: Map<string, string>;
 }
 
+/** node:util's parseArgs, strict: every option named in `valued` takes a value; anything else is a
+ *  usage error that names the option. */
 function parseArgs(args: string[], valued: string[]): Options {
-  const positional: string[] = [];
-  const flags = new Map<string, string>();
-  for (let i = 0; i < args.length; i++) {
-    const a = args[i];
-    if (a.startsWith('--')) {
-      const name = a.slice(2);
-      if (!valued.includes(name)) throw new UsageError(`unknown option ${a}`);
-      const value = args[++i];
-      if (value === undefined) throw new UsageError(`${a} needs a value`);
-      flags.set(name, value);
-    } else positional.push(a);
+  try {
+    const { values, positionals } = parseNodeArgs({
+      args,
+      allowPositionals: true,
+      strict: true,
+      options: Object.fromEntries(valued.map((name) => [name, { type: 'string' as const }])),
+    });
+    return { positional: positionals, flags: new Map(Object.entries(values as Record<string, string>)) };
+  } catch (e) {
+    // Node's own messages name the option ("Unknown option '--x'", "Option '--out <value>' argument missing").
+    throw new UsageError((e as Error).message.split('. ')[0]);
   }
-  return { positional, flags };
 }
 
 async function readMotionArg(arg: string): Promise<{ motion: Motion; source: string }> {
