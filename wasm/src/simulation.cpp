@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <cstdarg>
 #include <cstdlib>
 #include <cstring>
@@ -83,6 +84,8 @@ void odeFatal(int num, const char* msg, va_list ap) {
 
 Simulation::Simulation() {
   dInitODE2(0);
+  // The trimesh colliders keep per-thread caches: without them a mesh contact reads through null.
+  dAllocateODEDataForThread(dAllocateMaskAll);
   dSetErrorHandler(odeFatal);
   dSetDebugHandler(odeFatal);
   dSetMessageHandler(printOdeMessage);
@@ -387,7 +390,8 @@ int Simulation::addStatic() {
   dGeomSetCategoryBits(s.geom, kStaticCategory);
   dGeomSetCollideBits(s.geom, kCharacterCategory);
   dGeomSetData(s.geom, reinterpret_cast<void*>(static_cast<intptr_t>(-1 - static_cast<int>(statics_.size()))));
-  statics_.push_back(s);
+  // Moved, not copied: a mesh's vectors keep the buffers ODE points into.
+  statics_.push_back(std::move(s));
   return static_cast<int>(statics_.size()) - 1;
 }
 
