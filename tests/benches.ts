@@ -17,6 +17,8 @@ export interface BenchOptions {
   extra?: Json;
   /** Extra scene fields (contactMaterials...). */
   sceneExtra?: Json;
+  /** Extra palette fields (channels...). */
+  paletteExtra?: Json;
 }
 
 export function bench(o: BenchOptions): SceneBundle {
@@ -33,6 +35,7 @@ export function bench(o: BenchOptions): SceneBundle {
   const palette = parsePalette('bench palette', JSON.stringify({
     format: 'airtime-palette', version: 1, id: 'bench', sport: 'diving', columns: 1,
     actions: [{ id: 'hold', label: 'hold', duration: 0, x: { label: '-' }, y: { label: '-' } }],
+    ...(o.paletteExtra ?? {}),
   }), character);
   return { scene, character, palette };
 }

@@ -4,8 +4,11 @@
 import { describe, expect, it } from 'vitest';
 import { CHANNEL_DRIVE, JOINT, SHAPE, SIM_MAX_CHANNELS, STATE_DOUBLES_PER_BODY, type AirtimeModule } from '../web/src/sim/abi';
 import { loadModuleNode } from '../web/src/sim/loadModuleNode';
+import { bench, sphere } from './benches';
+import { newCore } from './helpers';
 
 const DT = 0.002;
+const DEG_RAD = Math.PI / 180;
 const R = 0.05;
 
 function raw(m: AirtimeModule) {
@@ -160,5 +163,35 @@ describe('continuous control channels', () => {
     s.put([0, CHANNEL_DRIVE.dof, 3, 1, 1]);
     expect(m._sim_add_channel_drive()).toBe(-1);
     expect(m.UTF8ToString(m._sim_last_error())).toBe('channel drive dof out of range');
+  });
+});
+
+describe('a palette\'s continuous channel', () => {
+  // A link on a hinge on a heavy base, its dof driven by one channel: +30° at +1, -10° at -1.
+  const rig = (extra?: object) => bench({
+    bodies: [sphere('base', 1e4, 1e3, [0, 0, 0]), sphere('link', 1, 0.1, [0, 0, 0])],
+    joints: [{ name: 'hinge', type: 'hinge', parent: 'base', child: 'link', anchor: [0, 0, 0], torqueLimit: 1e6,
+      dofs: [{ name: 'turn', axis: [1, 0, 0], range: [-90, 90], kp: 40, kd: 4 }] }],
+    paletteExtra: { channels: [{ id: 'lean', label: 'lean', drives: [{ dof: 'hinge.turn', plus: 30, minus: -10 }] }], ...extra },
+  });
+
+  it('offsets its dof\'s target by the drive for each side of 0, and the servo follows', async () => {
+    const core = await newCore(rig());
+    const angle = () => {
+      const out = new Float64Array(core.dofCount);
+      core.readDofs(out);
+      return out[0] / DEG_RAD;
+    };
+    core.setChannels([0.5]);
+    core.step(Math.round(2 / core.dt));
+    expect(angle()).toBeCloseTo(15, 1);
+    core.setChannels([-1]);
+    core.step(Math.round(2 / core.dt));
+    expect(angle()).toBeCloseTo(-10, 1);
+  });
+
+  it('is refused with a message naming the field when it drives a dof the character lacks', () => {
+    expect(() => rig({ channels: [{ id: 'lean', label: 'lean', drives: [{ dof: 'hinge.twist', plus: 30, minus: -10 }] }] }))
+      .toThrow(/bench palette: channels\[0\]\.drives\[0\]\.dof: no dof "hinge\.twist"/);
   });
 });

@@ -155,6 +155,28 @@ describe('broken model files', () => {
     );
   });
 
+  it('names the variant a static, a shape or a friction was meant to be, and what is wrong with it', () => {
+    const AERIALS = 'scenes/aerials-site.json';
+    const scene = (edit: (d: any) => void) => rejection(() => parseScene(AERIALS, edited(AERIALS, edit)));
+    expect(scene((d) => (d.statics[1].shape = 'cylinder'))).toBe(
+      'scenes/aerials-site.json: statics[1].shape: "cylinder" is not one of "box", "plane", "heightfield", "profile", "mesh"',
+    );
+    expect(scene((d) => (d.statics[0].profile.segments[0].slope = 95))).toBe('scenes/aerials-site.json: statics[0].profile.segments[0].slope: 95 is outside [-89, 89]');
+    expect(scene((d) => (d.statics[0].color = 'white'))).toBe('scenes/aerials-site.json: statics[0].color: expected a colour like "#3a7bd5", got the string "white"');
+    expect(scene((d) => (d.contactMaterials[0].friction = { along: 0.04, acros: 0.8 }))).toBe(
+      'scenes/aerials-site.json: contactMaterials[0].friction: unknown field "acros" (did you mean "across"?)',
+    );
+    expect(scene((d) => (d.contactMaterials[1].friction = 'low'))).toBe('scenes/aerials-site.json: contactMaterials[1].friction: expected a number or an object, got the string "low"');
+    expect(scene((d) => (d.placements = {}))).toBe('scenes/aerials-site.json: placements: needs at least one placement, got 0');
+    expect(rejection(() => parseCharacter(CHARACTER, edited(CHARACTER, (d) => (d.bodies[0].shape = { type: 'sphere', radius: 0.1, length: 0.2 }))))).toBe(
+      'characters/diver.json: bodies[0].shape: unknown field "length"',
+    );
+    const character = parseCharacter(CHARACTER, readModel(CHARACTER));
+    expect(rejection(() => parsePalette(PALETTE, edited(PALETTE, (d) => (d.actions[0].x.effects[0] = { kind: 'duration', range: [0, 11] })), character))).toBe(
+      'palettes/diving.json: actions[0].x.effects[0].range[1]: 11 is outside [0, 10]',
+    );
+  });
+
   it('reports which file of a scene is broken when loading the bundle', async () => {
     const reader: ModelReader = async (path) =>
       path === PALETTE ? edited(PALETTE, (d) => (d.actions[0].x.effects[0].kind = 'teleport')) : nodeReader(path);
@@ -184,5 +206,46 @@ describe('motion files', () => {
     const m = parseMotion('m.json', bad((d) => (d.events[1].action = 'moonwalk')));
     expect(rejection(() => checkMotionActions('m.json', m, palette))).toMatch(/^m\.json: events\[1\]\.action: "moonwalk" is not a button of the diving palette/);
     expect(rejection(() => parseMotion('m.json', 'x'.repeat(300_000)))).toMatch(/larger than 256 KiB/);
+  });
+});
+
+describe('a triangle mesh static', () => {
+  const scene = (...statics: unknown[]) => JSON.stringify({
+    format: 'airtime-scene', version: 1, id: 's', name: 's', sport: 'diving', character: 'c', palette: 'p',
+    physics: { dt: 0.002, gravity: -9.81, contactErp: 0.2, contactCfm: 1e-5, jointErp: 0.6, maxSpeed: 60, solverIterations: 20 },
+    duration: 5, placements: { start: { position: [0, 0, 0], yaw: 0 } }, defaultPlacement: 'start',
+    statics, camera: { follow: 'b', offset: [3, 1, 0] },
+  });
+  // A 2 m square at y = 0, its two triangles counter-clockwise seen from above (+Y).
+  const square = { shape: 'mesh', vertices: [[-1, 0, -1], [-1, 0, 1], [1, 0, 1], [1, 0, -1]], triangles: [[0, 1, 2], [0, 2, 3]] };
+  const message = (text: string) => rejection(() => parseScene('s.json', text));
+
+  it('parses into flat vertex and index lists, with its defaults filled in', () => {
+    const [s] = parseScene('s.json', scene(square)).statics;
+    expect(s).toEqual({
+      shape: 'mesh', name: 'mesh', friction: 1, surface: undefined, color: '#9aa4ad', center: [0, 0, 0],
+      vertices: [-1, 0, -1, -1, 0, 1, 1, 0, 1, 1, 0, -1], triangles: [0, 1, 2, 0, 2, 3],
+    });
+    const [named] = parseScene('s.json', scene({ ...square, name: 'kicker', center: [0, 2, 5], friction: 0.3, surface: 'snow', color: '#eef3f8' })).statics;
+    expect(named).toMatchObject({ shape: 'mesh', name: 'kicker', center: [0, 2, 5], friction: 0.3, surface: 'snow', color: '#eef3f8' });
+  });
+
+  it('refuses an index out of range, a repeated vertex and a negative index, naming the triangle', () => {
+    expect(message(scene({ ...square, triangles: [[0, 1, 2], [0, 2, 4]] }))).toBe(
+      's.json: statics[0].triangles[1]: vertex index 4 is out of range: the mesh has 4 vertices (0 to 3)',
+    );
+    expect(message(scene(square, { ...square, triangles: [[0, 1, 2], [3, 2, 3]] }))).toBe(
+      's.json: statics[1].triangles[1]: a triangle needs three different vertices, got [3, 2, 3]',
+    );
+    expect(message(scene({ ...square, triangles: [[0, -1, 2]] }))).toBe('s.json: statics[0].triangles[0][1]: -1 is outside [0, Infinity]');
+  });
+
+  it('refuses unknown fields, a vertex that is not [x, y, z] and more than 4096 vertices or 8192 triangles', () => {
+    expect(message(scene({ ...square, normals: [] }))).toBe('s.json: statics[0]: unknown field "normals"');
+    expect(message(scene({ ...square, vertices: [...square.vertices.slice(0, 3), [1, 0]] }))).toBe('s.json: statics[0].vertices[3]: expected at least 3 entries, got 2');
+    const many = Array.from({ length: 4097 }, (_, i) => [i, 0, 0]);
+    expect(message(scene({ ...square, vertices: many }))).toBe('s.json: statics[0].vertices: expected at most 4096 entries, got 4097');
+    const triangles = Array.from({ length: 8193 }, () => [0, 1, 2]);
+    expect(message(scene({ ...square, triangles }))).toBe('s.json: statics[0].triangles: expected at most 8192 entries, got 8193');
   });
 });

@@ -24,6 +24,24 @@ function readAll(core: Awaited<ReturnType<typeof newCore>>): Float64Array {
   return out;
 }
 
+describe('a triangle mesh from a scene file', () => {
+  // A 4 m square at y = 0.25 (two triangles, counter-clockwise from above), centred at x = 1.
+  const at = (x: number) => bench({
+    gravity: -G,
+    bodies: [{ ...sphere('ball', 1, 0.001, [x, 1, 0], true), shape: { type: 'sphere', radius: RADIUS } }],
+    joints: [],
+    statics: [{ name: 'deck', shape: 'mesh', center: [1, 0, 0], friction: 1,
+      vertices: [[-2, 0.25, -2], [2, 0.25, -2], [2, 0.25, 2], [-2, 0.25, 2]], triangles: [[0, 2, 1], [0, 3, 2]] }],
+  });
+
+  it('holds a ball dropped inside it at its height, and lets one outside it fall past', async () => {
+    const inside = settle(await newCore(at(2.5)), 1);
+    expect(inside[1] - RADIUS).toBeCloseTo(0.25, 2);
+    const outside = settle(await newCore(at(3.5)), 1);
+    expect(outside[1]).toBeLessThan(-3);
+  });
+});
+
 describe('a height field', () => {
   // 5 x 5 samples over 2 m x 2 m, all 0 but a raised plateau at columns 3-4 (x 0.5..1) and rows 0-1
   // (z -1..-0.5): a ball dropped over it must rest on it, dropped anywhere else on the ground.

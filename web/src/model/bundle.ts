@@ -1,9 +1,10 @@
 // Loads a scene with its character and palette from public/models/, through a reader that works
 // in Node (the file system) and in the browser (fetch), and validates the three together.
 import { parseCharacter, type CharacterDef } from './character';
-import { Field, ModelError, parseJson } from './check';
+import { ModelError, readDocument } from './check';
 import { checkPlacements, parsePalette, type PaletteDef } from './palette';
 import { checkSceneAgainstCharacter, parseScene, type SceneDef } from './scene';
+import { INDEX_FORMAT, IndexFile } from './schema/modelIndex';
 
 /** Reads a file under public/models/ by its path relative to that folder. */
 export type ModelReader = (path: string) => Promise<string>;
@@ -14,32 +15,21 @@ export interface SceneBundle {
   palette: PaletteDef;
 }
 
-export interface ModelIndex {
-  /** `sport` repeats the scene file's, so the gallery can read every preset's code before any scene loads. */
-  scenes: { id: string; file: string; name: string; sport: string; bench?: { motion: string; realtimeTarget: number } }[];
-  motions: { file: string; scene: string; name: string; code?: string }[];
-}
+/** The index as its file gives it. A scene's `sport` repeats the scene file's, so the gallery can
+ *  read every preset's code before any scene loads; `bench` is what `airtime bench` times. */
+export type ModelIndex = Omit<IndexFile, 'format' | 'version'>;
 
 export const INDEX_FILE = 'index.json';
 
 export async function loadIndex(read: ModelReader): Promise<ModelIndex> {
-  const root = parseJson(INDEX_FILE, await read(INDEX_FILE));
-  root.header('airtime-index', 1);
-  root.object(['format', 'version', 'scenes', 'motions']);
-  const scenes = root.get('scenes').array(1).map((f) => {
-    f.object(['id', 'file', 'name', 'sport', 'bench']);
-    const bf = f.opt('bench')?.object(['motion', 'realtimeTarget']);
-    return {
-      id: f.get('id').string(), file: f.get('file').string(), name: f.get('name').string(), sport: f.get('sport').string(40),
-      // `airtime bench` times the scene with this motion and holds it to this real-time factor.
-      bench: bf && { motion: bf.get('motion').string(), realtimeTarget: bf.get('realtimeTarget').number(1, 10000) },
-    };
-  });
-  const motions = root.get('motions').array().map((f: Field) => {
-    f.object(['file', 'scene', 'name', 'code']);
-    return { file: f.get('file').string(), scene: f.get('scene').string(), name: f.get('name').string(), code: f.opt('code')?.string() };
-  });
-  return { scenes, motions };
+  const doc = readDocument(INDEX_FILE, await read(INDEX_FILE), IndexFile, INDEX_FORMAT, 1);
+  return {
+    scenes: doc.scenes.map((s) => ({
+      id: s.id, file: s.file, name: s.name, sport: s.sport,
+      bench: s.bench && { motion: s.bench.motion, realtimeTarget: s.bench.realtimeTarget },
+    })),
+    motions: doc.motions.map((m) => ({ file: m.file, scene: m.scene, name: m.name, code: m.code })),
+  };
 }
 
 export async function loadSceneBundle(read: ModelReader, sceneId: string, index?: ModelIndex): Promise<SceneBundle> {

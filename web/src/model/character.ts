@@ -1,30 +1,16 @@
 // Character files (public/models/characters/*.json): rigid segments and the joints between them,
 // given in the zero pose: standing upright, feet on y = 0, facing +Z, the character's left along +X,
 // arms hanging. Angles in files are degrees; everything else is SI. See docs/model-format.md.
-import { Field, parseJson } from './check';
+import type { Static } from '@sinclair/typebox';
+import { fieldPath, ModelError, readDocument } from './check';
+import { CHARACTER_FORMAT, CharacterFile, type BodyFile, type Grip, type JointFile, type SelfCollision, type Shape, type BodyPoint as BodyPointSchema } from './schema/character';
 
-export type ShapeDef =
-  | { type: 'capsule'; radius: number; length: number }
-  | { type: 'box'; size: [number, number, number] }
-  | { type: 'sphere'; radius: number };
+export type ShapeDef = Static<typeof Shape>;
 
-export interface BodyDef {
-  name: string;
-  mass: number;
-  /** Principal moments about the centre of mass, body frame (x lateral, y long axis, z forward). */
-  inertia: [number, number, number];
-  /** Centre of mass in the zero pose. */
-  com: [number, number, number];
-  shape: ShapeDef;
-  collides: boolean;
-  /** Water drag coefficients across and along the long axis. */
-  drag: { normal: number; axial: number };
-  /** What the body is made of, for the scene's contact materials (ski base, clothing...). */
-  material?: string;
-}
+/** A body as the file gives it, with `collides` (default true) and `drag` (default 1.1, 0.2) filled in. */
+export type BodyDef = BodyFile & Required<Pick<BodyFile, 'collides' | 'drag'>>;
 
-/** 'fixed' welds equipment (a ski) to a segment as they stand in the zero pose: no dofs, no servo. */
-export type JointType = 'ball' | 'hinge' | 'universal' | 'fixed';
+export type JointType = JointFile['type'];
 
 export interface DofDef {
   /** "joint.dof", e.g. "hip_l.flex": the name poses use. */
@@ -53,29 +39,18 @@ export interface BalanceDef {
   support: [string, string];
   kp: number;
   kd: number;
+  /** Radians (the file's degrees). */
   maxOffset: number;
 }
 
 /** Contact between segments that no joint connects. */
-export interface SelfCollisionDef {
-  friction: number;
-  softErp: number;
-  softCfm: number;
-}
+export type SelfCollisionDef = Static<typeof SelfCollision>;
 
 /** A point fixed in a body: metres from its centre of mass, body frame. */
-export interface BodyPoint {
-  body: string;
-  point: [number, number, number];
-}
+export type BodyPoint = Static<typeof BodyPointSchema>;
 
 /** Two body points that a held grip joins once they are within reach (see the core's sim_add_grip). */
-export interface GripDef {
-  name: string;
-  a: BodyPoint;
-  b: BodyPoint;
-  reach: number;
-}
+export type GripDef = Static<typeof Grip>;
 
 export interface CharacterDef {
   name: string;
@@ -90,86 +65,104 @@ export interface CharacterDef {
   dofIndex(id: string): number;
 }
 
-const DOF_COUNT: Record<JointType, number> = { ball: 3, hinge: 1, universal: 2, fixed: 0 };
 /** The core's limit on body materials (airtime_sim.h: SIM_MAX_MATERIALS). */
 export const MAX_MATERIALS = 8;
 const DEG = Math.PI / 180;
 
-export function parseCharacter(file: string, text: string): CharacterDef {
-  const root = parseJson(file, text);
-  root.header('airtime-character', 1); // before the field check: a wrong kind of file should say so
-  root.object(['format', 'version', 'name', 'description', 'bodies', 'joints', 'balance', 'selfCollision', 'grips']);
-  const name = root.get('name').string();
 
-  const bodies = root.get('bodies').array(1, 24).map(parseBody);
+export function parseCharacter(file: string, text: string): CharacterDef {
+  const doc = readDocument(file, text, CharacterFile, CHARACTER_FORMAT, 1);
+  const fail = (problem: string, ...path: (string | number)[]): never => {
+    throw new ModelError(file, fieldPath(...path), problem);
+  };
+
+  // Rules of one body or joint first, then names and references across the file.
+  doc.bodies.forEach((b, i) => {
+    const [a, bb, c] = b.inertia;
+    if (a > bb + c || bb > a + c || c > a + bb) fail('moments break the triangle inequality (no rigid body has them)', 'bodies', i, 'inertia');
+  });
+  doc.joints.forEach((j, i) => {
+    (j.dofs ?? []).forEach((d, k) => {
+      const nonZero = d.axis.filter((v) => v !== 0);
+      if (nonZero.length !== 1 || Math.abs(nonZero[0]) !== 1)
+        fail('must be a body axis: one of +-[1,0,0], +-[0,1,0], +-[0,0,1]', 'joints', i, 'dofs', k, 'axis');
+      const [lo, hi] = d.range;
+      if (lo > hi) fail(`lo (${lo}) is above hi (${hi})`, 'joints', i, 'dofs', k, 'range');
+    });
+    const used = new Set((j.dofs ?? []).map((d) => d.axis.findIndex((v) => v !== 0)));
+    if (used.size !== (j.dofs ?? []).length) fail('two dofs of one joint share a body axis', 'joints', i, 'dofs');
+  });
+
+  const bodies = doc.bodies.map(bodyDef);
   const materials = new Set(bodies.flatMap((b) => (b.material ? [b.material] : [])));
-  if (materials.size > MAX_MATERIALS) root.get('bodies').fail(`at most ${MAX_MATERIALS} materials, got ${materials.size}`);
+  if (materials.size > MAX_MATERIALS) fail(`at most ${MAX_MATERIALS} materials, got ${materials.size}`, 'bodies');
   const bodyNames = new Map<string, number>();
   bodies.forEach((b, i) => {
-    if (bodyNames.has(b.name)) root.get('bodies').array()[i].get('name').fail(`duplicate body name "${b.name}"`);
+    if (bodyNames.has(b.name)) fail(`duplicate body name "${b.name}"`, 'bodies', i, 'name');
     bodyNames.set(b.name, i);
   });
-  const bodyRef = (f: Field): string => {
-    const n = f.string();
-    if (!bodyNames.has(n)) f.fail(`no body named "${n}" (bodies: ${[...bodyNames.keys()].join(', ')})`);
+  const bodyRef = (n: string, ...path: (string | number)[]): string => {
+    if (!bodyNames.has(n)) fail(`no body named "${n}" (bodies: ${[...bodyNames.keys()].join(', ')})`, ...path);
     return n;
   };
 
-  const jointFields = root.get('joints').array(0, 24);
-  const joints = jointFields.map((f) => parseJoint(f, bodyRef));
+  const joints = doc.joints.map((j, i): JointDef => ({
+    name: j.name,
+    type: j.type,
+    parent: bodyRef(j.parent, 'joints', i, 'parent'),
+    child: bodyRef(j.child, 'joints', i, 'child'),
+    anchor: j.anchor,
+    dofs: (j.dofs ?? []).map((d): DofDef => ({
+      id: `${j.name}.${d.name}`,
+      name: d.name,
+      axis: d.axis,
+      range: [d.range[0] * DEG, d.range[1] * DEG],
+      kp: d.kp,
+      kd: d.kd,
+    })),
+    torqueLimit: j.type === 'fixed' ? 0 : j.torqueLimit,
+  }));
   const children = new Set<string>();
   joints.forEach((j, i) => {
-    if (children.has(j.child)) jointFields[i].get('child').fail(`body "${j.child}" already has a parent joint`);
-    if (j.parent === j.child) jointFields[i].get('child').fail('a joint cannot join a body to itself');
+    if (children.has(j.child)) fail(`body "${j.child}" already has a parent joint`, 'joints', i, 'child');
+    if (j.parent === j.child) fail('a joint cannot join a body to itself', 'joints', i, 'child');
     children.add(j.child);
   });
   const dofs = joints.flatMap((j) => j.dofs);
   const dofNames = new Map(dofs.map((d, i) => [d.id, i]));
 
+  const bf = doc.balance;
   let balance: BalanceDef | undefined;
-  const bf = root.opt('balance');
   if (bf) {
-    bf.object(['ankles', 'heading', 'support', 'kp', 'kd', 'maxOffset']);
-    const ankles = bf.get('ankles').array(2, 2).map((f) => {
-      const id = f.string();
-      if (!dofNames.has(id)) f.fail(`no dof named "${id}"`);
-      return id;
-    }) as [string, string];
+    bf.ankles.forEach((id, k) => {
+      if (!dofNames.has(id)) fail(`no dof named "${id}"`, 'balance', 'ankles', k);
+    });
     balance = {
-      ankles,
-      heading: bodyRef(bf.get('heading')),
-      support: bf.get('support').array(2, 2).map(bodyRef) as [string, string],
-      kp: bf.get('kp').number(),
-      kd: bf.get('kd').number(),
-      maxOffset: bf.get('maxOffset').number(0, 90) * DEG,
+      ankles: [bf.ankles[0], bf.ankles[1]],
+      heading: bodyRef(bf.heading, 'balance', 'heading'),
+      support: [bodyRef(bf.support[0], 'balance', 'support', 0), bodyRef(bf.support[1], 'balance', 'support', 1)],
+      kp: bf.kp,
+      kd: bf.kd,
+      maxOffset: bf.maxOffset * DEG,
     };
   }
 
-  const sf = root.opt('selfCollision')?.object(['friction', 'softErp', 'softCfm']);
-  const selfCollision = sf && {
-    friction: sf.get('friction').number(0, 10),
-    softErp: sf.get('softErp').number(0, 1),
-    softCfm: sf.get('softCfm').number(0, 1),
-  };
-  const pointRef = (f: Field): BodyPoint => {
-    f.object(['body', 'point']);
-    return { body: bodyRef(f.get('body')), point: f.get('point').vec(3) as [number, number, number] };
-  };
-  const gripFields = root.opt('grips')?.array(0, 8) ?? [];
-  const grips = gripFields.map((f): GripDef => {
-    f.object(['name', 'a', 'b', 'reach']);
-    const grip = { name: f.get('name').string(40), a: pointRef(f.get('a')), b: pointRef(f.get('b')), reach: f.get('reach').number(0.001, 1) };
-    if (grip.a.body === grip.b.body) f.get('b').get('body').fail('a grip joins two different bodies');
+  const sf = doc.selfCollision;
+  const selfCollision = sf && { friction: sf.friction, softErp: sf.softErp, softCfm: sf.softCfm };
+  const grips = (doc.grips ?? []).map((g, i): GripDef => {
+    const point = (p: BodyPoint, key: 'a' | 'b'): BodyPoint => ({ body: bodyRef(p.body, 'grips', i, key, 'body'), point: p.point });
+    const grip = { name: g.name, a: point(g.a, 'a'), b: point(g.b, 'b'), reach: g.reach };
+    if (grip.a.body === grip.b.body) fail('a grip joins two different bodies', 'grips', i, 'b', 'body');
     return grip;
   });
   const gripNames = new Set<string>();
   grips.forEach((g, i) => {
-    if (gripNames.has(g.name)) gripFields[i].get('name').fail(`duplicate grip name "${g.name}"`);
+    if (gripNames.has(g.name)) fail(`duplicate grip name "${g.name}"`, 'grips', i, 'name');
     gripNames.add(g.name);
   });
 
   return {
-    name,
+    name: doc.name,
     bodies,
     joints,
     dofs,
@@ -189,76 +182,18 @@ export function parseCharacter(file: string, text: string): CharacterDef {
   };
 }
 
-function parseBody(f: Field): BodyDef {
-  f.object(['name', 'mass', 'inertia', 'com', 'shape', 'collides', 'drag', 'material']);
-  const inertia = f.get('inertia').vec(3) as [number, number, number];
-  inertia.forEach((v, i) => {
-    if (!(v > 0)) f.get('inertia').fail(`moment ${i} must be positive, got ${v}`);
-  });
-  const [a, b, c] = inertia;
-  if (a > b + c || b > a + c || c > a + b) f.get('inertia').fail('moments break the triangle inequality (no rigid body has them)');
-  const sf = f.get('shape').object(['type', 'radius', 'length', 'size']);
-  const type = sf.get('type').oneOf(['capsule', 'box', 'sphere'] as const);
-  let shape: ShapeDef;
-  if (type === 'capsule') shape = { type, radius: sf.get('radius').positive(), length: sf.get('length').number(0) };
-  else if (type === 'box') {
-    const size = sf.get('size').vec(3) as [number, number, number];
-    if (size.some((s) => !(s > 0))) sf.get('size').fail('box sides must be positive');
-    shape = { type, size };
-  } else shape = { type, radius: sf.get('radius').positive() };
-  const drag = f.opt('drag')?.object(['normal', 'axial']);
+function bodyDef(b: BodyFile): BodyDef {
+  const s = b.shape;
+  const shape: ShapeDef =
+    s.type === 'capsule' ? { type: s.type, radius: s.radius, length: s.length } : s.type === 'box' ? { type: s.type, size: s.size } : { type: s.type, radius: s.radius };
   return {
-    name: f.get('name').string(),
-    mass: f.get('mass').positive(),
-    inertia,
-    com: f.get('com').vec(3) as [number, number, number],
+    name: b.name,
+    mass: b.mass,
+    inertia: b.inertia,
+    com: b.com,
     shape,
-    collides: f.opt('collides')?.boolean() ?? true,
-    drag: { normal: drag?.get('normal').number(0, 5) ?? 1.1, axial: drag?.get('axial').number(0, 5) ?? 0.2 },
-    material: f.opt('material')?.string(40),
-  };
-}
-
-function parseJoint(f: Field, bodyRef: (f: Field) => string): JointDef {
-  f.object(['name', 'type', 'parent', 'child', 'anchor', 'dofs', 'torqueLimit']);
-  const name = f.get('name').string();
-  const type = f.get('type').oneOf(['ball', 'hinge', 'universal', 'fixed'] as const);
-  const n = DOF_COUNT[type];
-  const dofFields = f.opt('dofs');
-  if (type === 'fixed') {
-    if (dofFields && dofFields.array().length > 0) dofFields.fail('a fixed joint has no dofs');
-    if (f.has('torqueLimit')) f.get('torqueLimit').fail('a fixed joint has no servo, so no torque limit');
-    return { name, type, parent: bodyRef(f.get('parent')), child: bodyRef(f.get('child')), anchor: f.get('anchor').vec(3) as [number, number, number], dofs: [], torqueLimit: 0 };
-  }
-  if (!dofFields) f.get('dofs'); // fails: "is missing"
-  const list = dofFields!.array();
-  if (list.length !== n) dofFields!.fail(`a ${type} joint has ${n} dof${n > 1 ? 's' : ''}, got ${list.length}`);
-  const dofs = list.map((df): DofDef => {
-    df.object(['name', 'axis', 'range', 'kp', 'kd']);
-    const axis = df.get('axis').vec(3) as [number, number, number];
-    const nonZero = axis.filter((v) => v !== 0);
-    if (nonZero.length !== 1 || Math.abs(nonZero[0]) !== 1)
-      df.get('axis').fail('must be a body axis: one of +-[1,0,0], +-[0,1,0], +-[0,0,1]');
-    const [lo, hi] = df.get('range').range();
-    const dofName = df.get('name').string();
-    return {
-      id: `${name}.${dofName}`,
-      name: dofName,
-      axis,
-      range: [lo * DEG, hi * DEG],
-      kp: df.get('kp').number(0),
-      kd: df.get('kd').number(0),
-    };
-  });
-  const used = new Set(dofs.map((d) => d.axis.findIndex((v) => v !== 0)));
-  if (used.size !== dofs.length) dofFields!.fail('two dofs of one joint share a body axis');
-  return {
-    name,
-    type,
-    parent: bodyRef(f.get('parent')),
-    child: bodyRef(f.get('child')),
-    anchor: f.get('anchor').vec(3) as [number, number, number],
-    dofs,
-    torqueLimit: f.get('torqueLimit').positive(),
+    collides: b.collides ?? true,
+    drag: { normal: b.drag?.normal ?? 1.1, axial: b.drag?.axial ?? 0.2 },
+    material: b.material,
   };
 }

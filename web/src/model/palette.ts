@@ -3,16 +3,13 @@
 // start placement; the press position (x, y) in [0,1]^2 inside the button sets the action's two
 // parameters through its "params" mappings. See docs/model-format.md.
 import type { CharacterDef } from './character';
-import { Field, ModelError, parseJson } from './check';
+import type { Static } from '@sinclair/typebox';
+import { fieldPath, ModelError, readDocument } from './check';
+import { PALETTE_FORMAT, PaletteFile, type Effect } from './schema/palette';
 
-/** What one (x, y) axis of a button drives, linearly from range[0] at 0 to range[1] at 1. */
-export type ParamEffect =
-  | { kind: 'duration'; range: [number, number] }
-  | { kind: 'balance'; range: [number, number] }
-  | { kind: 'dofs'; dofs: Record<string, [number, number]> }
-  | { kind: 'gainScale'; dofs: string[]; range: [number, number] }
-  /** Metres along the placement's run (down an in-run): where a start action puts the character. */
-  | { kind: 'start'; range: [number, number] };
+/** What one (x, y) axis of a button drives, linearly from range[0] at 0 to range[1] at 1; a 'start'
+ *  effect's range is metres along the placement's run (down an in-run). */
+export type ParamEffect = Static<typeof Effect>;
 
 export interface AxisDef {
   label: string;
@@ -36,11 +33,24 @@ export interface ActionDef {
   y: AxisDef;
 }
 
+/** One drive of a continuous channel: offsets at +1 and -1 (deg on a dof, m on the balance target). */
+export type ChannelDriveDef =
+  | { dof: string; plus: number; minus: number }
+  | { balance: 'forward'; plus: number; minus: number };
+
+export interface ChannelDef {
+  id: string;
+  label: string;
+  drives: ChannelDriveDef[];
+}
+
 export interface PaletteDef {
   id: string;
   sport: string;
   columns: number;
   actions: ActionDef[];
+  /** Continuous controls; channel i is the core's channel i. */
+  channels: ChannelDef[];
   action(id: string): ActionDef | undefined;
 }
 
@@ -62,104 +72,69 @@ export interface ResolvedAction {
 const DEG = Math.PI / 180;
 
 export function parsePalette(file: string, text: string, character: CharacterDef): PaletteDef {
-  const root = parseJson(file, text);
-  root.header('airtime-palette', 1); // before the field check: a wrong kind of file should say so
-  root.object(['format', 'version', 'id', 'sport', 'description', 'columns', 'actions']);
-  const dofIds = new Set(character.dofs.map((d) => d.id));
-  const dofRef = (f: Field, id: string) => {
-    if (!dofIds.has(id)) f.fail(`no dof "${id}" in character "${character.name}"`);
+  const doc = readDocument(file, text, PaletteFile, PALETTE_FORMAT, 1);
+  const fail = (problem: string, ...path: (string | number)[]): never => {
+    throw new ModelError(file, fieldPath(...path), problem);
   };
-  const actionFields = root.get('actions').array(1, 32);
-  const actions = actionFields.map((f): ActionDef => {
-    f.object(['id', 'label', 'note', 'placement', 'duration', 'pose', 'balance', 'grips', 'x', 'y']);
+  const dofIds = new Set(character.dofs.map((d) => d.id));
+  const dofRef = (id: string, ...path: (string | number)[]) => {
+    if (!dofIds.has(id)) fail(`no dof "${id}" in character "${character.name}"`, ...path);
+    return id;
+  };
+  const actions = doc.actions.map((a, i): ActionDef => {
+    const at = ['actions', i] as const;
     const pose: Record<string, number> = {};
-    const pf = f.opt('pose');
-    if (pf) for (const id of pf.keys()) {
-      dofRef(pf.get(id), id);
-      pose[id] = pf.get(id).number(-360, 360);
-    }
+    for (const [id, deg] of Object.entries(a.pose ?? {})) pose[dofRef(id, ...at, 'pose', id)] = deg;
     let balance: ActionDef['balance'];
-    const bf = f.opt('balance');
-    if (bf) {
-      bf.object(['enabled', 'forward', 'lateral']);
-      balance = {
-        enabled: bf.get('enabled').boolean(),
-        forward: bf.opt('forward')?.number(-1, 1) ?? 0,
-        lateral: bf.opt('lateral')?.number(-1, 1) ?? 0,
-      };
-      if (balance.enabled && !character.balance) bf.fail(`character "${character.name}" has no balance controller`);
+    if (a.balance) {
+      balance = { enabled: a.balance.enabled, forward: a.balance.forward ?? 0, lateral: a.balance.lateral ?? 0 };
+      if (balance.enabled && !character.balance) fail(`character "${character.name}" has no balance controller`, ...at, 'balance');
     }
-    const axis = (key: 'x' | 'y'): AxisDef => {
-      const af = f.get(key).object(['label', 'effects']);
-      const effects = (af.opt('effects')?.array(0, 8) ?? []).map((ef): ParamEffect => {
-        ef.object(['kind', 'range', 'dofs']);
-        const kind = ef.get('kind').oneOf(['duration', 'balance', 'dofs', 'gainScale', 'start'] as const);
-        if (kind === 'start') {
-          if (!f.has('placement')) ef.fail('a start effect needs the action to have a placement');
-          const range = ef.get('range').vec(2) as [number, number];
-          if (range.some((v) => v < 0 || v > 500)) ef.get('range').fail('start offsets must be within [0, 500] m');
-          return { kind, range };
+    const axis = (key: 'x' | 'y'): AxisDef => ({
+      label: a[key].label,
+      effects: (a[key].effects ?? []).map((e, k): ParamEffect => {
+        const ep = [...at, key, 'effects', k] as const;
+        if (e.kind === 'start') {
+          if (a.placement === undefined) fail('a start effect needs the action to have a placement', ...ep);
+          return { kind: e.kind, range: [e.range[0], e.range[1]] };
         }
-        if (kind === 'duration') {
-          const range = ef.get('range').vec(2) as [number, number];
-          if (range.some((v) => v < 0 || v > 10)) ef.get('range').fail('durations must be within [0, 10] s');
-          return { kind, range };
-        }
-        if (kind === 'balance') return { kind, range: ef.get('range').vec(2) as [number, number] };
-        if (kind === 'gainScale') {
-          const dofs = ef.get('dofs').array(1).map((d) => {
-            const id = d.string();
-            dofRef(d, id);
-            return id;
-          });
-          const range = ef.get('range').vec(2) as [number, number];
-          if (range.some((v) => v < 0 || v > 10)) ef.get('range').fail('gain scales must be within [0, 10]');
-          return { kind, dofs, range };
-        }
-        const df = ef.get('dofs');
+        if (e.kind === 'duration' || e.kind === 'balance') return { kind: e.kind, range: [e.range[0], e.range[1]] };
+        if (e.kind === 'gainScale') return { kind: e.kind, dofs: e.dofs.map((id, d) => dofRef(id, ...ep, 'dofs', d)), range: [e.range[0], e.range[1]] };
         const dofs: Record<string, [number, number]> = {};
-        for (const id of df.keys()) {
-          dofRef(df.get(id), id);
-          dofs[id] = df.get(id).vec(2) as [number, number];
-        }
-        return { kind, dofs };
-      });
-      return { label: af.get('label').string(), effects };
-    };
+        for (const [id, r] of Object.entries(e.dofs)) dofs[dofRef(id, ...ep, 'dofs', id)] = [r[0], r[1]];
+        return { kind: e.kind, dofs };
+      }),
+    });
+    const x = axis('x'), y = axis('y');
     const grips: Record<string, boolean> = {};
-    const gf = f.opt('grips');
-    if (gf) for (const name of gf.keys()) {
+    for (const [name, hold] of Object.entries(a.grips ?? {})) {
       if (!character.grips.some((g) => g.name === name))
-        gf.get(name).fail(`no grip "${name}" in character "${character.name}" (grips: ${character.grips.map((g) => g.name).join(', ') || 'none'})`);
-      grips[name] = gf.get(name).boolean();
+        fail(`no grip "${name}" in character "${character.name}" (grips: ${character.grips.map((g) => g.name).join(', ') || 'none'})`, ...at, 'grips', name);
+      grips[name] = hold;
     }
-    const placement = f.opt('placement')?.string();
-    return {
-      id: f.get('id').string(),
-      label: f.get('label').string(),
-      note: f.opt('note')?.string() ?? '',
-      placement,
-      duration: f.get('duration').number(0, 10),
-      pose,
-      balance,
-      grips,
-      x: axis('x'),
-      y: axis('y'),
-    };
+    return { id: a.id, label: a.label, note: a.note ?? '', placement: a.placement, duration: a.duration, pose, balance, grips, x, y };
   });
   const seen = new Set<string>();
   actions.forEach((a, i) => {
-    if (seen.has(a.id)) actionFields[i].get('id').fail(`duplicate action id "${a.id}"`);
+    if (seen.has(a.id)) fail(`duplicate action id "${a.id}"`, 'actions', i, 'id');
     seen.add(a.id);
   });
+  const channels = (doc.channels ?? []).map((c, i): ChannelDef => ({
+    id: c.id,
+    label: c.label,
+    drives: c.drives.map((d, k): ChannelDriveDef => {
+      if ('dof' in d) return { dof: dofRef(d.dof, 'channels', i, 'drives', k, 'dof'), plus: d.plus, minus: d.minus };
+      if (!character.balance) fail(`character "${character.name}" has no balance controller`, 'channels', i, 'drives', k, 'balance');
+      return { balance: d.balance, plus: d.plus, minus: d.minus };
+    }),
+  }));
+  // Channels and actions share one namespace (`seen` holds the action ids).
+  channels.forEach((c, i) => {
+    if (seen.has(c.id)) fail(`duplicate id "${c.id}" (channels and actions share one namespace)`, 'channels', i, 'id');
+    seen.add(c.id);
+  });
   const byId = new Map(actions.map((a) => [a.id, a]));
-  return {
-    id: root.get('id').string(),
-    sport: root.get('sport').string(),
-    columns: root.get('columns').integer(1, 12),
-    actions,
-    action: (id) => byId.get(id),
-  };
+  return { id: doc.id, sport: doc.sport, columns: doc.columns, actions, channels, action: (id) => byId.get(id) };
 }
 
 export function checkPlacements(file: string, palette: PaletteDef, placements: Record<string, { run?: unknown }>): void {

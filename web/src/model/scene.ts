@@ -1,8 +1,16 @@
 // Scene files (public/models/scenes/*.json): the physics settings, the static surroundings the
 // character touches, optional water, where the character starts, and what only the eye sees.
+// The file's structure is schema/scene.ts; this turns it into what the core is given.
+import type { Static } from '@sinclair/typebox';
 import type { CharacterDef } from './character';
-import { Field, ModelError, parseJson } from './check';
+import { fieldPath, ModelError, readDocument } from './check';
 import { detCos, detSin } from './detmath';
+import {
+  MAX_HEIGHT_SAMPLES, SCENE_FORMAT, SceneFile, type Camera, type HeightfieldStatic, type Physics, type ProfileStatic, type RunEnd,
+  type Scenery, type Stabilizer, type Air,
+} from './schema/scene';
+
+export { MAX_HEIGHT_SAMPLES, MAX_MESH_TRIANGLES, MAX_MESH_VERTICES } from './schema/scene';
 
 interface StaticCommon {
   name: string;
@@ -26,7 +34,10 @@ export interface HeightGrid {
 export type StaticDef =
   | (StaticCommon & { shape: 'box'; size: [number, number, number]; center: [number, number, number] })
   | (StaticCommon & { shape: 'plane'; normal: [number, number, number]; offset: number })
-  | (StaticCommon & { shape: 'heightfield'; center: [number, number, number]; grid: HeightGrid });
+  | (StaticCommon & { shape: 'heightfield'; center: [number, number, number]; grid: HeightGrid })
+  /** A triangle mesh: `vertices` flat x,y,z (m from center), `triangles` flat i,j,k (0-based vertex
+   *  indices, counter-clockwise seen from the side the character stands on). */
+  | ({ shape: 'mesh'; center: [number, number, number]; vertices: number[]; triangles: number[] } & StaticCommon);
 
 /** Friction and give between a body material and a surface; `axis` (body frame) is the direction
  *  of `along` (a ski's length), `across` holds every other way. */
@@ -40,13 +51,8 @@ export interface ContactMaterialDef {
   softCfm: number;
 }
 
-export interface SceneryDef {
-  name: string;
-  size: [number, number, number];
-  center: [number, number, number];
-  color: string;
-  opacity: number;
-}
+/** A box only the eye sees, with its colour and opacity filled in. */
+export type SceneryDef = Required<Static<typeof Scenery>>;
 
 export interface PlacementDef {
   position: [number, number, number];
@@ -93,7 +99,7 @@ export interface SceneDef {
   palette: string;
   /** solverIterations: 0 runs ODE's direct dWorldStep, n > 0 dWorldQuickStep with n iterations. */
   /** jointErp: the share of a joint's separation corrected per step. */
-  physics: { dt: number; gravity: number; contactErp: number; contactCfm: number; jointErp: number; maxSpeed: number; solverIterations: number };
+  physics: Static<typeof Physics>;
   /** Longest run, simulated seconds. */
   duration: number;
   placements: Record<string, PlacementDef>;
@@ -104,20 +110,22 @@ export interface SceneDef {
   water?: WaterDef;
   /** Where a run ends before its duration, decided inside the step (the core's sim_set_run_end):
    *  `delay` seconds after the upper body is under water, or after the touchdown window closes. */
-  runEnd?: { after: 'submerged' | 'landed'; delay: number };
+  runEnd?: Required<Static<typeof RunEnd>>;
   /** The stabilizer (the core's sim_set_stabilizer): an external torque holding one body upright. */
-  stabilizer?: { body: string; kp: number; kd: number; maxTorque: number };
+  stabilizer?: Static<typeof Stabilizer>;
   /** A touchdown sensor (the core's sim_set_touchdown_sensor): the landing after a flight. */
   touchdown?: TouchdownDef;
   /** Air drag on every segment (see the core's sim_set_air); none: no drag in the air. */
-  air?: { density: number; wind: [number, number, number] };
-  camera: { follow: string; offset: [number, number, number] };
+  air?: Required<Static<typeof Air>>;
+  camera: Required<Static<typeof Camera>>;
 }
 
 const DEG = Math.PI / 180;
-/** The core's limits (airtime_sim.h): SIM_MAX_SURFACES, SIM_BUILD_DOUBLES. */
+/** The core's limit (airtime_sim.h): SIM_MAX_SURFACES. */
 export const MAX_SURFACES = 16;
-export const MAX_HEIGHT_SAMPLES = 65536;
+
+type Path = (string | number)[];
+type Fail = (problem: string, ...path: Path) => never;
 
 /**
  * A profile drawn as a rider meets it: from `start` [z, y], `segments` of straight runs
@@ -126,22 +134,20 @@ export const MAX_HEIGHT_SAMPLES = 65536;
  * the first straight's slope, or 0). Arcs are drawn in 1 degree steps. The trigonometry is
  * detmath's, so the browser and Node sample the same heights to the bit.
  */
-function profileFromSegments(pf: Field): number[][] {
-  pf.object(['start', 'segments']);
-  let [z, y] = pf.get('start').vec(2);
+function profileFromSegments(pf: Exclude<Static<typeof ProfileStatic>['profile'], unknown[]>): number[][] {
+  let [z, y] = pf.start;
   const out: number[][] = [[z, y]];
   let slope: number | undefined;
-  for (const sf of pf.get('segments').array(1)) {
-    sf.object(['length', 'slope', 'radius', 'to']);
-    if (sf.has('length')) {
-      const length = sf.get('length').positive();
-      slope = sf.get('slope').number(-89, 89) * DEG;
+  for (const sf of pf.segments) {
+    if ('length' in sf) {
+      const length = sf.length;
+      slope = sf.slope * DEG;
       z += length * detCos(slope);
       y += length * detSin(slope);
       out.push([z, y]);
     } else {
-      const radius = sf.get('radius').positive();
-      const to = sf.get('to').number(-89, 89) * DEG;
+      const radius = sf.radius;
+      const to = sf.to * DEG;
       const from = slope ?? 0;
       const steps = Math.max(1, Math.ceil(Math.abs(to - from) / DEG));
       for (let k = 1; k <= steps; k++) {
@@ -159,16 +165,14 @@ function profileFromSegments(pf: Field): number[][] {
 }
 
 /** A height field given sample by sample: "size": [width, depth], "heights": rows of columns. */
-function heightGrid(f: Field, thickness: number): HeightGrid {
-  const [width, depth] = f.get('size').vec(2);
-  if (!(width > 0 && depth > 0)) f.get('size').fail('width and depth must be positive');
-  const rowFields = f.get('heights').array(2);
-  const rows = rowFields.map((r) => r.array(2).map((v) => v.number()));
+function heightGrid(f: Static<typeof HeightfieldStatic>, thickness: number, fail: Fail, at: Path): HeightGrid {
+  const [width, depth] = f.size;
+  const rows = f.heights;
   const columns = rows[0].length;
   rows.forEach((r, i) => {
-    if (r.length !== columns) rowFields[i].fail(`every row needs ${columns} heights (as row 0), got ${r.length}`);
+    if (r.length !== columns) fail(`every row needs ${columns} heights (as row 0), got ${r.length}`, ...at, 'heights', i);
   });
-  if (columns * rows.length > MAX_HEIGHT_SAMPLES) f.get('heights').fail(`at most ${MAX_HEIGHT_SAMPLES} samples, got ${columns * rows.length}`);
+  if (columns * rows.length > MAX_HEIGHT_SAMPLES) fail(`at most ${MAX_HEIGHT_SAMPLES} samples, got ${columns * rows.length}`, ...at, 'heights');
   return { width, depth, columns, rows: rows.length, heights: Float64Array.from(rows.flat()), thickness };
 }
 
@@ -177,21 +181,21 @@ function heightGrid(f: Field, thickness: number): HeightGrid {
  * ground's height along the run; "size": [width, spacing] samples it every `spacing` metres in z
  * (linear between points). A slope, a kicker, a landing hill: anything without overhangs.
  */
-function sweptProfile(f: Field, thickness: number): { grid: HeightGrid; midZ: number } {
-  const [width, spacing] = f.get('size').vec(2);
-  if (!(width > 0)) f.get('size').fail('width must be positive');
-  if (!(spacing >= 0.01)) f.get('size').fail(`the sample spacing must be at least 0.01 m, got ${spacing}`);
-  const pf = f.get('profile');
-  const points = Array.isArray(pf.value) ? pf.array(2).map((p) => p.vec(2)) : profileFromSegments(pf);
+function sweptProfile(f: Static<typeof ProfileStatic>, thickness: number, fail: Fail, at: Path): { grid: HeightGrid; midZ: number } {
+  const [width, spacing] = f.size;
+  if (!(width > 0)) fail('width must be positive', ...at, 'size');
+  if (!(spacing >= 0.01)) fail(`the sample spacing must be at least 0.01 m, got ${spacing}`, ...at, 'size');
+  const pf = f.profile;
+  const points = Array.isArray(pf) ? pf : profileFromSegments(pf);
   points.forEach((p, i) => {
     if (i > 0 && !(p[0] > points[i - 1][0])) {
-      const where = Array.isArray(pf.value) ? pf.array()[i] : pf.get('segments');
-      where.fail(`z must increase along the profile (${p[0].toFixed(3)} after ${points[i - 1][0].toFixed(3)})`);
+      const where = Array.isArray(pf) ? ['profile', i] : ['profile', 'segments'];
+      fail(`z must increase along the profile (${p[0].toFixed(3)} after ${points[i - 1][0].toFixed(3)})`, ...at, ...where);
     }
   });
   const z0 = points[0][0], z1 = points[points.length - 1][0];
   const rows = Math.round((z1 - z0) / spacing) + 1;
-  if (rows * 2 > MAX_HEIGHT_SAMPLES) f.get('size').fail(`the spacing gives ${rows} rows: at most ${MAX_HEIGHT_SAMPLES / 2}`);
+  if (rows * 2 > MAX_HEIGHT_SAMPLES) fail(`the spacing gives ${rows} rows: at most ${MAX_HEIGHT_SAMPLES / 2}`, ...at, 'size');
   const heights = new Float64Array(rows * 2);
   let seg = 0;
   for (let r = 0; r < rows; r++) {
@@ -204,167 +208,129 @@ function sweptProfile(f: Field, thickness: number): { grid: HeightGrid; midZ: nu
   return { grid: { width, depth: z1 - z0, columns: 2, rows, heights, thickness }, midZ: (z0 + z1) / 2 };
 }
 
-function color(f: Field | undefined, fallback: string): string {
-  if (!f) return fallback;
-  const c = f.string(20);
-  if (!/^#[0-9a-fA-F]{6}$/.test(c)) f.fail(`expected a colour like "#3a7bd5", got "${c}"`);
-  return c;
-}
+const isUnit = (v: number[], tolerance = 1e-6) => Math.abs(Math.hypot(...v) - 1) <= tolerance;
 
 export function parseScene(file: string, text: string): SceneDef {
-  const root = parseJson(file, text);
-  root.header('airtime-scene', 1); // before the field check: a wrong kind of file should say so
-  root.object([
-    'format', 'version', 'id', 'name', 'sport', 'description', 'character', 'palette', 'physics', 'duration',
-    'placements', 'defaultPlacement', 'statics', 'contactMaterials', 'scenery', 'water', 'air', 'touchdown', 'stabilizer', 'runEnd', 'camera',
-  ]);
-  const pf = root.get('physics').object(['dt', 'gravity', 'contactErp', 'contactCfm', 'jointErp', 'maxSpeed', 'solverIterations']);
-  const physics = {
-    dt: pf.get('dt').number(1e-5, 0.01),
-    gravity: pf.get('gravity').number(-100, 0),
-    contactErp: pf.get('contactErp').number(0, 1),
-    contactCfm: pf.get('contactCfm').number(0, 1),
-    jointErp: pf.get('jointErp').number(0.01, 1),
-    maxSpeed: pf.get('maxSpeed').number(1, 1000),
-    solverIterations: pf.get('solverIterations').integer(0, 500),
+  const doc = readDocument(file, text, SceneFile, SCENE_FORMAT, 1);
+  const fail: Fail = (problem, ...path) => {
+    throw new ModelError(file, fieldPath(...path), problem);
   };
+  const physics = { ...doc.physics };
   const placements: Record<string, PlacementDef> = {};
-  const plf = root.get('placements');
-  for (const key of plf.keys()) {
-    const p = plf.get(key).object(['position', 'yaw', 'pitch', 'run']);
-    const run = p.opt('run')?.vec(3) as [number, number, number] | undefined;
-    if (run && Math.abs(Math.hypot(...run) - 1) > 1e-6) p.get('run').fail('must be a unit vector');
-    placements[key] = {
-      position: p.get('position').vec(3) as [number, number, number],
-      yaw: p.get('yaw').number(-360, 360) * DEG,
-      pitch: (p.opt('pitch')?.number(-80, 80) ?? 0) * DEG,
-      run,
-    };
+  for (const [key, p] of Object.entries(doc.placements)) {
+    if (p.run && !isUnit(p.run)) fail('must be a unit vector', 'placements', key, 'run');
+    placements[key] = { position: p.position, yaw: p.yaw * DEG, pitch: (p.pitch ?? 0) * DEG, run: p.run };
   }
-  if (Object.keys(placements).length === 0) plf.fail('needs at least one placement');
-  const defaultPlacement = root.get('defaultPlacement').string();
-  if (!placements[defaultPlacement]) root.get('defaultPlacement').fail(`no placement named "${defaultPlacement}"`);
+  const defaultPlacement = doc.defaultPlacement;
+  if (!placements[defaultPlacement]) fail(`no placement named "${defaultPlacement}"`, 'defaultPlacement');
 
-  const statics = root.get('statics').array(0, 32).map((f): StaticDef => {
-    f.object(['name', 'shape', 'size', 'center', 'normal', 'offset', 'friction', 'surface', 'color', 'heights', 'profile', 'thickness']);
-    const shape = f.get('shape').oneOf(['box', 'plane', 'heightfield', 'profile'] as const);
-    const common: StaticCommon = {
-      name: f.get('name').string(),
-      friction: f.get('friction').number(0, 10),
-      surface: f.opt('surface')?.string(40),
-      color: color(f.opt('color'), '#9aa4ad'),
-    };
-    if (shape === 'box') {
-      const size = f.get('size').vec(3) as [number, number, number];
-      if (size.some((s) => !(s > 0))) f.get('size').fail('box sides must be positive');
-      return { ...common, shape, size, center: f.get('center').vec(3) as [number, number, number] };
+  const statics = doc.statics.map((f, i): StaticDef => {
+    const at = ['statics', i];
+    if (f.shape === 'mesh') {
+      const n = f.vertices.length;
+      f.triangles.forEach((t, k) => {
+        const bad = t.find((v) => v >= n);
+        if (bad !== undefined) fail(`vertex index ${bad} is out of range: the mesh has ${n} vertices (0 to ${n - 1})`, ...at, 'triangles', k);
+        if (t[0] === t[1] || t[1] === t[2] || t[0] === t[2]) fail(`a triangle needs three different vertices, got [${t.join(', ')}]`, ...at, 'triangles', k);
+      });
+      return {
+        name: f.name ?? 'mesh',
+        friction: f.friction ?? 1,
+        surface: f.surface,
+        color: f.color ?? '#9aa4ad',
+        shape: 'mesh',
+        center: f.center ?? [0, 0, 0],
+        vertices: f.vertices.flat(),
+        triangles: f.triangles.flat(),
+      };
     }
-    if (shape === 'plane') {
-      const normal = f.get('normal').vec(3) as [number, number, number];
-      const len = Math.hypot(...normal);
-      if (Math.abs(len - 1) > 1e-6) f.get('normal').fail('must be a unit vector');
-      return { ...common, shape, normal, offset: f.get('offset').number() };
+    const common: StaticCommon = { name: f.name, friction: f.friction, surface: f.surface, color: f.color ?? '#9aa4ad' };
+    if (f.shape === 'box') return { ...common, shape: f.shape, size: f.size, center: f.center };
+    if (f.shape === 'plane') {
+      if (!isUnit(f.normal)) fail('must be a unit vector', ...at, 'normal');
+      return { ...common, shape: f.shape, normal: f.normal, offset: f.offset };
     }
-    const center = f.get('center').vec(3) as [number, number, number];
-    const thickness = f.opt('thickness')?.number(0.01, 1000) ?? 1;
-    if (shape === 'heightfield') return { ...common, shape, center, grid: heightGrid(f, thickness) };
+    const thickness = f.thickness ?? 1;
+    if (f.shape === 'heightfield') return { ...common, shape: f.shape, center: f.center, grid: heightGrid(f, thickness, fail, at) };
     // A profile's z values are along the run from `center`: the grid's middle sits at their middle.
-    const { grid, midZ } = sweptProfile(f, thickness);
-    return { ...common, shape: 'heightfield', center: [center[0], center[1], center[2] + midZ], grid };
+    const { grid, midZ } = sweptProfile(f, thickness, fail, at);
+    return { ...common, shape: 'heightfield', center: [f.center[0], f.center[1], f.center[2] + midZ], grid };
   });
   const surfaces = new Set(statics.flatMap((s) => (s.surface ? [s.surface] : [])));
-  if (surfaces.size > MAX_SURFACES) root.get('statics').fail(`at most ${MAX_SURFACES} surface names, got ${surfaces.size}`);
+  if (surfaces.size > MAX_SURFACES) fail(`at most ${MAX_SURFACES} surface names, got ${surfaces.size}`, 'statics');
 
-  const contactMaterials = (root.opt('contactMaterials')?.array(0, 64) ?? []).map((f): ContactMaterialDef => {
-    f.object(['material', 'surface', 'friction', 'axis', 'softErp', 'softCfm']);
-    const surface = f.get('surface').string(40);
-    if (!surfaces.has(surface)) f.get('surface').fail(`no static has surface "${surface}" (surfaces: ${[...surfaces].join(', ') || 'none'})`);
-    const fr = f.get('friction');
-    let along: number, across: number;
-    if (fr.isNumber()) along = across = fr.number(0, 10);
-    else {
-      fr.object(['along', 'across']);
-      along = fr.get('along').number(0, 10);
-      across = fr.get('across').number(0, 10);
-    }
-    const axis = (f.opt('axis')?.vec(3) ?? [0, 0, 1]) as [number, number, number];
-    if (Math.abs(Math.hypot(...axis) - 1) > 1e-6) f.get('axis').fail('must be a unit vector');
+  const contactMaterials = (doc.contactMaterials ?? []).map((f, i): ContactMaterialDef => {
+    if (!surfaces.has(f.surface)) fail(`no static has surface "${f.surface}" (surfaces: ${[...surfaces].join(', ') || 'none'})`, 'contactMaterials', i, 'surface');
+    const [along, across] = typeof f.friction === 'number' ? [f.friction, f.friction] : [f.friction.along, f.friction.across];
+    const axis = f.axis ?? [0, 0, 1];
+    if (!isUnit(axis)) fail('must be a unit vector', 'contactMaterials', i, 'axis');
     return {
-      material: f.get('material').string(40),
-      surface,
+      material: f.material,
+      surface: f.surface,
       along,
       across,
       axis,
-      softErp: f.opt('softErp')?.number(0, 1) ?? physics.contactErp,
-      softCfm: f.opt('softCfm')?.number(0, 1) ?? physics.contactCfm,
+      softErp: f.softErp ?? physics.contactErp,
+      softCfm: f.softCfm ?? physics.contactCfm,
     };
   });
   const pairs = new Set<string>();
   contactMaterials.forEach((m, i) => {
     const key = `${m.material}|${m.surface}`;
-    if (pairs.has(key)) root.get('contactMaterials').array()[i].fail(`a second row for material "${m.material}" on surface "${m.surface}"`);
+    if (pairs.has(key)) fail(`a second row for material "${m.material}" on surface "${m.surface}"`, 'contactMaterials', i);
     pairs.add(key);
   });
 
-  const scenery = (root.opt('scenery')?.array(0, 64) ?? []).map((f): SceneryDef => {
-    f.object(['name', 'size', 'center', 'color', 'opacity']);
-    const size = f.get('size').vec(3) as [number, number, number];
-    if (size.some((s) => !(s > 0))) f.get('size').fail('box sides must be positive');
-    return {
-      name: f.get('name').string(),
-      size,
-      center: f.get('center').vec(3) as [number, number, number],
-      color: color(f.opt('color'), '#c8c8c8'),
-      opacity: f.opt('opacity')?.number(0, 1) ?? 1,
-    };
-  });
+  const scenery = (doc.scenery ?? []).map((f): SceneryDef => ({
+    name: f.name,
+    size: f.size,
+    center: f.center,
+    color: f.color ?? '#c8c8c8',
+    opacity: f.opacity ?? 1,
+  }));
 
   let water: WaterDef | undefined;
-  const wf = root.opt('water');
+  const wf = doc.water;
   if (wf) {
-    wf.object(['surfaceY', 'density', 'dragScale', 'angularDamping', 'bodyAxis', 'upperBody', 'outward', 'color']);
-    const outward = wf.get('outward').vec(3) as [number, number, number];
-    if (outward[1] !== 0 || Math.abs(Math.hypot(...outward) - 1) > 1e-9) wf.get('outward').fail('must be a horizontal unit vector');
-    const ax = wf.get('bodyAxis').object(['from', 'to']);
+    const outward = wf.outward;
+    if (outward[1] !== 0 || !isUnit(outward, 1e-9)) fail('must be a horizontal unit vector', 'water', 'outward');
     water = {
-      surfaceY: wf.get('surfaceY').number(),
-      density: wf.get('density').number(100, 2000),
-      dragScale: wf.get('dragScale').number(0, 10),
-      angularDamping: wf.get('angularDamping').number(0, 100),
-      axisFrom: ax.get('from').array(2, 2).map((f) => f.string()) as [string, string],
-      axisTo: ax.get('to').string(),
-      upperBody: wf.get('upperBody').array(1).map((f) => f.string()),
+      surfaceY: wf.surfaceY,
+      density: wf.density,
+      dragScale: wf.dragScale,
+      angularDamping: wf.angularDamping,
+      axisFrom: [wf.bodyAxis.from[0], wf.bodyAxis.from[1]],
+      axisTo: wf.bodyAxis.to,
+      upperBody: [...wf.upperBody],
       outward,
-      color: color(wf.opt('color'), '#2f7fb8'),
+      color: wf.color ?? '#2f7fb8',
     };
   }
-  const tf = root.opt('touchdown')?.object(['bodyAxis', 'landing', 'minAir', 'window']);
-  const tax = tf?.get('bodyAxis').object(['from', 'to']);
-  const touchdown = tf && tax && {
-    axisFrom: tax.get('from').array(2, 2).map((f) => f.string()) as [string, string],
-    axisTo: tax.get('to').string(),
-    landing: tf.get('landing').array(1, 8).map((f) => f.string()),
-    minAir: tf.opt('minAir')?.number(0, 10) ?? 0.5,
-    window: tf.opt('window')?.number(0, 10) ?? 1,
+  const tf = doc.touchdown;
+  const touchdown = tf && {
+    axisFrom: [tf.bodyAxis.from[0], tf.bodyAxis.from[1]] as [string, string],
+    axisTo: tf.bodyAxis.to,
+    landing: [...tf.landing],
+    minAir: tf.minAir ?? 0.5,
+    window: tf.window ?? 1,
   };
-  const ref = root.opt('runEnd')?.object(['after', 'delay']);
-  const runEnd = ref && { after: ref.get('after').oneOf(['submerged', 'landed'] as const), delay: ref.opt('delay')?.number(0, 60) ?? 0 };
-  if (runEnd?.after === 'submerged' && !root.has('water')) ref!.get('after').fail('"submerged" needs the scene\'s water');
-  if (runEnd?.after === 'landed' && !root.has('touchdown')) ref!.get('after').fail('"landed" needs the scene\'s touchdown sensor');
-  const sf = root.opt('stabilizer')?.object(['body', 'kp', 'kd', 'maxTorque']);
-  const stabilizer = sf && { body: sf.get('body').string(), kp: sf.get('kp').number(0, 1e5), kd: sf.get('kd').number(0, 1e4), maxTorque: sf.get('maxTorque').number(0.001, 1e5) };
-  const af = root.opt('air')?.object(['density', 'wind']);
-  const air = af && { density: af.get('density').number(0.01, 5), wind: (af.opt('wind')?.vec(3) ?? [0, 0, 0]) as [number, number, number] };
-  const cf = root.get('camera').object(['follow', 'offset']);
+  const ref = doc.runEnd;
+  const runEnd = ref && { after: ref.after, delay: ref.delay ?? 0 };
+  if (runEnd?.after === 'submerged' && !doc.water) fail('"submerged" needs the scene\'s water', 'runEnd', 'after');
+  if (runEnd?.after === 'landed' && !doc.touchdown) fail('"landed" needs the scene\'s touchdown sensor', 'runEnd', 'after');
+  const sf = doc.stabilizer;
+  const stabilizer = sf && { body: sf.body, kp: sf.kp, kd: sf.kd, maxTorque: sf.maxTorque };
+  const af = doc.air;
+  const air = af && { density: af.density, wind: af.wind ?? [0, 0, 0] };
   return {
-    id: root.get('id').string(),
-    name: root.get('name').string(),
+    id: doc.id,
+    name: doc.name,
     // The sport module of this id judges the scene (web/src/sports/index.ts); without one, nothing does.
-    sport: root.get('sport').string(40),
-    character: root.get('character').string(),
-    palette: root.get('palette').string(),
+    sport: doc.sport,
+    character: doc.character,
+    palette: doc.palette,
     physics,
-    duration: root.get('duration').number(0.1, 120),
+    duration: doc.duration,
     placements,
     defaultPlacement,
     statics,
@@ -375,7 +341,7 @@ export function parseScene(file: string, text: string): SceneDef {
     stabilizer,
     runEnd,
     air,
-    camera: { follow: cf.get('follow').string(), offset: cf.get('offset').vec(3) as [number, number, number] },
+    camera: { follow: doc.camera.follow, offset: doc.camera.offset, fov: doc.camera.fov ?? 40, lag: doc.camera.lag ?? 0 },
   };
 }
 

@@ -55,6 +55,9 @@ export class SceneView {
   private sun = new DirectionalLight('#fff3df', 2.4);
   private hemi = new HemisphereLight('#dcecff', '#6d604f', 1.1);
   private followIndex = 0;
+  /** The scene camera's lag (s) and the time of the last render (ms), for the smoothed follow. */
+  private lag = 0;
+  private lastRender = 0;
   private offset = new Vector3(6, 1.5, 2);
   private surfaceY = -Infinity;
   private airFog = new Fog(SKY_HORIZON, 80, 420);
@@ -176,6 +179,13 @@ export class SceneView {
         const n = this.p0.set(...s.normal);
         mesh.quaternion.setFromUnitVectors(this.p1.set(0, 0, 1), n);
         mesh.position.copy(n).multiplyScalar(s.offset);
+      } else if (s.shape === 'mesh') {
+        const g = new BufferGeometry();
+        g.setAttribute('position', new Float32BufferAttribute(s.vertices, 3));
+        g.setIndex(s.triangles);
+        g.computeVertexNormals();
+        mesh = new Mesh(g, mat);
+        mesh.position.set(...s.center);
       } else {
         mesh = new Mesh(heightFieldGeometry(s.grid), mat);
         mesh.position.set(...s.center);
@@ -242,6 +252,9 @@ export class SceneView {
 
     this.followIndex = Math.max(0, character.bodies.findIndex((b) => b.name === scene.camera.follow));
     this.offset.set(...scene.camera.offset);
+    this.lag = scene.camera.lag;
+    this.camera.fov = scene.camera.fov;
+    this.camera.updateProjectionMatrix();
     this.placed = false;
     this.markDirty();
   }
@@ -314,8 +327,17 @@ export class SceneView {
   /** Draws the scene if anything changed since the last draw; returns whether it drew. */
   render(): boolean {
     const follow = this.segments[this.followIndex];
+    const now = performance.now();
+    const dt = Math.min(0.1, (now - this.lastRender) / 1000);
+    this.lastRender = now;
     if (follow) {
-      this.target.copy(follow.position);
+      if (!this.placed || this.lag === 0) this.target.copy(follow.position);
+      else {
+        // Catch up with the body by 1 - e^(-dt/lag) of the way each frame (frame-rate independent),
+        // and keep drawing until the camera has arrived.
+        this.target.lerp(follow.position, 1 - Math.exp(-dt / this.lag));
+        if (this.target.distanceToSquared(follow.position) > 1e-6) this.dirty = true;
+      }
       if (!this.placed) {
         this.camera.position.copy(this.target).add(this.offset);
         this.controls.target.copy(this.target);

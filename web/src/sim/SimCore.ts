@@ -4,7 +4,7 @@
 import type { SceneBundle } from '../model/bundle';
 import type { ResolvedAction } from '../model/palette';
 import {
-  BLOWUP, FRAME_FLOATS_PER_BODY, JOINT, METRIC, RUN_END, SENSOR, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
+  BLOWUP, CHANNEL_DRIVE, FRAME_FLOATS_PER_BODY, SIM_MAX_CHANNELS, JOINT, METRIC, RUN_END, SENSOR, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
   type AirtimeModule,
 } from './abi';
 
@@ -121,7 +121,13 @@ export class SimCore {
       const surface = s.surface ? surfaces.get(s.surface)! : -1;
       if (s.shape === 'box') this.put([SHAPE.box, ...s.size, 0, ...s.center, s.friction, surface]);
       else if (s.shape === 'plane') this.put([SHAPE.plane, ...s.normal, s.offset, 0, 0, 0, s.friction, surface]);
-      else {
+      else if (s.shape === 'mesh') {
+        // Vertices then indices, as sim_add_static reads a mesh from the build buffer.
+        const build = new Float64Array(m.HEAPF64.buffer, m._sim_build_ptr(), s.vertices.length + s.triangles.length);
+        build.set(s.vertices);
+        build.set(s.triangles, s.vertices.length);
+        this.put([SHAPE.mesh, s.vertices.length / 3, s.triangles.length / 3, 0, 0, ...s.center, s.friction, surface]);
+      } else {
         const g = s.grid;
         new Float64Array(m.HEAPF64.buffer, m._sim_build_ptr(), g.heights.length).set(g.heights);
         this.put([SHAPE.heightfield, g.width, g.depth, g.columns, g.rows, ...s.center, s.friction, surface, g.thickness]);
@@ -169,6 +175,16 @@ export class SimCore {
       this.put([character.bodyIndex(g.a.body), ...g.a.point, character.bodyIndex(g.b.body), ...g.b.point, g.reach]);
       this.check(m._sim_add_grip(), `grip ${g.name}`);
     }
+    // Continuous channels: the palette's channel i is the core's channel i. The core takes a
+    // drive's gain per unit of value on each side of 0: plus at +1, and -minus at -1.
+    this.bundle.palette.channels.forEach((ch, i) => {
+      for (const d of ch.drives) {
+        const deg = 'dof' in d ? Math.PI / 180 : 1;
+        this.put(['dof' in d ? CHANNEL_DRIVE.dof : CHANNEL_DRIVE.balanceForward, 'dof' in d ? character.dofIndex(d.dof) : -1, d.plus * deg, -d.minus * deg], 1);
+        this.io[0] = i;
+        this.check(m._sim_add_channel_drive(), `channel ${ch.id}`);
+      }
+    });
     if (scene.runEnd) {
       this.put([RUN_END[scene.runEnd.after], scene.runEnd.delay]);
       this.check(m._sim_set_run_end(), 'run end');
@@ -204,6 +220,13 @@ export class SimCore {
       this.put(action.grips);
       this.check(this.m._sim_set_grips(), 'set grips');
     }
+  }
+
+  /** Sets continuous channel values by the palette's channel order (NaN keeps one), from the
+   *  next step on. Values outside [-1, 1] are the caller's to avoid; the core only needs them finite. */
+  setChannels(values: ArrayLike<number>): void {
+    for (let i = 0; i < SIM_MAX_CHANNELS; i++) this.io[i] = i < values.length ? values[i] : NaN;
+    this.check(this.m._sim_set_channels(), 'set channels');
   }
 
   /** Whether grip i's joint holds (the grip was held and its points came within reach). */

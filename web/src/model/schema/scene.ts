@@ -1,0 +1,203 @@
+// The scene file format (public/models/scenes/*.json): the physics settings, where the character
+// starts, the terrain it touches (statics: boxes, planes, height fields, swept profiles, triangle
+// meshes), contact materials between its body materials and the terrain's surfaces, the media
+// (water, air), the sensors and helpers inside the step (touchdown, stabilizer, run end), and what
+// only the eye sees (scenery, camera).
+import { Type, type Static } from '@sinclair/typebox';
+import { Color, Description, header, NamePair, Positive, Range, Strict, Text, Vector2, Vector3, vector, type Vec3 } from './common';
+
+export const SCENE_FORMAT = 'airtime-scene';
+/** The core's limits (airtime_sim.h): SIM_BUILD_DOUBLES, and the mesh sizes it takes. */
+export const MAX_HEIGHT_SAMPLES = 65536;
+export const MAX_MESH_VERTICES = 4096;
+export const MAX_MESH_TRIANGLES = 8192;
+
+export const Physics = Strict({
+  dt: Range(1e-5, 0.01, 'Time step (s).'),
+  gravity: Range(-100, 0, 'm/s², along Y.'),
+  contactErp: Range(0, 1),
+  contactCfm: Range(0, 1),
+  jointErp: Range(0.01, 1, 'The share of a joint\'s separation corrected per step.'),
+  maxSpeed: Range(1, 1000, 'm/s: a body faster than this flags the run as blown up.'),
+  solverIterations: Type.Integer({ minimum: 0, maximum: 500, description: '0: ODE\'s direct dWorldStep; n > 0: dWorldQuickStep with n iterations.' }),
+});
+
+export const Placement = Strict({
+  position: Vector3({ description: 'Where the feet\'s zero-pose origin goes (m).' }),
+  yaw: Range(-360, 360, 'deg about +Y; 0 faces +Z.'),
+  pitch: Type.Optional(Range(-80, 80, 'deg about the character\'s left: + leans forward, square to a slope (default 0).')),
+  run: Type.Optional(Vector3({ description: 'Unit direction a start action\'s offset moves the placement along (down an in-run).' })),
+});
+
+// --- Terrain: what the character touches ------------------------------------------------------
+
+const staticCommon = {
+  name: Text(200, { description: 'Shown in messages and the view.' }),
+  friction: Range(0, 10, 'Coefficient of the normal force, where no contact material applies.'),
+  surface: Type.Optional(Text(40, { description: 'The surface contact materials name ("snow"); at most 16 per scene.' })),
+  color: Type.Optional(Color('Drawn colour (default "#9aa4ad").')),
+};
+const thickness = Type.Optional(Range(0.01, 1000, 'm of solid under the lowest sample (default 1).'));
+
+export const BoxStatic = Strict({
+  shape: Type.Literal('box'),
+  ...staticCommon,
+  size: Vector3({ description: 'Full sides (m).' }, Positive()),
+  center: Vector3(),
+});
+
+export const PlaneStatic = Strict({
+  shape: Type.Literal('plane'),
+  ...staticCommon,
+  normal: Vector3({ description: 'Unit normal; the solid is on the other side.' }),
+  offset: Type.Number({ description: 'm from the origin along the normal.' }),
+});
+
+export const HeightfieldStatic = Strict({
+  shape: Type.Literal('heightfield'),
+  ...staticCommon,
+  size: Vector2({ description: '[width along X, depth along Z] (m).' }, Positive()),
+  heights: Type.Array(Type.Array(Type.Number(), { minItems: 2 }), {
+    minItems: 2,
+    description: 'Rows of samples above center, all of one length: row r at z = -depth/2 + r·depth/(rows-1), each from x = -width/2 to +width/2. At most 65536 samples.',
+  }),
+  center: Vector3(),
+  thickness,
+});
+
+export const ProfileSegment = Type.Union([
+  Strict({ length: Positive('m along the ground.'), slope: Range(-89, 89, 'deg, + up as z grows.') }),
+  Strict({ radius: Positive('m.'), to: Range(-89, 89, 'The slope (deg) at the arc\'s end; it starts at the slope before it.') }),
+], { description: 'A straight run or a circular arc (drawn in 1 degree steps).' });
+
+export const ProfileStatic = Strict({
+  shape: Type.Literal('profile'),
+  ...staticCommon,
+  size: Vector2({ description: '[width across X, sample spacing along Z] (m): the width positive, the spacing at least 0.01.' }),
+  profile: Type.Union([
+    Type.Array(Vector2({ description: '[z, y]' }), { minItems: 2, description: 'Points [z, y] with z increasing, linear between them.' }),
+    Strict({
+      start: Vector2({ description: '[z, y] where the profile starts.' }),
+      segments: Type.Array(ProfileSegment, { minItems: 1 }),
+    }, { description: 'Drawn as a rider meets it: straights and arcs from a start point.' }),
+  ], { description: 'The ground\'s height along the run, z counted from center; swept across the width.' }),
+  center: Vector3(),
+  thickness,
+});
+
+export const MeshStatic = Strict({
+  shape: Type.Literal('mesh'),
+  name: Type.Optional(Text(200, { description: 'Shown in messages and the view (default "mesh").' })),
+  friction: Type.Optional(Range(0, 10, 'Coefficient of the normal force, where no contact material applies (default 1).')),
+  surface: staticCommon.surface,
+  color: staticCommon.color,
+  vertices: Type.Array(Vector3(), { minItems: 3, maxItems: MAX_MESH_VERTICES, description: `[x, y, z] (m) from center; at most ${MAX_MESH_VERTICES}.` }),
+  triangles: Type.Array(vector<Vec3>(3, Type.Integer({ minimum: 0 })), {
+    minItems: 1,
+    maxItems: MAX_MESH_TRIANGLES,
+    description: `[i, j, k]: 0-based indices into vertices, three different ones, counter-clockwise seen from the side the character stands on; at most ${MAX_MESH_TRIANGLES}.`,
+  }),
+  center: Type.Optional(Vector3({ description: 'Where the vertices\' origin goes (default [0, 0, 0]).' })),
+}, { description: 'A triangle mesh: any terrain, overhangs included.' });
+
+export const TerrainStatic = Type.Union([BoxStatic, PlaneStatic, HeightfieldStatic, ProfileStatic, MeshStatic]);
+
+export const ContactMaterial = Strict({
+  material: Text(40, { description: 'A body material of the scene\'s character.' }),
+  surface: Text(40, { description: 'A static\'s surface.' }),
+  friction: Type.Union([
+    Range(0, 10),
+    Strict({ along: Range(0, 10, 'Along the axis.'), across: Range(0, 10, 'At right angles to it.') }),
+  ], { description: 'A coefficient of the normal force, or one along the axis and one across it (ODE\'s anisotropic friction).' }),
+  axis: Type.Optional(Vector3({ description: 'Body frame, unit: the direction of "along" (default [0, 0, 1], a ski\'s length).' })),
+  softErp: Type.Optional(Range(0, 1, 'The surface\'s give (default: the scene\'s contactErp).')),
+  softCfm: Type.Optional(Range(0, 1, 'Default: the scene\'s contactCfm.')),
+}, { description: 'Friction and give between a body material and a surface.' });
+
+// --- Media, sensors, helpers inside the step ---------------------------------------------------
+
+export const BodyAxis = Strict({
+  from: NamePair({ description: 'Two bodies: the axis starts at their midpoint.' }),
+  to: Text(200, { description: 'The body it points to.' }),
+});
+
+export const Water = Strict({
+  surfaceY: Type.Number({ description: 'm.' }),
+  density: Range(100, 2000, 'kg/m³.'),
+  dragScale: Range(0, 10),
+  angularDamping: Range(0, 100, '1/s.'),
+  bodyAxis: BodyAxis,
+  upperBody: Type.Array(Text(200), { minItems: 1, description: 'Bodies that must all be under water to close the entry cost\'s window.' }),
+  outward: Vector3({ description: 'Horizontal unit vector from the shore toward open water.' }),
+  color: Type.Optional(Color('Drawn colour (default "#2f7fb8").')),
+}, { description: 'Buoyancy and drag below surfaceY; the entry cost integrates bodyAxis\'s angle from head-down vertical.' });
+
+export const Air = Strict({
+  density: Range(0.01, 5, 'kg/m³.'),
+  wind: Type.Optional(Vector3({ description: 'm/s (default none).' })),
+}, { description: 'Air drag on every segment from its drag coefficients.' });
+
+export const Touchdown = Strict({
+  bodyAxis: BodyAxis,
+  landing: Type.Array(Text(200), { minItems: 1, maxItems: 8, description: 'The bodies a landing is made on (the skis).' }),
+  minAir: Type.Optional(Range(0, 10, 's without contact that make a flight (default 0.5).')),
+  window: Type.Optional(Range(0, 10, 's after touchdown in which another body\'s contact spoils the landing (default 1).')),
+}, { description: 'The touchdown sensor: the first landing after a flight, recorded inside the step.' });
+
+export const RunEnd = Strict({
+  after: Type.Union([Type.Literal('submerged'), Type.Literal('landed')], { description: '"submerged" (needs water): the upper body all under water; "landed" (needs touchdown): the touchdown window closed.' }),
+  delay: Type.Optional(Range(0, 60, 's after that (default 0).')),
+}, { description: 'Where a run ends before its duration, decided inside the step.' });
+
+export const Stabilizer = Strict({
+  body: Text(200),
+  kp: Range(0, 1e5, 'N·m/rad.'),
+  kd: Range(0, 1e4, 'N·m·s/rad.'),
+  maxTorque: Range(0.001, 1e5, 'N·m.'),
+}, { description: 'An external torque tipping the body\'s up axis toward world up; off until turned on.' });
+
+// --- What only the eye sees ---------------------------------------------------------------------
+
+export const Scenery = Strict({
+  name: Text(200),
+  size: Vector3({ description: 'Full sides (m).' }, Positive()),
+  center: Vector3(),
+  color: Type.Optional(Color('Default "#c8c8c8".')),
+  opacity: Type.Optional(Range(0, 1, 'Default 1.')),
+}, { description: 'A box only the eye sees.' });
+
+export const Camera = Strict({
+  follow: Text(200, { description: 'The body the camera follows.' }),
+  offset: Vector3({ description: 'm from that body.' }),
+  fov: Type.Optional(Range(10, 100, 'Vertical field of view, degrees (default 40).')),
+  lag: Type.Optional(Range(0, 2, 'Seconds the camera takes to catch up with the body (about 63 %); 0, the default, follows rigidly. A little lag keeps a fast jump readable.')),
+});
+
+export const SceneFile = Strict({
+  ...header(SCENE_FORMAT, 1),
+  id: Text(200),
+  name: Text(200),
+  sport: Text(40, { description: 'The sport module that judges the scene (web/src/sports/index.ts); without one, nothing does.' }),
+  description: Description,
+  character: Text(200, { description: 'Path of the character file under public/models/.' }),
+  palette: Text(200, { description: 'Path of the palette file under public/models/.' }),
+  physics: Physics,
+  duration: Range(0.1, 120, 'Longest run, simulated seconds.'),
+  placements: Type.Record(Type.String(), Placement, { minProperties: 1, description: 'Named start placements.', errorMessage: 'needs at least one placement' }),
+  defaultPlacement: Text(200, { description: 'One of the placements.' }),
+  statics: Type.Array(TerrainStatic, { maxItems: 32, description: 'The terrain the character touches.' }),
+  contactMaterials: Type.Optional(Type.Array(ContactMaterial, { maxItems: 64 })),
+  scenery: Type.Optional(Type.Array(Scenery, { maxItems: 64 })),
+  water: Type.Optional(Water),
+  air: Type.Optional(Air),
+  touchdown: Type.Optional(Touchdown),
+  stabilizer: Type.Optional(Stabilizer),
+  runEnd: Type.Optional(RunEnd),
+  camera: Camera,
+}, {
+  title: 'Airtime scene',
+  description: 'The physics settings, where the character starts, the terrain it touches, contact materials, water and air, the sensors, and what only the eye sees (web/src/model/scene.ts, parseScene). Rules JSON Schema cannot state, which parseScene and the scene loader also enforce: defaultPlacement names a placement; normals, axes, runs and water.outward are unit vectors (outward horizontal); a height field\'s rows are all of one length, at most 65536 samples; a profile\'s z increases; a mesh\'s triangle indices are in range and distinct; at most 16 surface names, and every contact material names a static\'s surface and a material of the character; each material and surface pair has one row; runEnd "submerged" needs water and "landed" the touchdown sensor; body names are the character\'s.',
+});
+
+export type SceneFile = Static<typeof SceneFile>;
+export type StaticFile = Static<typeof TerrainStatic>;
