@@ -8,11 +8,13 @@ import { info, openApp, waitForHash } from './helpers';
 
 const index = JSON.parse(readFileSync('public/models/index.json', 'utf8')) as { motions: { file: string; scene: string; code?: string }[] };
 const preset = index.motions.find((m) => m.scene === 'aerials-site')!;
+const poolPreset = index.motions.find((m) => m.scene === 'aerials-water-ramp')!;
 
 test('choosing the aerials site shows the skier on its skis and the 14 buttons of Table 2', async ({ page }) => {
   await openApp(page);
   await page.locator('#scene-select').selectOption('aerials-site');
   await expect(page.locator('#scene-name')).toHaveText('Aerials site');
+  await expect(page.locator('#entry-cost')).toBeHidden(); // a water sensor's readout: no water here
   await expect(page.locator('.pbutton')).toHaveCount(14);
   await expect(page.locator('.pbutton[data-action="start-big"]')).toBeVisible();
   await expect.poll(async () => (await info(page)).segmentCount, { timeout: 20_000 }).toBe(15);
@@ -25,17 +27,18 @@ test('choosing the aerials site shows the skier on its skis and the 14 buttons o
   expect((await info(page)).lastError).toBeNull();
 });
 
-test('a preset jump from the gallery plays to the CLI\'s hash and shows the aerials verdict', async ({ page }) => {
+for (const jump of [preset, poolPreset])
+test(`a preset jump from the gallery (${jump.file}) plays to the CLI's hash and shows the aerials verdict`, async ({ page }) => {
   test.setTimeout(180_000);
-  const cli = JSON.parse(execFileSync(process.execPath, ['bin/airtime.mjs', 'sim', `public/models/${preset.file}`], { encoding: 'utf8' }).trim());
+  const cli = JSON.parse(execFileSync(process.execPath, ['bin/airtime.mjs', 'sim', `public/models/${jump.file}`], { encoding: 'utf8' }).trim());
   await openApp(page);
   await page.keyboard.press('g');
-  const item = page.locator(`.gallery-item[data-code="${preset.code}"]`);
+  const item = page.locator(`.gallery-item[data-code="${jump.code}"][data-scene="${jump.scene}"]`);
   await expect(item).toContainText(cli.judge.name);
   await item.click();
   // The verdict comes with the new take (the empty dive take's hash is on screen until then).
   const verdict = page.locator('#judge-verdict');
-  await expect(verdict).toHaveAttribute('data-code', preset.code!, { timeout: 60_000 });
+  await expect(verdict).toHaveAttribute('data-code', jump.code!, { timeout: 60_000 });
   expect(await waitForHash(page)).toBe(cli.stateHash);
   await expect(verdict).toContainText(cli.judge.landing);
   await expect(verdict).toContainText('s in the air');

@@ -1,6 +1,7 @@
 // Entry point of the page: starts the app (it finds the elements of index.html), exposes test info.
 import './styles.css';
-import { App, type TestInfo } from './app/App';
+import { App } from './app/App';
+import type { TestInfo } from './app/TestInfo';
 
 declare global {
   interface Window {

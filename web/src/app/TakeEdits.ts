@@ -39,6 +39,11 @@ export class TakeEdits {
   get events(): MotionEvent[] {
     return copyEvents(this.current);
   }
+  /** The take's events without a copy: the page's one list, which views read. It is never changed
+   *  in place (every edit makes a new array), so a reference kept across an edit is the list before it. */
+  get list(): readonly MotionEvent[] {
+    return this.current;
+  }
   get revision(): number {
     return this.rev;
   }

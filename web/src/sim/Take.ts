@@ -35,8 +35,8 @@ export class Take {
   private framesValid = 0;
   /** Step the last rewind resumed from (0: the start). */
   private resumedFrom = 0;
+  /** The player holds the take's one event list (a second copy here could drift from it). */
   readonly player: MotionPlayer;
-  private events: MotionEvent[] = [];
   last?: TakeResult;
 
   constructor(
@@ -60,7 +60,7 @@ export class Take {
   }
 
   get eventList(): readonly MotionEvent[] {
-    return this.events;
+    return this.player.eventList;
   }
 
   get finished(): boolean {
@@ -110,13 +110,12 @@ export class Take {
    * A saved state at step k holds the events of step k, so it must come strictly before the change.
    */
   rewind(events: readonly MotionEvent[], toStart = false): number {
-    const changed = toStart || this.framesValid <= 1 ? 0 : this.firstDifference(this.events, events);
+    const changed = toStart || this.framesValid <= 1 ? 0 : this.firstDifference(this.player.eventList, events);
     const from = Math.max(0, this.nearestSnapshot(Math.min(changed - 1, this.framesValid - 1, this.durationSteps)));
-    this.events = events.map((e) => ({ ...e }));
     if (from > 0) {
       this.core.loadSnapshot(this.snapshots.get(from)!);
-      this.player.resume(this.events);
-    } else this.player.start(this.events);
+      this.player.resume(events);
+    } else this.player.start(events);
     for (const k of [...this.snapshots.keys()]) if (k > from) this.snapshots.delete(k);
     this.framesValid = from + 1;
     this.core.readFrame(this.frames, from * this.stride);
@@ -152,14 +151,15 @@ export class Take {
     const k = Math.max(0, Math.min(step, this.length));
     if (k === core.stepCount) return edge;
     const from = this.nearestSnapshot(k);
+    const events = this.player.eventList;
     if (from > 0) {
       core.loadSnapshot(this.snapshots.get(from)!);
-      this.player.resume(this.events);
-    } else this.player.start(this.events);
+      this.player.resume(events);
+    } else this.player.start(events);
     this.player.advance(k - core.stepCount);
     const state = core.saveSnapshot();
     core.loadSnapshot(edge);
-    this.player.resume(this.events);
+    this.player.resume(events);
     return state;
   }
 
@@ -173,7 +173,7 @@ export class Take {
     const k = core.stepCount;
     if (k > this.durationSteps) throw new RangeError(`the snapshot is at step ${k}, past this run's end (${this.durationSteps})`);
     for (const key of [...this.snapshots.keys()]) if (key >= k) this.snapshots.delete(key);
-    this.player.resume(this.events);
+    this.player.resume(this.player.eventList);
     this.framesValid = k + 1;
     core.readFrame(this.frames, k * this.stride);
     this.costs[k] = core.entryCost;
@@ -185,7 +185,7 @@ export class Take {
   /** The take's events with a press at `step` added (after the events due there); the take is unchanged. */
   withPress(action: string, x: number, y: number, step: number): { events: MotionEvent[]; event: MotionEvent; index: number } {
     const event = { t: Number((step * this.core.dt).toFixed(6)), action, x, y };
-    const events = this.events.map((e) => ({ ...e }));
+    const events = this.player.eventList.map((e) => ({ ...e }));
     const index = this.player.insertionIndex(events, step);
     events.splice(index, 0, event);
     return { events, event, index };
@@ -202,7 +202,6 @@ export class Take {
       // read again: at step 0 a press that places the character moves it.
       const index = this.player.insertionIndex(this.player.eventList, k);
       const event = this.player.press(action, x, y);
-      this.events = this.player.eventList.map((e) => ({ ...e }));
       this.core.readFrame(this.frames, k * this.stride);
       this.last = undefined;
       return { event, index };
@@ -215,7 +214,7 @@ export class Take {
 
   /** Simulates `events` to the end of the run, from the latest saved state that is still valid. */
   simulate(events: readonly MotionEvent[]): TakeResult {
-    if (this.last && this.firstDifference(this.events, events) === Infinity) return this.last;
+    if (this.last && this.firstDifference(this.player.eventList, events) === Infinity) return this.last;
     this.rewind(events);
     this.advance(this.durationSteps);
     return this.last ?? this.summary();

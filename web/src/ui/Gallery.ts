@@ -96,6 +96,7 @@ export class Gallery {
       b.className = 'gallery-item';
       b.dataset.index = String(it.index);
       b.dataset.code = it.code ?? '';
+      b.dataset.scene = it.scene;
       if (it.dd !== undefined) b.dataset.dd = String(it.dd);
       const code = document.createElement('span');
       code.className = 'gallery-code mono';

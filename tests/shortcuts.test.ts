@@ -1,0 +1,73 @@
+// The key table: a shortcut fires its command, text fields keep their keys, and the legend is the
+// table's own reading (so it cannot list a key that does nothing).
+import { describe, expect, it } from 'vitest';
+import { commandFor, handleKey, legendEntries, SHORTCUTS, type Command, type KeyInput } from '../web/src/app/Shortcuts';
+
+function key(k: string, opts: Partial<KeyInput> & { tag?: string; type?: string } = {}): KeyInput & { prevented: boolean } {
+  const { tag, type, ...rest } = opts;
+  const ev = {
+    key: k, code: k === ' ' ? 'Space' : undefined, ctrlKey: false, metaKey: false, altKey: false, shiftKey: false,
+    target: tag ? { tagName: tag, type } : null, prevented: false,
+    preventDefault() { ev.prevented = true; },
+    ...rest,
+  };
+  return ev;
+}
+
+function fire(ev: KeyInput): [Command, number][] {
+  const ran: [Command, number][] = [];
+  handleKey(ev, (c, a) => ran.push([c, a]));
+  return ran;
+}
+
+describe('shortcuts', () => {
+  it('each key fires its command, and the browser does not also act on it', () => {
+    const cases: [KeyInput & { prevented: boolean }, Command, number][] = [
+      [key(' '), 'play', 0], [key('r'), 'reset', 0], [key('R', { shiftKey: true }), 'reset', 0], [key('t'), 'retime', 0],
+      [key('o'), 'optimize', 0], [key('g'), 'gallery', 0], [key('Delete'), 'delete', 0], [key('Backspace'), 'delete', 1],
+      [key('1'), 'speed', 0], [key('3'), 'speed', 2], [key('4'), 'speed', 3],
+      [key('z', { ctrlKey: true }), 'undo', 0], [key('z', { metaKey: true }), 'undo', 0],
+      [key('Z', { ctrlKey: true, shiftKey: true }), 'redo', 0], [key('y', { ctrlKey: true }), 'redo', 1],
+    ];
+    for (const [ev, command, arg] of cases) {
+      expect(fire(ev), `${ev.key}`).toEqual([[command, arg]]);
+      expect(ev.prevented, `${ev.key} prevented`).toBe(true);
+    }
+  });
+
+  it('Space is not taken from a focused text field, list or text area; Esc still works there', () => {
+    for (const [tag, type] of [['INPUT', 'text'], ['INPUT', 'number'], ['INPUT', undefined], ['SELECT', undefined], ['TEXTAREA', undefined]]) {
+      const ev = key(' ', { tag, type });
+      expect(fire(ev), `${tag} ${type}`).toEqual([]);
+      expect(ev.prevented).toBe(false);
+      expect(fire(key('z', { tag, type, ctrlKey: true }))).toEqual([]); // the field's own undo
+    }
+    const esc = key('Escape', { tag: 'INPUT', type: 'text' });
+    expect(fire(esc)).toEqual([['escape', 0]]);
+    expect(esc.prevented).toBe(false); // the field may close its own popup too
+  });
+
+  it('a focused button or checkbox does not keep Space: after clicking Retime, Space places the next event', () => {
+    expect(fire(key(' ', { tag: 'BUTTON' }))).toEqual([['play', 0]]);
+    expect(fire(key(' ', { tag: 'INPUT', type: 'checkbox' }))).toEqual([['play', 0]]);
+  });
+
+  it('keys with another modifier, or chords that are not shortcuts, are left to the browser', () => {
+    for (const ev of [key('r', { ctrlKey: true }), key('r', { altKey: true }), key(' ', { metaKey: true }), key('z', { ctrlKey: true, altKey: true }), key('Escape', { ctrlKey: true }), key('5'), key('x')]) {
+      expect(fire(ev), `${ev.key}`).toEqual([]);
+      expect(ev.prevented).toBe(false);
+    }
+    expect(commandFor(key('Escape', { ctrlKey: true, altKey: true }))?.command).toBe('escape');
+  });
+
+  it('the legend lists every key the table handles, with its words', () => {
+    const text = legendEntries().map((parts) => parts.map((p) => p.text).join(''));
+    expect(text).toContain('Space play / pause');
+    expect(text).toContain('Ctrl+Z undo · Ctrl+Shift+Z / Ctrl+Y redo');
+    expect(text).toContain('1–4 speed 1 · ½ · ¼ · 1/10');
+    expect(text).toContain('T retime (then Space per event)');
+    for (const s of SHORTCUTS) expect(text.some((t) => t.includes(s.legend.replace(/[{}]/g, '')))).toBe(true);
+    const kbds = legendEntries().flat().filter((p) => p.kbd).map((p) => p.text);
+    expect(kbds).toEqual(expect.arrayContaining(['Space', 'R', 'T', '1', '4', 'Ctrl', 'Shift', 'Z', 'Y', 'Del', '←', '→', 'O', 'G', 'Esc']));
+  });
+});

@@ -1,0 +1,245 @@
+// The page's own elements (index.html) and how the app's state is written into them: the status
+// line, the error banner, the judge's verdict, the entry cost, the selected event's detail, the
+// retiming status and which buttons are enabled. Only writes the DOM; the state is the app's.
+// (The 3D view, the palette, the timeline and the gallery are their own classes: render/, ui/.)
+import type { MotionEvent } from '../model/motion';
+import type { ActionDef } from '../model/palette';
+import type { EntryMetrics } from '../sim/SimCore';
+import type { Sport, Verdict } from '../sports/sport';
+import { SPEEDS } from './PlaybackClock';
+import type { RetimeRun } from './RetimeRun';
+
+function $<T extends HTMLElement>(id: string): T {
+  const el = document.getElementById(id);
+  if (!el) throw new Error(`index.html has no #${id}`);
+  return el as T;
+}
+
+export function option(value: string, label: string): HTMLOptionElement {
+  const o = document.createElement('option');
+  o.value = value;
+  o.textContent = label;
+  return o;
+}
+
+function span(className: string, text: string): HTMLSpanElement {
+  const s = document.createElement('span');
+  s.className = className;
+  s.textContent = text;
+  return s;
+}
+
+/** What the buttons' states are computed from. */
+export interface ButtonState {
+  /** The simulation is ready and has not failed. */
+  can: boolean;
+  ready: boolean;
+  playing: boolean;
+  finished: boolean;
+  retiming: boolean;
+  optimizing: boolean;
+  selected: number;
+  eventCount: number;
+  undoDepth: number;
+  redoDepth: number;
+  undoLabel?: string;
+  redoLabel?: string;
+  /** The ghost of the take before an optimization is on screen. */
+  ghostShown: boolean;
+}
+
+export class PageView {
+  readonly el = {
+    viewport: $('viewport'), viewMessage: $('view-message'), palette: $('palette'), timeline: $('timeline'),
+    eventDetail: $('event-detail'), play: $<HTMLButtonElement>('btn-play'), reset: $<HTMLButtonElement>('btn-reset'),
+    retime: $<HTMLButtonElement>('btn-retime'), retimeStatus: $('retime-status'),
+    undo: $<HTMLButtonElement>('btn-undo'), redo: $<HTMLButtonElement>('btn-redo'), clear: $<HTMLButtonElement>('btn-clear'),
+    del: $<HTMLButtonElement>('btn-delete'), speed: $<HTMLSelectElement>('speed'), motions: $<HTMLSelectElement>('motion-select'), scenes: $<HTMLSelectElement>('scene-select'),
+    galleryBtn: $<HTMLButtonElement>('btn-gallery'), gallery: $('gallery'),
+    exportTake: $<HTMLButtonElement>('btn-export'), importTake: $<HTMLInputElement>('import-file'),
+    share: $<HTMLButtonElement>('btn-share'), sharePanel: $('share-panel'), shareLink: $<HTMLInputElement>('share-link'),
+    shareCopy: $<HTMLButtonElement>('btn-share-copy'), shareStatus: $('share-status'),
+    optSamples: $<HTMLInputElement>('opt-samples'), optRange: $<HTMLInputElement>('opt-range'),
+    optimize: $<HTMLButtonElement>('btn-optimize'), optProgressRow: $('opt-progress-row'),
+    optProgress: $<HTMLProgressElement>('opt-progress'), optProgressText: $('opt-progress-text'),
+    optCancel: $<HTMLButtonElement>('btn-opt-cancel'), optResult: $('opt-result'),
+    ghostToggle: $<HTMLInputElement>('ghost-toggle'), ghostLegend: $('ghost-legend'),
+    verdict: $('judge-verdict'), dropOverlay: $('drop-overlay'),
+    simTime: $('sim-time'), entryCost: $('entry-cost'), entryDetail: $('entry-detail'), stateHash: $('state-hash'),
+    message: $('status-message'), sceneName: $('scene-name'), takeName: $('take-name'),
+    errorBanner: $('error-banner'), errorText: $('error-text'), errorAction: $<HTMLButtonElement>('error-action'),
+    errorDismiss: $<HTMLButtonElement>('error-dismiss'),
+    keys: document.querySelector<HTMLElement>('.panel-section.keys'),
+  };
+  private shownTime = '';
+
+  constructor() {
+    this.el.speed.replaceChildren(...SPEEDS.map((s) => option(String(s), s === 1 ? '1× real time' : `${s}×`)));
+    this.el.speed.value = '1';
+  }
+
+  get ghostOn(): boolean {
+    return this.el.ghostToggle.checked;
+  }
+
+  say(text: string): void {
+    this.el.message.textContent = text;
+    this.el.message.title = text;
+  }
+
+  viewMessage(text: string | null): void {
+    this.el.viewMessage.hidden = text === null;
+    this.el.viewMessage.textContent = text ?? '';
+  }
+
+  showError(message: string, fatal: boolean): void {
+    this.el.errorText.textContent = message;
+    this.el.errorAction.hidden = !fatal;
+    this.el.errorBanner.hidden = false;
+  }
+
+  hideError(): void {
+    this.el.errorBanner.hidden = true;
+  }
+
+  /** The playhead's time in the status bar (the text is only rewritten when it changes). */
+  showTime(t: number): void {
+    const text = `${t.toFixed(3)} s`;
+    if (text === this.shownTime) return;
+    this.shownTime = text;
+    this.el.simTime.textContent = text;
+  }
+
+  showSpeed(s: number): void {
+    this.el.speed.value = String(s);
+  }
+
+  showTakeName(name: string): void {
+    this.el.takeName.textContent = name;
+  }
+
+  showShare(show: boolean): void {
+    this.el.sharePanel.hidden = !show;
+    this.el.share.setAttribute('aria-expanded', String(show));
+  }
+
+  showGallery(show: boolean): void {
+    this.el.gallery.hidden = !show;
+    this.el.galleryBtn.setAttribute('aria-expanded', String(show));
+    this.el.galleryBtn.classList.toggle('active', show);
+  }
+
+  /** Save and Share need events. */
+  showEventCount(n: number): void {
+    this.el.exportTake.disabled = n === 0;
+    this.el.share.disabled = n === 0;
+  }
+
+  /** The final hash and the judge's verdict (pending while the take is not simulated to its end). */
+  showTakeState(takeHash: string | null, verdict: Verdict | null, sport: Sport | undefined, retiming: boolean, eventCount: number): void {
+    const el = this.el;
+    el.stateHash.textContent = takeHash ?? '';
+    const box = el.verdict;
+    if (!sport) {
+      box.hidden = true;
+      return;
+    }
+    box.hidden = false;
+    box.replaceChildren();
+    if (!takeHash) {
+      box.dataset.code = '';
+      box.className = 'verdict pending';
+      box.appendChild(span('verdict-note', retiming ? 'retiming…' : 'live take — the judge scores it when the run ends'));
+      return;
+    }
+    if (!verdict) {
+      box.dataset.code = '';
+      box.className = 'verdict none';
+      box.appendChild(span('verdict-note', eventCount ? sport.noVerdict : 'empty take: press the palette\'s buttons'));
+      return;
+    }
+    const view = sport.view(verdict);
+    box.dataset.code = verdict.code;
+    box.className = 'verdict' + (view.good ? ' good' : '');
+    box.append(span('verdict-code', verdict.code), span('verdict-sep', '·'), span('verdict-name', verdict.name),
+      span('verdict-sep', '·'), span('verdict-detail', view.details.join(' · ')));
+    box.title = verdict.summary;
+  }
+
+  /** The water medium's entry sensor; the stat is hidden on scenes without water. */
+  showMetrics(m: EntryMetrics | null, water: boolean): void {
+    const el = this.el;
+    (el.entryCost.parentElement as HTMLElement).hidden = !water;
+    if (!m || m.firstTouch === undefined) {
+      el.entryCost.textContent = water ? '—' : 'n/a';
+      el.entryDetail.textContent = '';
+      el.entryCost.classList.remove('live');
+      return;
+    }
+    el.entryCost.textContent = `${m.cost.toFixed(3)} rad·s`;
+    el.entryCost.classList.toggle('live', m.submerged === undefined);
+    const parts = [];
+    if (m.meanAngleDeg !== undefined) parts.push(`mean ${m.meanAngleDeg.toFixed(1)}°`);
+    if (m.angleAtTouchDeg !== undefined) parts.push(`at touch ${m.angleAtTouchDeg.toFixed(1)}°`);
+    if (m.submerged === undefined) parts.push('entering…');
+    el.entryDetail.textContent = parts.join(' · ');
+  }
+
+  /** The selected event's action and parameters, or what to do next. */
+  showEventDetail(e: MotionEvent | undefined, action: ActionDef | undefined, armed: boolean, retiming: boolean, eventCount: number): void {
+    const d = this.el.eventDetail;
+    d.replaceChildren();
+    if (!e || retiming) {
+      d.textContent = retiming
+        ? 'Press Space when each event should happen; the grey markers are still waiting.'
+        : eventCount
+          ? `${eventCount} event${eventCount === 1 ? '' : 's'}. Click a marker to select it; drag it to retime it; drag elsewhere to scrub.`
+          : 'No events yet. Each palette press leaves a marker here.';
+      d.classList.add('muted');
+      return;
+    }
+    d.classList.remove('muted');
+    const strong = document.createElement('strong');
+    strong.textContent = action?.label ?? e.action;
+    const hint = span('hint', armed
+      ? 'Press inside its button (red cross-hairs) to change x, y · drag the marker to retime · Del deletes · Esc deselects'
+      : 'Click its marker to edit it (or Shift+press in its button)');
+    d.append(strong, ` at ${e.t.toFixed(3)} s · x ${e.x.toFixed(2)} (${action?.x.label ?? 'x'}) · y ${e.y.toFixed(2)} (${action?.y.label ?? 'y'})`, hint);
+  }
+
+  /** The retiming status beside the timeline; `label` names an event's action. */
+  showRetimeStatus(run: RetimeRun | null, label: (e: MotionEvent) => string): void {
+    const s = this.el.retimeStatus;
+    s.hidden = !run;
+    this.el.retime.classList.toggle('active', !!run);
+    this.el.retime.setAttribute('aria-pressed', String(!!run));
+    this.el.retime.querySelector('.btn-text')!.textContent = run ? 'Stop retiming' : 'Retime';
+    document.body.classList.toggle('retiming', !!run);
+    if (!run) return;
+    const next = run.nextEvent;
+    s.textContent = next
+      ? `Retiming · Space = ${label(next)} (${run.placed + 1}/${run.queue.length}) · Esc cancels`
+      : 'Retiming · all events placed';
+  }
+
+  showButtons(s: ButtonState): void {
+    const el = this.el;
+    const can = s.can;
+    el.play.disabled = !can;
+    el.reset.disabled = !can;
+    el.clear.disabled = !can || s.eventCount === 0 || s.retiming;
+    el.retime.disabled = !can || s.optimizing;
+    el.undo.disabled = !can || (s.undoDepth === 0 && !s.retiming);
+    el.redo.disabled = !can || s.redoDepth === 0 || s.retiming;
+    el.del.disabled = !can || s.selected < 0 || s.retiming;
+    el.optimize.disabled = !can || s.selected < 0 || s.optimizing || s.retiming;
+    el.undo.title = s.undoLabel ? `Undo: ${s.undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)';
+    el.redo.title = s.redoLabel ? `Redo: ${s.redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z or Ctrl+Y)';
+    el.play.classList.toggle('playing', s.playing);
+    el.play.setAttribute('aria-pressed', String(s.playing));
+    el.play.querySelector('.btn-text')!.textContent = s.playing ? 'Pause' : s.finished ? 'Replay' : 'Play';
+    el.play.querySelector('.btn-icon')!.textContent = s.playing ? '❚❚' : s.finished ? '↻' : '▶';
+    el.ghostLegend.hidden = !s.ghostShown;
+    document.body.dataset.state = !s.ready ? 'loading' : s.finished ? 'finished' : s.playing ? 'playing' : 'paused';
+  }
+}

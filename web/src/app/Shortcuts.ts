@@ -1,0 +1,152 @@
+// The keyboard: one table of keys -> commands. The same table handles the keys and writes the
+// legend under the panel, so the two cannot disagree. DOM-free apart from `renderLegend`
+// (tests/shortcuts.test.ts drives `handleKey` with plain objects).
+//
+// Rules, in order:
+//   - Ctrl/Cmd chords (undo, redo) work anywhere but in a text field; any other chord does nothing;
+//   - Esc works everywhere, text fields too (it cancels, closes, deselects);
+//   - plain keys do nothing in a text field, a list or a text area, or with a modifier held.
+//     Buttons and checkboxes do not keep them: after clicking Retime or Play, Space must still
+//     place the next event or pause (the browser would otherwise click the focused button again).
+
+export type Command =
+  | 'play' | 'reset' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape';
+
+export interface KeySpec {
+  /** KeyboardEvent.key, compared in lower case. */
+  key: string;
+  /** KeyboardEvent.code that also matches (Space whatever the layout). */
+  code?: string;
+  /** Ctrl (or Cmd) held. */
+  mod?: boolean;
+  /** Shift must be held (true) or not (false); any when undefined. */
+  shift?: boolean;
+}
+
+export interface Shortcut {
+  /** null: handled by another part of the page (shown in the legend only). */
+  command: Command | null;
+  /** The keys; a key's index is the command's argument (the speed keys). */
+  keys: readonly KeySpec[];
+  /** The legend's text for the keys (each key written between '+' and '/' becomes a <kbd>). */
+  legendKeys: string;
+  /** What the keys do; a key named in it is written {Key}. */
+  legend: string;
+  /** Shown in the same legend entry as the row before it, after a ' · '. */
+  joinPrevious?: boolean;
+  /** Works in text fields too (and leaves the key's default action alone). */
+  anywhere?: boolean;
+}
+
+export const SHORTCUTS: readonly Shortcut[] = [
+  { command: 'play', keys: [{ key: ' ', code: 'Space' }], legendKeys: 'Space', legend: 'play / pause' },
+  { command: 'reset', keys: [{ key: 'r' }], legendKeys: 'R', legend: 'reset' },
+  { command: 'retime', keys: [{ key: 't' }], legendKeys: 'T', legend: 'retime (then {Space} per event)' },
+  { command: 'speed', keys: [{ key: '1' }, { key: '2' }, { key: '3' }, { key: '4' }], legendKeys: '1–4', legend: 'speed 1 · ½ · ¼ · 1/10' },
+  { command: 'undo', keys: [{ key: 'z', mod: true, shift: false }], legendKeys: 'Ctrl+Z', legend: 'undo' },
+  { command: 'redo', keys: [{ key: 'z', mod: true, shift: true }, { key: 'y', mod: true }], legendKeys: 'Ctrl+Shift+Z / Ctrl+Y', legend: 'redo', joinPrevious: true },
+  { command: 'delete', keys: [{ key: 'delete' }, { key: 'backspace' }], legendKeys: 'Del', legend: 'delete event' },
+  { command: null, keys: [], legendKeys: '←→', legend: 'nudge a focused marker' },
+  { command: 'optimize', keys: [{ key: 'o' }], legendKeys: 'O', legend: 'optimize' },
+  { command: 'gallery', keys: [{ key: 'g' }], legendKeys: 'G', legend: 'gallery' },
+  { command: 'escape', keys: [{ key: 'escape' }], legendKeys: 'Esc', legend: 'deselect / cancel', anywhere: true },
+];
+
+/** The part of a KeyboardEvent the table reads. */
+export interface KeyInput {
+  key: string;
+  code?: string;
+  ctrlKey: boolean;
+  metaKey: boolean;
+  altKey: boolean;
+  shiftKey: boolean;
+  target?: EventTarget | { tagName?: string; type?: string } | null;
+  preventDefault(): void;
+}
+
+export interface Hit {
+  command: Command;
+  /** Which of the row's keys (the speed keys: 0 for 1x ... 3 for 0.1x). */
+  arg: number;
+  shortcut: Shortcut;
+}
+
+/** A text field, a list or a text area has the focus: it keeps its keys. */
+export function isTextEntry(target: KeyInput['target']): boolean {
+  const t = target as { tagName?: string; type?: string } | null | undefined;
+  if (!t?.tagName) return false;
+  const tag = t.tagName.toUpperCase();
+  return tag === 'SELECT' || tag === 'TEXTAREA' ||
+    (tag === 'INPUT' && !['checkbox', 'radio', 'button', 'file', 'range'].includes(t.type ?? 'text'));
+}
+
+function find(ev: KeyInput, chord: boolean, table: readonly Shortcut[]): Hit | null {
+  const key = ev.key.toLowerCase();
+  for (const shortcut of table) {
+    if (!shortcut.command) continue;
+    for (let arg = 0; arg < shortcut.keys.length; arg++) {
+      const k = shortcut.keys[arg];
+      if (!!k.mod !== chord) continue;
+      if (k.shift !== undefined && k.shift !== ev.shiftKey) continue;
+      if (k.key === key || (k.code !== undefined && k.code === ev.code)) return { command: shortcut.command, arg, shortcut };
+    }
+  }
+  return null;
+}
+
+/** The command a key press means here, or null (the key is left to the browser). */
+export function commandFor(ev: KeyInput, table: readonly Shortcut[] = SHORTCUTS): Hit | null {
+  const typing = isTextEntry(ev.target);
+  const mod = ev.ctrlKey || ev.metaKey;
+  if (mod && !ev.altKey && !typing) return find(ev, true, table);
+  const anywhere = table.filter((s) => s.anywhere);
+  const hit = find(ev, false, anywhere);
+  if (hit) return hit;
+  if (typing || mod || ev.altKey) return null;
+  return find(ev, false, table);
+}
+
+/** Handles a key press with `run`; true when it was a shortcut. */
+export function handleKey(ev: KeyInput, run: (command: Command, arg: number) => void, table: readonly Shortcut[] = SHORTCUTS): boolean {
+  const hit = commandFor(ev, table);
+  if (!hit) return false;
+  if (!hit.shortcut.anywhere) ev.preventDefault();
+  run(hit.command, hit.arg);
+  return true;
+}
+
+/** The legend's entries: for each, the keys (text and <kbd> runs) and the words after them. */
+export function legendEntries(table: readonly Shortcut[] = SHORTCUTS): { kbd: boolean; text: string }[][] {
+  const entries: { kbd: boolean; text: string }[][] = [];
+  for (const s of table) {
+    const parts: { kbd: boolean; text: string }[] = [];
+    // 'Ctrl+Shift+Z / Ctrl+Y' -> Ctrl + Shift + Z / Ctrl + Y, keys as <kbd>; '1–4' and '←→' likewise.
+    for (const piece of s.legendKeys.split(/(\+| \/ |–)/)) {
+      if (piece === '+' || piece === ' / ' || piece === '–') parts.push({ kbd: false, text: piece });
+      else if (piece === '←→') parts.push({ kbd: true, text: '←' }, { kbd: true, text: '→' });
+      else if (piece) parts.push({ kbd: true, text: piece });
+    }
+    ` ${s.legend}`.split(/\{([^}]+)\}/).forEach((text, i) => {
+      if (text) parts.push({ kbd: i % 2 === 1, text });
+    });
+    if (s.joinPrevious && entries.length) entries[entries.length - 1].push({ kbd: false, text: ' · ' }, ...parts);
+    else entries.push(parts);
+  }
+  return entries;
+}
+
+/** Writes the legend into `host` (one <span> an entry, keys as <kbd>). */
+export function renderLegend(host: HTMLElement, table: readonly Shortcut[] = SHORTCUTS): void {
+  host.replaceChildren(...legendEntries(table).map((parts) => {
+    const span = document.createElement('span');
+    for (const p of parts) {
+      if (!p.kbd) span.append(p.text);
+      else {
+        const k = document.createElement('kbd');
+        k.textContent = p.text;
+        span.append(k);
+      }
+    }
+    return span;
+  }));
+}

@@ -1,0 +1,139 @@
+// Optimize mode (paper section 3.2): samples the selected event's time on the worker pool, draws
+// each sample's cost on the timeline as it comes, then moves the event to the cheapest sample as one
+// undoable edit (the take before becomes the ghost). Started and ended through Modes, so it never
+// overlaps a retiming run; a change of the take while it runs discards the result.
+import type { MotionEvent } from '../model/motion';
+import { DEFAULT_RANGE, DEFAULT_SAMPLES, firstAffectedStep, pickBest, planTiming } from '../sim/optimizeTiming';
+import type { Timeline } from '../ui/Timeline';
+import type { Modes } from './Modes';
+import { CancelledError, type OptimizerPool } from './OptimizerPool';
+import type { PageView } from './PageView';
+import { errText } from './Persistence';
+import type { SimClient } from './SimClient';
+import { copyEvents } from './TakeEdits';
+
+/** What the optimizer needs of the app. */
+export interface OptimizeHost {
+  readonly dt: number;
+  readonly durationSteps: number;
+  readonly sceneId: string;
+  readonly modelsBase: string;
+  /** The take's events and the selected one. */
+  readonly events: readonly MotionEvent[];
+  readonly selected: number;
+  /** The take's revision (it changes with every edit). */
+  revision(): number;
+  label(e: MotionEvent): string;
+  say(text: string): void;
+  showError(message: string): void;
+  /** Mode entered: stop playing, update the buttons. */
+  began(): void;
+  /** Mode left: update the buttons. */
+  ended(): void;
+  /** The optimized take: one edit, with the ghost, then played from the start. */
+  commit(events: MotionEvent[], label: string, index: number): void;
+}
+
+export class TimingOptimizer {
+  constructor(
+    private readonly host: OptimizeHost,
+    private readonly modes: Modes,
+    private readonly pool: OptimizerPool,
+    private readonly client: SimClient,
+    private readonly timeline: Timeline,
+    private readonly view: PageView,
+  ) {
+    view.el.optSamples.value = String(DEFAULT_SAMPLES);
+    view.el.optRange.value = String(DEFAULT_RANGE);
+  }
+
+  cancel(): void {
+    this.pool.cancel();
+  }
+
+  /** Optimizes the selected event's time (the caller checked the simulation is usable). */
+  async run(): Promise<void> {
+    const host = this.host;
+    const el = this.view.el;
+    if (!this.modes.can('optimize')) return;
+    const i = host.selected;
+    const e = host.events[i];
+    if (!e) {
+      host.say('Select the event to optimize on the timeline first.');
+      el.optResult.textContent = 'Select an event on the timeline, then optimize its time.';
+      return;
+    }
+    const samples = Number(el.optSamples.value);
+    const range = Number(el.optRange.value);
+    let plan;
+    try {
+      plan = planTiming(host.events, i, host.dt, range, samples);
+    } catch (err) {
+      host.showError(`Optimize timing: ${errText(err)}`);
+      return;
+    }
+    const events = copyEvents(host.events);
+    const rev = host.revision();
+    this.modes.startOptimize();
+    host.began();
+    const total = plan.valid.filter(Boolean).length;
+    el.optProgressRow.hidden = false;
+    el.optProgress.value = 0;
+    el.optProgressText.textContent = `0 / ${total}`;
+    el.optResult.classList.remove('muted');
+    el.optResult.textContent = `Sampling ${host.label(e)} at ${plan.times.length} times in ${e.t.toFixed(3)} ± ${range} s on ${Math.min(this.pool.size, total)} worker${this.pool.size === 1 ? '' : 's'}…`;
+    const curve = plan.times.map((t) => ({ t, cost: null as number | null }));
+    this.timeline.setCurve(curve, undefined, i);
+    const t0 = performance.now();
+    try {
+      const start = await this.client.stateBefore(firstAffectedStep(plan, events, host.dt));
+      const costs = await this.pool.run(
+        {
+          sceneId: host.sceneId, modelsBase: host.modelsBase, events, eventIndex: i, start,
+          durationSteps: host.durationSteps, times: plan.times.map((t, k) => (plan.valid[k] ? t : null)),
+        },
+        (done, n, k, cost) => {
+          el.optProgress.value = done / n;
+          el.optProgressText.textContent = `${done} / ${n}`;
+          curve[k].cost = cost;
+          this.timeline.setCurve(curve, undefined, i);
+        },
+      );
+      const wall = (performance.now() - t0) / 1000;
+      if (host.revision() !== rev) {
+        el.optResult.textContent = 'The take changed while optimizing: the result was discarded.';
+        this.timeline.setCurve(null);
+        return;
+      }
+      const result = pickBest(plan, costs, e.t);
+      this.timeline.setCurve(result.samples, result.best?.t, i);
+      const prevCost = result.previous.cost;
+      if (!result.best) {
+        el.optResult.textContent = `No sample reached the water (${wall.toFixed(2)} s): try a wider range.`;
+        return;
+      }
+      const fmt = (c: number | null) => (c === null ? 'none' : c.toFixed(4));
+      if (result.best.t === e.t) {
+        el.optResult.textContent = `${host.label(e)} is already at its best time, ${e.t.toFixed(3)} s (cost ${fmt(prevCost)}). ${total} samples in ${wall.toFixed(2)} s.`;
+        host.say('Optimization done: the current timing is the best sampled.');
+        return;
+      }
+      const moved = copyEvents(events);
+      moved[i] = { ...e, t: result.best.t };
+      host.commit(moved, `optimize ${host.label(e)}’s time`, i);
+      el.optResult.textContent =
+        `Moved ${host.label(e)} ${e.t.toFixed(3)} → ${result.best.t.toFixed(3)} s: cost ${fmt(prevCost)} → ${fmt(result.best.cost)}. ` +
+        `${total} samples in ${wall.toFixed(2)} s. The ghost shows the take before.`;
+      host.say('Optimization done: the event moved to the cheapest sample (undo restores it).');
+    } catch (err) {
+      if (err instanceof CancelledError) {
+        el.optResult.textContent = 'Optimization cancelled; the take is unchanged.';
+        this.timeline.setCurve(null);
+      } else host.showError(`Optimize timing: ${errText(err)}`);
+    } finally {
+      this.modes.finish('optimize');
+      el.optProgressRow.hidden = true;
+      host.ended();
+    }
+  }
+}
