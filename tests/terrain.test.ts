@@ -292,7 +292,25 @@ describe('the touchdown sensor', () => {
     expect(t.axisErrorDeg).toBeCloseTo(10, 0);
     expect(t.otherContact).toBe(false);
     core.step(600);
-    expect(core.touchdown()!.windowClosed).toBe(true);
+    const closed = core.touchdown()!;
+    expect(closed.windowClosed).toBe(true);
+    // The landing impact: in the 1 s window the ground stops the fall (m v) and holds the weight
+    // (m g 1 s), so its peak is above their mean, and below all of m v delivered in one step.
+    const v = G * t.time;
+    expect(closed.impact).toBeGreaterThan(1 + v / (G * 1));
+    expect(closed.impact).toBeLessThan(1 + v / (G * core.dt));
+  });
+
+  it('reads a harder landing as a larger impact', async () => {
+    const impact = async (height: number) => {
+      const b = rig(false);
+      b.scene.placements.start.position = [0, height, 0];
+      const core = await newCore(b);
+      core.reset();
+      core.step(1500);
+      return core.touchdown()!.impact;
+    };
+    expect(await impact(2)).toBeGreaterThan(await impact(0));
   });
 
   it('flags another body touching within the window after touchdown', async () => {

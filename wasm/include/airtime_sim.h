@@ -129,7 +129,7 @@ int sim_set_balance_config(void);
 // the character touching the surroundings, the first step in which a landing body touches records
 // the time, the air time before it, and the angle between the body axis (from the midpoint of two
 // bodies to a third) and the contact normal under the landing bodies; then, for `window` seconds,
-// whether any other body touched (a hand, the back: not a clean landing).
+// whether any other body touched (a hand, the back: not a clean landing), and the landing impact.
 // io: [0] axis-from a, [1] axis-from b, [2] axis-to, [3] min air (s), [4] window (s),
 //     [5] landing body count k, [6..6+k) landing bodies.
 int sim_set_touchdown_sensor(void);
@@ -139,6 +139,9 @@ int sim_set_touchdown_sensor(void);
 #define SIM_SENSOR_AXIS_ERROR 2     /* rad between the body axis and the contact normal */
 #define SIM_SENSOR_OTHER_CONTACT 3  /* 1 when a non-landing body touched within the window */
 #define SIM_SENSOR_WINDOW_CLOSED 4  /* 1 once the window after touchdown has passed */
+#define SIM_SENSOR_IMPACT 5         /* peak force of the surroundings on the character from touchdown
+                                       through the window (its momentum's rate less gravity, low-passed
+                                       with a 20 ms time constant as a force plate would), in body weights */
 #define SIM_SENSOR_COUNT 8
 double* sim_sensor_ptr(void);
 

@@ -25,6 +25,7 @@ constexpr int kWaterSamples = 4;
 // Ball joints have no ODE stops; these penalty gains hold them inside their ranges.
 constexpr double kLimitStiffness = 600;   // N*m/rad beyond the range
 constexpr double kMaxSpin = 1000;          // rad/s: no body part spins that fast
+constexpr double kImpactTimeConstant = 0.02; // s: the landing impact is read as a force plate would
 constexpr uint32_t kSnapshotMagic = 0x41495254;  // "AIRT"
 
 Vec3 toVec(const dReal* v) { return {v[0], v[1], v[2]}; }
@@ -1183,6 +1184,23 @@ int Simulation::step(int count) {
 void Simulation::updateTouchdown() {
   TouchdownState& s = touchdownState_;
   double* out = s.out;
+  // The surroundings' force on the character over the step just taken: its momentum's change
+  // less gravity's share (the first step has no previous momentum: no reading).
+  double mass = 0, p[3] = {0, 0, 0};
+  for (const Body& b : bodies_) {
+    const dReal* v = dBodyGetLinearVel(b.id);
+    for (int k = 0; k < 3; ++k) p[k] += b.def.mass * v[k];
+    mass += b.def.mass;
+  }
+  // A rigid ski stops in a step or two, a spike no body feels: the force is low-passed (20 ms).
+  const double f[3] = {(p[0] - s.momentum[0]) / dt_, (p[1] - s.momentum[1]) / dt_ - mass * gravityY_, (p[2] - s.momentum[2]) / dt_};
+  const double blend = ctl_.steps > 1 ? dt_ / (kImpactTimeConstant + dt_) : 0;
+  for (int k = 0; k < 3; ++k) {
+    s.force[k] += (f[k] - s.force[k]) * blend;
+    s.momentum[k] = p[k];
+  }
+  const double bodyWeights = std::sqrt(s.force[0] * s.force[0] + s.force[1] * s.force[1] + s.force[2] * s.force[2]) /
+                             (mass * std::fabs(gravityY_));
   bool any = false, landing = false, other = false;
   for (size_t i = 0; i < bodies_.size(); ++i) {
     if (!bodies_[i].touching) continue;
@@ -1202,11 +1220,13 @@ void Simulation::updateTouchdown() {
         const double len = length(axis) * length(n);
         out[SIM_SENSOR_AXIS_ERROR] = len > 0 ? std::acos(std::max(-1.0, std::min(1.0, dot(axis, n) / len))) : 0;
         if (other) out[SIM_SENSOR_OTHER_CONTACT] = 1;
+        out[SIM_SENSOR_IMPACT] = bodyWeights;
       }
       s.airSince = -1;
     }
   } else if (out[SIM_SENSOR_WINDOW_CLOSED] == 0) {
     if (other) out[SIM_SENSOR_OTHER_CONTACT] = 1;
+    out[SIM_SENSOR_IMPACT] = std::max(out[SIM_SENSOR_IMPACT], bodyWeights);
     if (ctl_.time >= out[SIM_SENSOR_TOUCHDOWN_TIME] + touchdown_.window - 1e-9) out[SIM_SENSOR_WINDOW_CLOSED] = 1;
   }
   s.normal[0] = s.normal[1] = s.normal[2] = 0;

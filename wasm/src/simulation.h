@@ -149,6 +149,8 @@ struct TouchdownState {
   double out[SIM_SENSOR_COUNT] = {-1, 0, 0, 0, 0, 0, 0, 0};
   double airSince = -1;
   double normal[3] = {0, 0, 0};
+  double momentum[3] = {0, 0, 0};  // the character's linear momentum after the last step
+  double force[3] = {0, 0, 0};     // the surroundings' force on it, low-passed (kImpactTimeConstant)
 };
 
 // One continuous channel's effect: gain * value on a dof's target or on the balance target.

@@ -34,6 +34,8 @@ export interface TouchdownReading {
   /** Another body touched within the window after touchdown. */
   otherContact: boolean;
   windowClosed: boolean;
+  /** Peak force of the surroundings on the character from touchdown on, in body weights. */
+  impact: number;
 }
 
 export class SimError extends Error {
@@ -296,6 +298,7 @@ export class SimCore {
       axisErrorDeg: v[SENSOR.axisError] * RAD_TO_DEG,
       otherContact: v[SENSOR.otherContact] === 1,
       windowClosed: v[SENSOR.windowClosed] === 1,
+      impact: v[SENSOR.impact],
     };
   }
 

@@ -19,7 +19,7 @@ export const CHANNEL_DRIVE = { dof: 0, balanceForward: 1 } as const;
 export const RUN_END = { none: 0, submerged: 1, landed: 2 } as const;
 
 /** The touchdown sensor's outputs: sim_sensor_ptr()[...]. */
-export const SENSOR = { touchdownTime: 0, airtime: 1, axisError: 2, otherContact: 3, windowClosed: 4, count: 8 } as const;
+export const SENSOR = { touchdownTime: 0, airtime: 1, axisError: 2, otherContact: 3, windowClosed: 4, impact: 5, count: 8 } as const;
 
 /** Why stepping stopped: sim_blowup_ptr()[0]. */
 export const BLOWUP = { none: 0, notFinite: 1, speed: 2, spin: 3 } as const;

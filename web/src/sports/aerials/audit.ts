@@ -1,7 +1,8 @@
 // `airtime audit` for aerial jumps: one row per motion with the judge's verdict, the speed at
 // take-off, the time in the air, the apex of the centre of mass above its take-off height, the
 // distance flown, the angular momentum at take-off and its drift in flight (air drag acts, so some
-// drift is physics), and the landing.
+// drift is physics), the landing's impact (the touchdown sensor's peak force, in body weights) and
+// the landing.
 import { momentumOf } from '../../analysis/flightAudit';
 import type { SceneBundle } from '../../model/bundle';
 import type { Motion } from '../../model/motion';
@@ -23,15 +24,18 @@ export interface AerialsAuditRow {
   momentum: number;
   /** Largest |L(t) - L(take-off)| / |L(take-off)| in the flight. */
   momentumDrift: number;
+  /** The touchdown sensor's peak force of the snow in the landing window, body weights (null: none). */
+  impact: number | null;
 }
 
 export function auditJump(core: SimCore, bundle: SceneBundle, motion: Motion): AerialsAuditRow {
   const result = runMotion(core, motion, { trajectory: true });
   const verdict = judgeAerialsRun(bundle, result);
+  const impact = core.touchdown()?.impact ?? null;
   const frames = result.trajectory!;
   const c = bundle.character;
   const at = (t: number) => Math.min(frames.length - 1, Math.max(0, Math.round(t / result.trajectoryDt)));
-  if (!verdict) return { verdict, takeoffSpeed: 0, takeoffRise: 0, apex: 0, distance: 0, momentum: 0, momentumDrift: 0 };
+  if (!verdict) return { verdict, takeoffSpeed: 0, takeoffRise: 0, apex: 0, distance: 0, momentum: 0, momentumDrift: 0, impact };
   const from = at(verdict.takeoffTime) + 1; // the first frame in the air
   const to = verdict.touchdownTime === null ? frames.length - 1 : at(verdict.touchdownTime);
   const m0 = momentumOf(c, frames[from].bodies.flat());
@@ -52,17 +56,19 @@ export function auditJump(core: SimCore, bundle: SceneBundle, motion: Motion): A
     distance: Math.hypot(m1.com[0] - m0.com[0], m1.com[2] - m0.com[2]),
     momentum: norm(m0.L),
     momentumDrift: drift,
+    impact,
   };
 }
 
 export const AERIALS_AUDIT_HEADER =
-  '| motion | judged | take-off speed | in the air | apex | distance | L at take-off | L drift in flight | landing |\n|---|---|---|---|---|---|---|---|---|';
+  '| motion | judged | take-off speed | in the air | apex | distance | L at take-off | L drift in flight | impact | landing |\n|---|---|---|---|---|---|---|---|---|---|';
 
 export function aerialsAuditLine(name: string, r: AerialsAuditRow): string {
   const v = r.verdict;
   const cells = v
     ? [name, v.code || '-', `${r.takeoffSpeed.toFixed(1)} m/s`, `${v.airtime.toFixed(2)} s`, `${r.apex.toFixed(1)} m`,
-      `${r.distance.toFixed(1)} m`, `${r.momentum.toFixed(0)} kg m²/s`, `${(r.momentumDrift * 100).toFixed(1)} %`, v.landing ?? 'in the air']
-    : [name, 'no jump', '-', '-', '-', '-', '-', '-', '-'];
+      `${r.distance.toFixed(1)} m`, `${r.momentum.toFixed(0)} kg m²/s`, `${(r.momentumDrift * 100).toFixed(1)} %`,
+      r.impact === null ? '-' : `${r.impact.toFixed(1)} BW`, v.landing ?? 'in the air']
+    : [name, 'no jump', '-', '-', '-', '-', '-', '-', '-', '-'];
   return `| ${cells.join(' | ')} |`;
 }
