@@ -11,7 +11,7 @@ import { nodeReader } from '../web/src/model/nodeReader';
 import { optimizeMotion } from '../web/src/cli/main';
 import { durationSteps, runMotion } from '../web/src/sim/runMotion';
 import { Take } from '../web/src/sim/Take';
-import { judgeRun } from '../web/src/sports';
+import { judgeRun, judgeTake } from '../web/src/sports';
 import type { AerialsVerdict } from '../web/src/sports/aerials/aerialsJudge';
 import { loadMotion, newCore } from './helpers';
 
@@ -123,7 +123,7 @@ describe('the aerials site', async () => {
     const take = new Take(core, durationSteps(core, JUMP));
     take.simulate(JUMP.events);
     expect(cli.summary).toMatch(/in the air/);
-    expect(take.judge()).toEqual(cli);
+    expect(judgeTake(take)).toEqual(cli);
   });
 });
 
@@ -153,7 +153,7 @@ describe('the aerials presets', async () => {
       expect(last.touching.sort()).toEqual([c.bodyIndex('ski_l'), c.bodyIndex('ski_r')]);
       const take = new Take(core, durationSteps(core, motion));
       take.simulate(motion.events);
-      expect(take.judge()).toEqual(verdict);
+      expect(judgeTake(take)).toEqual(verdict);
     });
   }
 

@@ -7,6 +7,7 @@ import { durationSteps, runMotion } from '../web/src/sim/runMotion';
 import { evaluateTiming, pickBest, planTiming } from '../web/src/sim/optimizeTiming';
 import { Take } from '../web/src/sim/Take';
 import { loadMotion, newCore, PRESET_DIVE } from './helpers';
+import { judgeTake, timingCostOf } from '../web/src/sports';
 
 describe('resimulation from saved states', () => {
   it('gives after an edit exactly what a run from zero gives, and resumes late', async () => {
@@ -65,7 +66,7 @@ describe('live takes', () => {
     }
     expect(take.eventList.map((e) => e.action)).toEqual(motion.events.map((e) => e.action));
     expect(take.last!.stateHash).toBe(runMotion(await newCore(), motion).stateHash);
-    expect(take.judge()!.code).toBe('101B');
+    expect(judgeTake(take)!.code).toBe('101B');
   });
 });
 
@@ -81,7 +82,7 @@ describe('timing optimization', () => {
     expect(plan.times).toHaveLength(21);
     expect(plan.times[0]).toBeCloseTo(events[last].t - 0.3, 9);
     expect(plan.times[20]).toBeCloseTo(events[last].t + 0.3, 9);
-    const costs = evaluateTiming(core, events, last, plan.times, { step: 0 }, durationSteps(core, motion));
+    const costs = evaluateTiming(core, events, last, plan.times, { step: 0 }, durationSteps(core, motion), timingCostOf);
     const result = pickBest(plan, costs.map((c, i) => (plan.valid[i] ? c : null)), events[last].t);
     expect(result.best).toBeDefined();
     const valid = result.samples.filter((s) => s.cost !== null).map((s) => s.cost!);

@@ -11,6 +11,7 @@ import { nodeReader } from '../web/src/model/nodeReader';
 import { durationSteps, runMotion } from '../web/src/sim/runMotion';
 import { Take } from '../web/src/sim/Take';
 import { loadMotion, newCore, platformBundle } from './helpers';
+import { judgeTake } from '../web/src/sports';
 
 const PAPER_DIVES = [
   '101A', '101B', '101C', '103B', '103C', '105B', '107C',
@@ -92,7 +93,7 @@ describe('the paper\'s platform dives', async () => {
         const take = new Take(core, durationSteps(core, motion));
         const t = take.simulate(motion.events);
         expect(t.stateHash).toBe(result.stateHash);
-        expect(take.judge()).toEqual(verdict);
+        expect(judgeTake(take)).toEqual(verdict);
       });
     });
   }

@@ -16,6 +16,7 @@ import { attachSimWorker } from '../web/src/worker/simWorker';
 import { attachOptimizeWorker } from '../web/src/worker/optimizeWorker';
 import { evaluateTiming, firstAffectedStep, planTiming } from '../web/src/sim/optimizeTiming';
 import { PRESET_DIVE } from './helpers';
+import { timingCostOf } from '../web/src/sports';
 
 const PRESET = 'public/models/' + PRESET_DIVE;
 
@@ -253,7 +254,7 @@ test('an optimization pool worker evaluates samples from the saved state exactly
   expect(got[0]).toEqual({ op: 'ready', run: 1 });
   const costs = got.filter((m): m is Extract<FromPool, { op: 'cost' }> => m.op === 'cost').sort((a, b) => a.index - b.index).map((m) => m.cost);
   const bundle = await loadSceneBundle(nodeReader, motion.scene);
-  const expected = evaluateTiming(new SimCore(await loadModuleNode(), bundle), motion.events, 4, plan.times, { step: 0 }, ready.durationSteps);
+  const expected = evaluateTiming(new SimCore(await loadModuleNode(), bundle), motion.events, 4, plan.times, { step: 0 }, ready.durationSteps, timingCostOf);
   expect(costs).toEqual(expected);
   // The current time's sample is the take's own entry cost.
   expect(costs[plan.times.indexOf(motion.events[4].t)]).toBe(take.metrics.cost);

@@ -15,7 +15,7 @@ import { nodeReader, MODELS_DIR } from '../model/nodeReader';
 import { loadModuleNode } from '../sim/loadModuleNode';
 import { runMotion, TRAJECTORY_DT, type RunResult } from '../sim/runMotion';
 import { SimCore } from '../sim/SimCore';
-import { judgeRun, sportOf } from '../sports';
+import { judgeRun, sportOf, timingCostOf } from '../sports';
 import { evaluateTiming, firstAffectedStep, pickBest, planTiming, DEFAULT_RANGE, DEFAULT_SAMPLES } from '../sim/optimizeTiming';
 import { MotionPlayer } from '../sim/MotionPlayer';
 import { durationSteps } from '../sim/runMotion';
@@ -165,7 +165,7 @@ export async function optimizeMotion(core: SimCore, motion: Motion, eventIndex: 
   player.start(motion.events);
   player.advance(startStep);
   const start = { step: startStep, bytes: core.saveSnapshot() };
-  const costs = evaluateTiming(core, motion.events, eventIndex, plan.times.map((t, i) => (plan.valid[i] ? t : NaN)), start, durationSteps(core, motion));
+  const costs = evaluateTiming(core, motion.events, eventIndex, plan.times.map((t, i) => (plan.valid[i] ? t : NaN)), start, durationSteps(core, motion), timingCostOf);
   const result = pickBest(plan, costs.map((c, i) => (plan.valid[i] ? c : null)), motion.events[eventIndex].t);
   return { result, wallTime: (performance.now() - t0) / 1000 };
 }

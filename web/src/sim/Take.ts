@@ -1,14 +1,14 @@
 // A take: one simulated run of a motion, kept as saved states every `snapshotEvery` steps, a
 // render frame and a contact mask for every step. An edit resimulates from the nearest saved state
 // before its first changed event instead of from zero; the playhead can scrub the whole run; the
-// scene's sport judges the recorded poses. A take is also played live (online authoring): `advance`
-// steps it a little at a time and `press` records an event at the current step.
+// scene's sport judges its record() (sports/index.ts, judgeTake). A take is also played live
+// (online authoring): `advance` steps it a little at a time and `press` records an event at the
+// current step.
 //
 // A saved state at step k holds the events of step k (MotionPlayer's rule), so an edit resumes from
 // the latest saved state strictly before its first changed step, and replaying the edited events
 // from there gives the same bits as a run from zero.
-import { sportOf } from '../sports';
-import type { Verdict } from '../sports/sport';
+import type { RunRecord } from './runRecord';
 import type { MotionEvent } from '../model/motion';
 import { FRAME_FLOATS_PER_BODY } from './abi';
 import { MotionPlayer } from './MotionPlayer';
@@ -237,19 +237,15 @@ export class Take {
     return this.costs[Math.max(0, Math.min(step, this.framesValid - 1))];
   }
 
-  /** The scene's sport's verdict on the simulated part of the take (null without a sport module). */
-  judge(): Verdict | null {
-    const bundle = this.core.bundle;
-    const sport = sportOf(bundle);
-    if (!sport) return null;
-    return sport.judge(bundle, {
+  /** The simulated part of the take as a recorded run (what a sport's judge reads: sports/index.ts judgeTake). */
+  record(): RunRecord {
+    return {
       dt: this.core.dt,
       steps: this.framesValid - 1,
       bodyCount: this.core.bodyCount,
       pose: (k) => this.frame(k),
       stride: FRAME_FLOATS_PER_BODY,
       touching: (k) => this.touching[k],
-    }, bundle.scene.water ? this.core.entryMetrics() : undefined);
+    };
   }
-
 }

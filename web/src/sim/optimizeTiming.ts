@@ -2,7 +2,6 @@
 // its current value, simulate each from the saved state at the earliest affected step to the end
 // of the scene's cost window, and pick the cheapest. The evaluation is split from the planning so
 // that a pool of workers (one module each) can share the samples.
-import { sportOf } from '../sports';
 import type { MotionEvent } from '../model/motion';
 import { MotionPlayer } from './MotionPlayer';
 import type { SimCore } from './SimCore';
@@ -63,10 +62,8 @@ export function firstAffectedStep(plan: TimingPlan, events: readonly MotionEvent
   return Math.round(Math.min(...ts) / dt);
 }
 
-/** The scene's sport's cost of the run on `core` so far, or null while it is not known yet. */
-export function sceneCost(core: SimCore): number | null {
-  return sportOf(core.bundle)?.timingCost(core) ?? null;
-}
+/** The cost of the run on `core` so far, or null while it is not known yet (a sport's timingCost). */
+export type RunCost = (core: SimCore) => number | null;
 
 /**
  * Simulates the chosen samples on `core`, each from `start` (a snapshot at `start.step`, which must
@@ -80,6 +77,7 @@ export function evaluateTiming(
   times: readonly number[],
   start: { step: number; bytes?: Uint8Array },
   durationSteps: number,
+  cost: RunCost,
 ): (number | null)[] {
   const player = new MotionPlayer(core);
   return times.map((t) => {
@@ -88,12 +86,12 @@ export function evaluateTiming(
       core.loadSnapshot(start.bytes);
       player.resume(trial);
     } else player.start(trial);
-    let cost = sceneCost(core);
-    while (cost === null && !core.blownUp && core.stepCount < durationSteps) {
+    let value = cost(core);
+    while (value === null && !core.blownUp && core.stepCount < durationSteps) {
       player.advance(Math.min(25, durationSteps - core.stepCount));
-      cost = sceneCost(core);
+      value = cost(core);
     }
-    return core.blownUp ? null : cost;
+    return core.blownUp ? null : value;
   });
 }
 

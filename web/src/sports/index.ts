@@ -1,6 +1,8 @@
 // The sport modules by the id scene files name; the one place that lists them.
 import type { SceneBundle } from '../model/bundle';
 import type { RunResult } from '../sim/runMotion';
+import type { SimCore } from '../sim/SimCore';
+import type { Take } from '../sim/Take';
 import { aerials } from './aerials';
 import { diving } from './diving';
 import { recordOfRun } from './record';
@@ -24,4 +26,16 @@ export function judgeRun(bundle: SceneBundle, result: RunResult): Verdict | null
   const sport = sportOf(bundle);
   const record = recordOfRun(bundle, result);
   return sport && record ? sport.judge(bundle, record, result.entry) : null;
+}
+
+/** The scene's sport's verdict on the simulated part of a take (null without a sport module). */
+export function judgeTake(take: Take): Verdict | null {
+  const core = take.core;
+  const sport = sportOf(core.bundle);
+  return sport ? sport.judge(core.bundle, take.record(), core.bundle.scene.water ? core.entryMetrics() : undefined) : null;
+}
+
+/** The scene's sport's timing cost of the run on `core` so far (null while unknown, or without a sport). */
+export function timingCostOf(core: SimCore): number | null {
+  return sportOf(core.bundle)?.timingCost(core) ?? null;
 }

@@ -3,18 +3,10 @@
 // judge turns it into its samples by one rule, so the page and the CLI agree by construction.
 import type { SceneBundle } from '../model/bundle';
 import type { RunResult } from '../sim/runMotion';
+import type { RunRecord } from '../sim/runRecord';
 
-export interface RunRecord {
-  dt: number;
-  /** Steps recorded: poses exist for the steps the record samples, contacts for 1..steps. */
-  steps: number;
-  bodyCount: number;
-  /** The pose after `step` steps: per body, position then quaternion, `stride` numbers apart. */
-  pose(step: number): ArrayLike<number>;
-  stride: number;
-  /** The bodies that touched the surroundings in step `step` (the step ending there), body i as bit i. */
-  touching(step: number): number;
-}
+export type { RunRecord };
+
 
 /** Seconds between judge samples, and the floats per body in a sample (position 3, quaternion 4). */
 export const SAMPLE_DT = 0.01;

@@ -9,6 +9,7 @@ import type { AirtimeModule } from '../sim/abi';
 import { evaluateTiming } from '../sim/optimizeTiming';
 import { SimCore } from '../sim/SimCore';
 import type { Endpoint, FromPool, PoolBeginMsg, ToPool } from './protocol';
+import { timingCostOf } from '../sports';
 
 export interface PoolWorkerDeps {
   loadModule(onAbort: (what: unknown) => void): Promise<AirtimeModule>;
@@ -46,7 +47,7 @@ export function attachOptimizeWorker(endpoint: Endpoint, deps: PoolWorkerDeps): 
         if (msg.op === 'begin') await begin(msg);
         else if (msg.op === 'sample') {
           if (!run || !core || run.run !== msg.run) return; // a sample of a cancelled run
-          const [cost] = evaluateTiming(core, events, run.eventIndex, [msg.t], { step: run.startStep, bytes: run.bytes }, run.durationSteps);
+          const [cost] = evaluateTiming(core, events, run.eventIndex, [msg.t], { step: run.startStep, bytes: run.bytes }, run.durationSteps, timingCostOf);
           post({ op: 'cost', run: msg.run, index: msg.index, cost });
         }
       } catch (err) {

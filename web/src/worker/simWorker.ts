@@ -16,6 +16,7 @@ import type { AirtimeModule } from '../sim/abi';
 import { durationSteps } from '../sim/runMotion';
 import { SimCore, type EntryMetrics } from '../sim/SimCore';
 import { Take } from '../sim/Take';
+import { judgeTake } from '../sports';
 import {
   MAX_STEPS_PER_REQUEST, PROTOCOL_VERSION,
   type Endpoint, type ErrorKind, type FrameCause, type FromWorker, type LoadMsg, type ToWorker,
@@ -139,7 +140,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
   const judge = (): Verdict | null => {
     if (verdict === undefined) {
       try {
-        verdict = sim!.take.judge();
+        verdict = judgeTake(sim!.take);
       } catch {
         verdict = null;
       }
