@@ -55,3 +55,35 @@ export async function waitForHash(page: Page, timeout = 120_000): Promise<string
   await expect(page.locator('#state-hash')).toHaveText(HASH_RE, { timeout });
   return (await page.locator('#state-hash').textContent())!.trim();
 }
+
+export async function takeHash(page: Page): Promise<string | null> {
+  return page.evaluate(() => window.__airtime!.takeHash);
+}
+
+/** Waits until the page has a fully simulated take whose hash differs from `not`; returns it. */
+export async function nextTake(page: Page, not: string | null = null, timeout = 60_000): Promise<string> {
+  await expect.poll(async () => {
+    const h = await takeHash(page);
+    return h !== null && h !== not;
+  }, { timeout }).toBe(true);
+  return (await takeHash(page))!;
+}
+
+/** The timeline markers' times, in order. */
+export async function markerTimes(page: Page): Promise<number[]> {
+  return page.locator('.marker').evaluateAll((els) => els.map((e) => Number(e.getAttribute('data-t'))));
+}
+
+/** The page x (CSS px) of take time `t` on the timeline of a take `duration` s long, and its y for a click on the track. */
+export async function timelinePoint(page: Page, t: number, duration: number): Promise<{ x: number; y: number; pxPerS: number }> {
+  const svg = (await page.locator('.timeline-svg').boundingBox())!;
+  const pxPerS = (svg.width - 28) / duration;
+  return { x: svg.x + 14 + t * pxPerS, y: svg.y + 90, pxPerS };
+}
+
+/** The CLI's `optimize` for one event of a motion file: every sample's cost and the best. */
+export function cliOptimize(file: string, event: number, range: number, samples: number):
+  { samples: { t: number; cost: number | null }[]; previous: { t: number; cost: number | null }; best: { t: number; cost: number } | null } {
+  const out = execFileSync(process.execPath, ['bin/airtime.mjs', 'optimize', file, '--event', String(event), '--range', String(range), '--samples', String(samples)], { encoding: 'utf8', timeout: 120_000 });
+  return JSON.parse(out.trim().split('\n').pop()!);
+}

@@ -1,7 +1,10 @@
 // What automated tests may read of the page (window.__airtime): read-only, never an input.
+// DOM-free: the view is read through a small interface (tests/testInfo.test.ts).
 import type { MotionEvent } from '../model/motion';
 import type { EntryMetrics } from '../sim/SimCore';
+import type { AppState } from './AppState';
 import type { ModeName } from './Modes';
+import { copyEvents } from './TakeEdits';
 
 export interface TestInfo {
   readonly ready: boolean;
@@ -38,4 +41,64 @@ export interface TestInfo {
   /** A body's on-screen centre in page CSS pixels (null without a 3D view). */
   project(bodyName: string): { x: number; y: number; visible: boolean } | null;
   projectGhost(bodyName: string): { x: number; y: number; visible: boolean } | null;
+}
+
+/** What the test hook reads of the 3D view (SceneView). */
+export interface InspectableView {
+  readonly segments: readonly { userData: Record<string, unknown> }[];
+  readonly scene: { readonly children: readonly { userData: Record<string, unknown> }[] };
+  readonly canvas: { getBoundingClientRect(): { left: number; top: number } };
+  readonly framesRendered: number;
+  readonly ghostVisible: boolean;
+  project(i: number): { x: number; y: number; visible: boolean };
+  projectGhost(i: number): { x: number; y: number; visible: boolean };
+}
+
+/** The parts of the app the test hook reads. */
+export interface TestSources {
+  state: AppState;
+  frames: { readonly time: number; readonly received: number };
+  pool: { readonly size: number };
+  view: InspectableView | null;
+}
+
+/** The read-only hook (window.__airtime): live getters over the app's state, copies of lists. */
+export function testInfo({ state: s, frames, pool, view: v }: TestSources): TestInfo {
+  const proj = (ghost: boolean, name: string) => {
+    const i = v ? v.segments.findIndex((seg) => seg.userData.segment === name) : -1;
+    if (!v || i < 0) return null;
+    const p = ghost ? v.projectGhost(i) : v.project(i);
+    const r = v.canvas.getBoundingClientRect();
+    return { x: r.left + p.x, y: r.top + p.y, visible: p.visible };
+  };
+  return Object.freeze({
+    get ready() { return s.ready; },
+    get time() { return frames.time; },
+    get events() { return copyEvents(s.events); },
+    get finishedHash() { return s.finalHash; },
+    get takeHash() { return s.takeHash; },
+    get takeCost() { return s.takeCost; },
+    get verdictCode() { return s.verdict?.code ?? null; },
+    get takeSteps() { return s.takeSteps; },
+    get framesRendered() { return v?.framesRendered ?? 0; },
+    get framesReceived() { return frames.received; },
+    get segmentCount() { return v ? v.scene.children.filter((c) => c.userData.segment !== undefined).length : 0; },
+    get playing() { return s.playing; },
+    get speed() { return s.clock.speed; },
+    get metrics() { return s.metrics ? { ...s.metrics } : null; },
+    get lastError() { return s.lastError; },
+    get undoDepth() { return s.edits.undoDepth; },
+    get redoDepth() { return s.edits.redoDepth; },
+    get retiming() { return s.modes.retime !== null; },
+    get optimizing() { return s.modes.optimizing; },
+    get mode() { return s.modes.mode; },
+    get ghostSteps() { return s.ghostSteps; },
+    get ghostVisible() { return v?.ghostVisible ?? false; },
+    get selected() { return s.selected; },
+    get poolSize() { return pool.size; },
+    get busy() { return s.takeHash === null && s.modes.retime === null; },
+    segmentNames: () => v?.segments.map((seg) => String(seg.userData.segment)) ?? [],
+    project: (name: string) => proj(false, name),
+    projectGhost: (name: string) => proj(true, name),
+  });
 }

@@ -1,0 +1,147 @@
+// What the app knows, in one DOM-free object the command modules share (Transport, EditCommands,
+// RetimeCommands, WorkerRouter, the test hook), and `Display`, what they ask the page to show.
+// The modules change the state and then call Display, which only renders the state: so each module
+// is tested in Node against a recording Display (tests/appCommands.test.ts, tests/workerRouter.test.ts).
+import type { SceneBundle } from '../model/bundle';
+import type { Motion, MotionEvent } from '../model/motion';
+import type { EntryMetrics } from '../sim/SimCore';
+import type { Verdict } from '../sports/sport';
+import { Modes } from './Modes';
+import { PlaybackClock } from './PlaybackClock';
+import { copyEvents, TakeEdits } from './TakeEdits';
+
+export const MAX_HISTORY = 200;
+
+export class AppState {
+  // The transport: whether the simulation can be used, and the playhead's state.
+  ready = false;
+  fatal = false;
+  /** The worker holds a simulation (a failed load keeps the previous one). */
+  workerHasSim = false;
+  playing = false;
+  /** Play as soon as the loading take is ready (a gallery pick). */
+  autoplay = false;
+  /** The playhead is at the end of a finished take. */
+  finished = false;
+  durationSteps = 0;
+  takeSteps = 0;
+
+  // The take: its events (the one list, in `edits`), the selection, what is known of its result.
+  readonly edits = new TakeEdits(MAX_HISTORY);
+  readonly modes = new Modes();
+  readonly clock = new PlaybackClock();
+  bundle?: SceneBundle;
+  selected = -1;
+  /** The selection was made on the timeline: a press in its button changes its parameters. */
+  armed = false;
+  finalHash: string | null = null;
+  takeHash: string | null = null;
+  takeCost: number | null = null;
+  verdict: Verdict | null = null;
+  metrics: EntryMetrics | null = null;
+  ghostSteps = 0;
+  takeName = 'untitled take';
+  motionDuration: number | undefined;
+  presetIndex = -1;
+  /** The take being loaded: it becomes the take's name and preset when the worker is ready. */
+  pendingTake: { name: string; duration?: number; preset: number } | null = null;
+  /** The motion list's value for the take on screen (put back when a load fails). */
+  motionChoice = '';
+  /** The status line once the loading take is ready (restored, opened from a file or link). */
+  restoredNote: string | null = null;
+  lastError: string | null = null;
+
+  /** The events on screen: the take's, or during a retiming run the run's. */
+  get events(): readonly MotionEvent[] {
+    return this.modes.retime?.events ?? this.edits.list;
+  }
+
+  get dt(): number {
+    return this.clock.dt;
+  }
+
+  /** The simulation is ready and has not failed: commands may run. */
+  get usable(): boolean {
+    return this.ready && !this.fatal;
+  }
+
+  /** Selects event `i` of those on screen (-1, or out of range: none); armed only with a selection. */
+  setSelection(i: number, armed: boolean): void {
+    this.selected = i >= 0 && i < this.events.length ? i : -1;
+    this.armed = this.selected >= 0 && armed;
+  }
+
+  /** The take changed: its hash, cost and verdict are not known until it is simulated again. */
+  forgetResult(): void {
+    this.takeHash = null;
+    this.takeCost = null;
+    this.verdict = null;
+  }
+
+  /** An error was reported; a fatal one stops the transport until the simulation restarts. */
+  failed(message: string, fatal: boolean): void {
+    this.lastError = message;
+    if (fatal) {
+      this.fatal = true;
+      this.playing = false;
+    }
+  }
+
+  /** An event's action as the page names it: “label”. */
+  label(e: MotionEvent | undefined): string {
+    return e ? `“${this.bundle?.palette.action(e.action)?.label ?? e.action}”` : 'event';
+  }
+
+  /** The take as a motion (saved, shared, autosaved). */
+  currentMotion(): Motion {
+    return { scene: this.bundle?.scene.id ?? '', name: this.takeName, events: copyEvents(this.edits.list), duration: this.motionDuration };
+  }
+}
+
+/** What the command modules ask the page to show; every method renders the state as it is now. */
+export interface Display {
+  say(text: string): void;
+  /** The error banner (a fatal one offers a restart) and the buttons. */
+  showError(message: string, fatal: boolean): void;
+  hideError(): void;
+  /** The events on screen and the selection (timeline, palette, detail, Save and Share). */
+  showEvents(): void;
+  /** Only the selection changed. */
+  showSelection(): void;
+  /** The final hash and the judge's verdict. */
+  showTakeState(): void;
+  showMetrics(): void;
+  showRetimeStatus(): void;
+  updateButtons(): void;
+  showSpeed(s: number): void;
+  showTakeName(name: string): void;
+  /** The gallery's mark on preset `index` (-1: none). */
+  markPreset(index: number): void;
+  /** The motion list's value. */
+  showMotionChoice(choice: string): void;
+  /** The timeline's length and time step. */
+  setDuration(seconds: number, dt: number): void;
+  /** How far the take is simulated. */
+  setTakeEnd(seconds: number): void;
+  /** Removes an optimization's cost curve from the timeline. */
+  clearCurve(): void;
+}
+
+/** The worker requests the commands send (SimClient). */
+export interface SimPort {
+  seek(step: number): void;
+  setEvents(events: MotionEvent[], rev: number, ghost?: boolean): void;
+  press(action: string, x: number, y: number, live: boolean, rev: number, step?: number): void;
+  retime(events: MotionEvent[]): void;
+}
+
+/** The autosave, as the commands see it: an edit schedules a save. */
+export interface SaveScheduler {
+  schedule(): void;
+}
+
+/** Selects and shows: the common end of a command that changed the events on screen. */
+export function showEvents(state: AppState, display: Display, selected: number, armed: boolean): void {
+  state.setSelection(selected, armed);
+  display.showEvents();
+}
