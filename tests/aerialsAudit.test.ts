@@ -21,7 +21,8 @@ describe('the aerials audit', async () => {
     expect(row.apex).toBeLessThan(ballistic);
     expect(row.apex).toBeGreaterThan(0.9 * ballistic);
     expect(row.takeoffSpeed).toBeGreaterThan(row.takeoffRise);
-    expect(aerialsAuditLine('bL', row)).toMatch(/^\| bL \| bL \| \d+\.\d m\/s \| 3\.\d\d s \| .* \| landed \|$/);
+    expect(aerialsAuditLine('bL', row)).toMatch(/^\| bL \| bL \| \d+\.\d m\/s \| \d\.\d\d s \| .* \| \d+\.\d BW \| landed \|$/);
+    expect(aerialsAuditLine('bL', row)).toContain(`| ${row.verdict!.airtime.toFixed(2)} s |`);
   });
 
   it('in a vacuum, holds the angular momentum of the flight within 1 %', async () => {

@@ -21,6 +21,8 @@ interface Jump {
   landingTouches?: number[];
   /** Torso tilt from upright at the end (deg). */
   endTilt?: number;
+  /** The skis pitched against the body from touchdown on (deg): the torso comes down off their normal. */
+  skiTilt?: number;
 }
 
 /** 0.3 s on the kicker, 0.8 s of flight per flip travelling along +z, then 1.2 s on the hill. */
@@ -44,7 +46,8 @@ function jump(j: Jump): AerialsSample[] {
     const thigh = mul(body, axisAngle([-1, 0, 0], (held.hip ?? 0) * DEG));
     const shank = mul(thigh, axisAngle([1, 0, 0], (held.knee ?? 0) * DEG));
     const com: [number, number, number] = [0, 5 * u * (1 - u) * 4, 12 * u];
-    const qs: Q[] = [body, body, body, thigh, thigh, shank, shank, shank, shank, body, body, body, body];
+    const ski = t >= 0.3 + flight ? mul(shank, axisAngle([1, 0, 0], (j.skiTilt ?? 0) * DEG)) : shank;
+    const qs: Q[] = [body, body, body, thigh, thigh, shank, shank, ski, ski, body, body, body, body];
     const flat: number[] = [];
     qs.forEach((q) => flat.push(...com, ...q));
     const airborne = t > 0.3 && t < 0.3 + flight;
@@ -86,6 +89,21 @@ describe('the aerials judge', () => {
     expect(judge({ direction: -1, flips: [{ twistDeg: 180 }] }).code).toBe('bH');
     expect(judge({ direction: -1, flips: [{}, { twistDeg: 720 }] }).code).toBe('bLdF');
     expect(judge({ direction: 1, flips: [{ twistDeg: 360 }] }).code).toBe('fF');
+  });
+
+  it('calls a touchdown far off the skis\' normal, or one that somersaults on over the skis, a fall', () => {
+    const clean = judge({ direction: -1, flips: [{}] });
+    expect(clean.landing).toBe('landed');
+    expect(clean.touchdownTiltDeg!).toBeLessThan(1);
+    const tilted = judge({ direction: -1, flips: [{}], skiTilt: 40 });
+    expect(tilted.landing).toBe('landed');
+    expect(tilted.touchdownTiltDeg!).toBeCloseTo(40, 0);
+    expect(judge({ direction: -1, flips: [{}], skiTilt: 55 }).landing).toBe('fall');
+    // A whole extra turn over the skis, ending upright on them: not a landing.
+    const pivot = judge({ direction: -1, flips: [{}], endTilt: -360 });
+    expect(pivot.landingTurnDeg!).toBeGreaterThan(300);
+    expect(pivot.landing).toBe('fall');
+    expect(judge({ direction: -1, flips: [{}], endTilt: -60 }).landing).toBe('landed');
   });
 
   it('tells a landing from a hand drag, a back slap and a fall', () => {

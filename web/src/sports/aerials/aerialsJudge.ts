@@ -14,7 +14,9 @@
 //   three layouts; a tuck -0.05, a full +0.25, a double full +0.65). Front jumps, pikes and halves
 //   have no published value: no DD, said so.
 // - Landing, from what touches the snow in the first second after touchdown: only the skis,
-//   landed; a forearm, a hand drag; the pelvis, torso or upper arms with the skier upright again
+//   landed, if the torso was within 45° of the skis' normal at touchdown and turned no more than
+//   90° in that second (else it came down over- or under-rotated and pivoted over the skis: a
+//   fall); a forearm, a hand drag; the pelvis, torso or upper arms with the skier upright again
 //   at the end of that second, a back slap; anything else (the head, or still down), a fall.
 //   Into water (summer training), from the entry alone, since everything goes under in that
 //   second: the skis in first with the torso within 30° of upright, landed; within 75°, a back
@@ -63,12 +65,16 @@ export interface AerialsVerdict {
   airtime: number;
   /** Null when the run ends in the air. */
   landing: Landing | null;
+  /** On snow: the torso against the skis' normal at touchdown, and the somersault it turned in the
+   *  landing window, degrees (null in the air or into water). */
+  touchdownTiltDeg: number | null;
+  landingTurnDeg: number | null;
   summary: string;
 }
 
 export const AERIALS_RULES = {
   bent: 90, pikeKnee: 35, hold: 0.15, half: 90, full: 270, doubleFull: 630, upright: 45, landingWindow: 1,
-  waterUpright: 30, waterSlap: 75,
+  waterUpright: 30, waterSlap: 75, landingOffSkis: 45, landingTurn: 90,
 } as const;
 const DEG = 180 / Math.PI;
 /** The word for each letter of the code. */
@@ -141,9 +147,7 @@ export function judgeAerials(input: {
   for (let k = takeoff + 1; k <= to; k++) {
     const b = samples[k].bodies;
     const a = plane(k);
-    let d = a - prev;
-    if (d > Math.PI) d -= 2 * Math.PI;
-    if (d < -Math.PI) d += 2 * Math.PI;
+    const d = wrapAngle(a - prev);
     prev = a;
     rotation += d;
     const q = quat(b, at(B.torso));
@@ -191,6 +195,7 @@ export function judgeAerials(input: {
   const dd = direction ? aerialsDD(direction, letters) : undefined;
 
   let landing: Landing | null = null;
+  let touchdownTilt: number | null = null, landingTurn: number | null = null;
   if (touchdown !== null && input.into === 'water') {
     const tilt = angleBetween(axisOf(touchdown), up) * DEG;
     const first = samples[touchdown].touching;
@@ -205,7 +210,20 @@ export function judgeAerials(input: {
     const back = [B.pelvis, B.torso, ...B.upperArms].some((b) => touched.has(b));
     const hand = B.forearms.some((b) => touched.has(b));
     const other = [...touched].some((b) => !B.skis.includes(b));
-    if (!other) landing = 'landed';
+    // Over the skis: the torso against the skis' normal (their local up) at touchdown, and the
+    // somersault it turns on through the window.
+    const skiUp = B.skis.map((s) => rotate(samples[touchdown].bodies, at(s), up));
+    const normal: V3 = [skiUp[0][0] + skiUp[1][0], skiUp[0][1] + skiUp[1][1], skiUp[0][2] + skiUp[1][2]];
+    touchdownTilt = angleBetween(axisOf(touchdown), normal) * DEG;
+    let turn = 0;
+    for (let k = touchdown + 1, p = plane(touchdown); k <= last; k++) {
+      const a = plane(k);
+      turn += wrapAngle(a - p);
+      p = a;
+    }
+    landingTurn = Math.abs(turn) * DEG;
+    const overturned = touchdownTilt > R.landingOffSkis || landingTurn > R.landingTurn;
+    if (!other) landing = overturned ? 'fall' : 'landed';
     else if (touched.has(B.head) || !upright) landing = 'fall';
     else if (back) landing = 'back slap';
     else if (hand) landing = 'hand drag';
@@ -221,8 +239,13 @@ export function judgeAerials(input: {
   return {
     code, name, direction, flips, rotationDeg: rotation * DEG, dd,
     takeoffTime: samples[takeoff].t, touchdownTime: touchdown === null ? null : samples[touchdown].t,
-    airtime, landing, summary,
+    airtime, landing, touchdownTiltDeg: touchdownTilt, landingTurnDeg: landingTurn, summary,
   };
+}
+
+/** An angle step brought into (-pi, pi]. */
+function wrapAngle(d: number): number {
+  return d > Math.PI ? d - 2 * Math.PI : d < -Math.PI ? d + 2 * Math.PI : d;
 }
 
 function quat(b: ArrayLike<number>, at: number): [number, number, number, number] {

@@ -1,11 +1,11 @@
 // Preset authoring aid for aerial jumps: searches the times and (x, y) of a jump's palette events
 // until the aerials judge calls it the target code, landed on the skis, and the skier rides away
 // standing. It only moves palette events, so what it writes is a motion a user could have pressed.
-//   npx tsx web/src/sports/aerials/author.ts --from <motion.json> --code <bLTL> [--iterations n] [--spread s] [--out file] [seed]
+//   npx tsx web/src/sports/aerials/author.ts --from <motion.json> --code <bLTL> [--iterations n] [--spread s] [--out file] [--loose] [seed]
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { dot, rotate } from '../../analysis/geometry';
-import { parseJumpCode } from './aerialsJudge';
+import { AERIALS_RULES, parseJumpCode } from './aerialsJudge';
 import { judgeAerialsRun } from './aerialsRun';
 import { loadSceneBundle } from '../../model/bundle';
 import { parseMotion, serializeMotion, type Motion, type MotionEvent } from '../../model/motion';
@@ -17,13 +17,24 @@ import { perturbPresses } from '../pressSearch';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
-  options: { from: { type: 'string' }, code: { type: 'string' }, iterations: { type: 'string' }, out: { type: 'string' }, spread: { type: 'string' } },
+  options: {
+    from: { type: 'string' }, code: { type: 'string' }, iterations: { type: 'string' }, out: { type: 'string' }, spread: { type: 'string' },
+    loose: { type: 'boolean' },
+  },
 });
-if (!values.from || !values.code) throw new Error('usage: sports/aerials/author.ts --from <motion.json> --code <code> [--iterations n] [--spread s] [--out file] [seed]');
+if (!values.from || !values.code) throw new Error('usage: sports/aerials/author.ts --from <motion.json> --code <code> [--iterations n] [--spread s] [--out file] [--loose] [seed]');
 const motion = parseMotion(values.from, readFileSync(values.from, 'utf8'));
 const code = values.code;
 const spread = Number(values.spread ?? 0.3);
 const iterations = Number(values.iterations ?? 300);
+// The judge's "landed" is the authority: only the skis on the snow in the first second after
+// touchdown, the torso within AERIALS_RULES.landingOffSkis of the skis' normal at touchdown and no
+// more than AERIALS_RULES.landingTurn of somersault in that second. The search is steered by how far
+// the verdict's touchdownTiltDeg and landingTurnDeg are past those limits. A clean landing (unless
+// --loose) asks the same of the rest of the run: from touchdown to the end only the skis on the snow
+// and no flight longer than CLEAN.air seconds (no bounce into another flip after the judged second).
+const clean = !values.loose;
+const CLEAN = { air: 0.3 } as const;
 let seed = Number(positionals[0] ?? 1);
 const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
 
@@ -35,25 +46,54 @@ if (!jump) throw new Error(`"${code}" is not a jump code (b or f, then 1 to 3 of
 const flips = jump.letters;
 const direction = jump.direction === 'b' ? -1 : 1;
 const LANDING_COST = { landed: 0, 'hand drag': 2, 'back slap': 3, fall: 5 } as const;
+/** Each letter's twist (deg) and how far from it still reads as that letter. */
+const TWIST = { L: [0, 60], T: [0, 60], P: [0, 60], H: [180, 60], F: [360, 60], dF: [720, 60] } as Record<string, [number, number]>;
 const onStep = (t: number) => Number((Math.round(t / core.dt) * core.dt).toFixed(6));
+const torso = C.bodyIndex('torso');
+const skis = [C.bodyIndex('ski_l'), C.bodyIndex('ski_r')];
 
 function score(events: MotionEvent[]) {
   const result = runMotion(core, { ...motion, events } as Motion, { trajectory: true });
   const v = judgeAerialsRun(bundle, result);
   if (!v || result.blownUp) return { value: 100, v, notes: 'no flight' };
-  let value = Math.abs(v.rotationDeg - direction * 360 * flips.length) / 90;
+  const frames = result.trajectory!;
+  const rotationOff = Math.abs(v.rotationDeg - direction * 360 * flips.length);
+  // Within 120° of whole flips the count is safe (a clean landing is seldom at exactly n turns).
+  let value = Math.max(0, rotationOff - 120) / 90;
   if (v.code !== code) value += 2 + flips.filter((l, i) => v.flips[i]?.letter !== l).length;
+  // Each flip's twist against its letter's, so a search can walk towards a full from a double.
+  flips.forEach((l, i) => {
+    const [want, band] = TWIST[l];
+    value += Math.max(0, Math.abs(Math.abs(v.flips[i]?.twistDeg ?? 0) - want) - band) / 180;
+  });
   value += v.landing ? LANDING_COST[v.landing] : 6;
   // Rides away standing: at the end, only the skis on the snow and the torso upright.
-  const last = result.trajectory![result.trajectory!.length - 1];
-  const up = rotate(last.bodies.flat(), C.bodyIndex('torso') * 13 + 3, [0, 1, 0]);
-  const skis = [C.bodyIndex('ski_l'), C.bodyIndex('ski_r')];
-  const standing = dot(up, [0, 1, 0]) > Math.cos((30 * Math.PI) / 180) && last.touching.length > 0 && last.touching.every((b) => skis.includes(b));
+  const upOf = (f: (typeof frames)[number]) => rotate(f.bodies.flat(), torso * 13 + 3, [0, 1, 0]);
+  const last = frames[frames.length - 1];
+  const standing = dot(upOf(last), [0, 1, 0]) > Math.cos((30 * Math.PI) / 180) && last.touching.length > 0 && last.touching.every((b) => skis.includes(b));
   if (!standing) value += 2;
-  const ok = v.code === code && v.landing === 'landed' && standing;
-  return { value: ok ? Math.min(0.99, Math.abs(v.rotationDeg - direction * 360 * flips.length) / 1000) : 1 + value, v, notes: `standing ${standing}` };
+  // The judge's own landing terms (they decide "landed" with or without --loose).
+  const tilt = v.touchdownTiltDeg ?? 180, turn = v.landingTurnDeg ?? 360;
+  value += Math.max(0, tilt - AERIALS_RULES.landingOffSkis) / 30 + Math.max(0, turn - AERIALS_RULES.landingTurn) / 90;
+  let landedClean = true, notes = `standing ${standing}, touchdown tilt ${tilt.toFixed(0)}°, turn ${turn.toFixed(0)}°`;
+  if (clean) {
+    let air = 0, run = 0, others = 0;
+    for (let k = 1; k < frames.length; k++) {
+      const f = frames[k], dt = f.t - frames[k - 1].t;
+      if (v.touchdownTime === null || f.t < v.touchdownTime) continue;
+      run = f.touching.length === 0 ? run + dt : 0;
+      air = Math.max(air, run);
+      if (f.touching.some((b) => !skis.includes(b))) others += dt;
+    }
+    landedClean = air <= CLEAN.air && others === 0;
+    value += Math.max(0, air - CLEAN.air) * 2 + Math.min(2, others * 2);
+    notes += `, then ${air.toFixed(2)} s up, ${others.toFixed(2)} s other contact`;
+  }
+  const ok = v.code === code && v.landing === 'landed' && standing && landedClean;
+  return { value: ok ? Math.min(0.99, rotationOff / 1000) : 1 + value, v, notes };
 }
 
+const out = values.out ?? values.from;
 let best = motion.events.map(({ t, action, x, y }) => ({ t, action, x, y }));
 let bestScore = score(best);
 console.log('start', bestScore.value.toFixed(3), bestScore.v?.summary, bestScore.notes);
@@ -72,8 +112,8 @@ for (let i = 0; i < iterations && bestScore.value >= 1; i++) {
     best = trial;
     bestScore = s;
     console.log(i, s.value.toFixed(3), s.v?.summary, s.notes);
+    writeFileSync(out, serializeMotion({ ...motion, events: best })); // kept if the search is cut short
   }
 }
-const out = values.out ?? values.from;
 writeFileSync(out, serializeMotion({ ...motion, events: best }));
 console.log('best', bestScore.value.toFixed(3), bestScore.v?.summary, JSON.stringify(best));

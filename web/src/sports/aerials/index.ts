@@ -57,6 +57,8 @@ export const aerials: Sport<AerialsVerdict> = {
     touchdownTime: v.touchdownTime,
     airtime: round3(v.airtime),
     landing: v.landing,
+    touchdownTiltDeg: v.touchdownTiltDeg === null ? null : round3(v.touchdownTiltDeg),
+    landingTurnDeg: v.landingTurnDeg === null ? null : round3(v.landingTurnDeg),
     summary: v.summary,
   }),
 };
