@@ -167,9 +167,12 @@ test('optimizing an event\'s timing draws the landing-cost curve the CLI compute
   expect(await page.evaluate(() => window.__airtime!.ghostSteps)).toBeGreaterThan(0);
   await expect(page.locator('#ghost-legend')).toBeVisible();
   await page.locator('#btn-play').click(); // pause the replay the optimization started
-  const end = await timelinePoint(page, duration(late!) - 0.5, duration(late!));
+  // Near the take's end: the scene's run-end rule (1 s after the landing window) may end it before
+  // the motion's duration.
+  const takeEnd = (await page.evaluate(() => window.__airtime!.takeSteps)) * DT;
+  const end = await timelinePoint(page, takeEnd - 0.3, duration(late!));
   await page.mouse.click(end.x, end.y);
-  await expect.poll(async () => (await info(page)).time, { timeout: 20_000 }).toBeGreaterThan(duration(late!) - 0.6);
+  await expect.poll(async () => (await info(page)).time, { timeout: 20_000 }).toBeGreaterThan(takeEnd - 0.4);
   await expect.poll(() => page.evaluate(() => window.__airtime!.ghostVisible)).toBe(true);
   // The camera follows the skier with a lag: once it has caught up after the seek, both are in view.
   await expect.poll(async () => (await page.evaluate(() => window.__airtime!.projectGhost('torso')))?.visible, { timeout: 10_000 }).toBe(true);
