@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -25,29 +26,37 @@ int main(int argc, char** argv) {
       ls >> name;
       if (name == "step") {
         int n; ls >> n;
+        const int before = sim_step_count();
         auto t0 = std::chrono::steady_clock::now();
         sim_step(n);
         stepSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        steps += n;
+        steps += sim_step_count() - before;  // a run that ended takes no more steps
         continue;
       }
       int count; ls >> count;
+      auto read = [&](double* out) {
+        for (int i = 0; i < count; ++i) { std::string v; ls >> v; out[i] = v == "nan" ? NAN : std::strtod(v.c_str(), nullptr); }
+      };
+      if (name == "build") {  // a height field's or mesh's bulk data, for the next add_static
+        read(sim_build_ptr());
+        continue;
+      }
       double* io = sim_io_ptr();
       std::memset(io, 0, SIM_IO_DOUBLES * sizeof(double));
-      for (int i = 0; i < count; ++i) { std::string v; ls >> v; io[i] = v == "nan" ? NAN : std::strtod(v.c_str(), nullptr); }
-      int rc = 0;
-      if (name == "begin") rc = sim_begin();
-      else if (name == "add_body") rc = sim_add_body();
-      else if (name == "add_joint") rc = sim_add_joint();
-      else if (name == "add_static") rc = sim_add_static();
-      else if (name == "set_water") rc = sim_set_water();
-      else if (name == "set_balance_config") rc = sim_set_balance_config();
-      else if (name == "finalize") rc = sim_finalize();
-      else if (name == "reset") rc = sim_reset();
-      else if (name == "set_targets") rc = sim_set_targets();
-      else if (name == "set_balance") rc = sim_set_balance();
-      else if (name == "set_gain_scale") rc = sim_set_gain_scale();
-      else { std::fprintf(stderr, "unknown call %s\n", name.c_str()); return 1; }
+      read(io);
+      if (name == "enable_stabilizer") { sim_enable_stabilizer(static_cast<int>(io[0])); continue; }
+      static const std::map<std::string, int (*)(void)> kCalls = {
+          {"begin", sim_begin}, {"add_body", sim_add_body}, {"add_joint", sim_add_joint},
+          {"add_static", sim_add_static}, {"add_contact_material", sim_add_contact_material},
+          {"add_grip", sim_add_grip}, {"add_channel_drive", sim_add_channel_drive},
+          {"set_water", sim_set_water}, {"set_air", sim_set_air}, {"set_balance_config", sim_set_balance_config},
+          {"set_self_collision", sim_set_self_collision}, {"set_touchdown_sensor", sim_set_touchdown_sensor},
+          {"set_stabilizer", sim_set_stabilizer}, {"set_run_end", sim_set_run_end}, {"finalize", sim_finalize},
+          {"reset", sim_reset}, {"set_targets", sim_set_targets}, {"set_balance", sim_set_balance},
+          {"set_gain_scale", sim_set_gain_scale}, {"set_grips", sim_set_grips}, {"set_channels", sim_set_channels}};
+      const auto call = kCalls.find(name);
+      if (call == kCalls.end()) { std::fprintf(stderr, "unknown call %s\n", name.c_str()); return 1; }
+      const int rc = call->second();
       if (rc < 0) { std::fprintf(stderr, "%s: %s\n", name.c_str(), sim_last_error()); return 1; }
     }
   }
