@@ -190,6 +190,19 @@ describe('edit commands', () => {
     expect(h.display.said.length).toBe(said);
   });
 
+  it('after the simulation failed, a drag and Delete are refused too, and neither claims it happened', () => {
+    const h = loaded();
+    h.editing.select(2, true);
+    h.worker({ op: 'error', kind: 'abort', message: 'The simulation aborted', fatal: true });
+    const said = h.display.said.length;
+    h.editing.move(2, 1.2);
+    h.editing.deleteSelected();
+    expect(h.sim.sent).toEqual([]);
+    expect(h.state.events).toEqual(TAKE);
+    expect(h.state.edits.undoDepth).toBe(0);
+    expect(h.display.said.slice(said).filter((m) => /Moved|Deleted/.test(m))).toEqual([]);
+  });
+
   it('edits are refused while retiming: a press says to use Space, a drag snaps back', () => {
     const h = loaded();
     h.retiming.toggle();

@@ -115,7 +115,8 @@ export class EditCommands {
   move(i: number, t: number): void {
     const s = this.state;
     const e = s.events[i];
-    if (!e || s.modes.retime) return showEvents(s, this.display, s.selected, s.armed);
+    // A failed simulation refuses edits: the marker snaps back and nothing claims it moved.
+    if (!e || s.modes.retime || !s.usable) return showEvents(s, this.display, s.selected, s.armed);
     const events = copyEvents(s.events);
     events[i] = { ...e, t };
     this.edit(events, `move ${s.label(e)} to ${t.toFixed(3)} s`, { select: i, armed: true });
@@ -125,6 +126,7 @@ export class EditCommands {
   deleteSelected(): void {
     const s = this.state;
     const e = s.events[s.selected];
+    if (!s.usable) return;  // refused after a failure, as every edit is
     if (!e || s.modes.retime) return this.display.say('Select an event on the timeline first, then delete it.');
     const events = copyEvents(s.events);
     events.splice(s.selected, 1);
