@@ -24,17 +24,17 @@ export interface GalleryItem extends GalleryEntry {
 export type CodeReader = (entry: GalleryEntry) => GalleryReading | undefined;
 
 export function galleryItems(entries: GalleryEntry[], read: CodeReader): GalleryItem[] {
-  const read0 = entries.map((e) => ({ e, r: read(e) }));
+  const readings = entries.map((e) => ({ e, r: read(e) }));
   // A sport (the sort key's first character) with presets in several scenes: its groups are per
   // scene, in the index's scene order ("2 flips · Summer site" after "2 flips · Winter site").
   const scenesOf = new Map<string, string[]>();
-  for (const { e, r } of read0) {
+  for (const { e, r } of readings) {
     if (!r) continue;
     const list = scenesOf.get(r.sortKey[0]) ?? [];
     if (!list.includes(e.scene)) list.push(e.scene);
     scenesOf.set(r.sortKey[0], list);
   }
-  return read0
+  return readings
     .map(({ e, r }) => {
       if (!r) return { item: { ...e, title: e.name, group: 'other' }, key: '~' + e.name };
       const scenes = scenesOf.get(r.sortKey[0])!;

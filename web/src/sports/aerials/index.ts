@@ -35,11 +35,13 @@ export const aerials: Sport<AerialsVerdict> = {
   },
   // The landing: the body axis against the hill's normal at touchdown (rad), plus 1 when another
   // body than the skis touched the snow in the second after it (a hand drag, a back slap, a fall).
-  // Into water: the body axis (skis to head) against upright at the first touch of the water (rad).
+  // Into water: the water's body axis (pelvis to head) against upright at its first touch (rad).
+  // Read only once the run is under water: the optimizer asks every few steps.
   timingCost(core) {
     if (core.bundle.scene.water) {
-      const e = core.entryMetrics();
-      return core.submergedTime >= 0 && e.angleAtTouchDeg !== undefined ? ((180 - e.angleAtTouchDeg) * Math.PI) / 180 : null;
+      if (core.submergedTime < 0) return null;
+      const angle = core.entryMetrics().angleAtTouchDeg;
+      return angle !== undefined ? ((180 - angle) * Math.PI) / 180 : null;
     }
     const t = core.touchdown();
     if (!t || !t.windowClosed) return null;
