@@ -26,7 +26,7 @@ function raw(m: AirtimeModule) {
     ok(m._sim_begin(), 'begin');
   };
   const sphere = (pos: number[], collides: boolean) => {
-    put([SHAPE.sphere, R, 0, 0, 1, 0.001, 0.001, 0.001, ...pos, collides ? 1 : 0, 0, 0, -1]);
+    put([SHAPE.sphere, R, 0, 0, 1, 0.001, 0.001, 0.001, ...pos, collides ? 1 : 0, 0, 0, -1, 0, 0, 0, 1]);
     return ok(m._sim_add_body(), 'body');
   };
   const state = (body: number) => {
@@ -104,7 +104,7 @@ describe('continuous control channels', () => {
     const s = raw(m);
     s.begin(0);
     s.sphere([0, 0, 0], false);
-    s.put([SHAPE.capsule, 0.03, 0.5, 0, 1, 0.02, 0.001, 0.02, 0, -0.3, 0, 0, 0, 0, -1]);
+    s.put([SHAPE.capsule, 0.03, 0.5, 0, 1, 0.02, 0.001, 0.02, 0, -0.3, 0, 0, 0, 0, -1, 0, 0, 0, 1]);
     s.ok(m._sim_add_body(), 'bar');
     s.put([JOINT.hinge, 0, 1, 0, 0, 0, 1, 0, 0, 1, -2, 2, 40, 2, 500]);
     s.ok(m._sim_add_joint(), 'hinge');

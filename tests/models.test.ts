@@ -159,7 +159,7 @@ describe('broken model files', () => {
     const AERIALS = 'scenes/aerials-site.json';
     const scene = (edit: (d: any) => void) => rejection(() => parseScene(AERIALS, edited(AERIALS, edit)));
     expect(scene((d) => (d.statics[1].shape = 'cylinder'))).toBe(
-      'scenes/aerials-site.json: statics[1].shape: "cylinder" is not one of "box", "plane", "heightfield", "profile", "mesh"',
+      'scenes/aerials-site.json: statics[1].shape: "cylinder" is not one of "box", "plane", "heightfield", "profile", "mesh", "sweep"',
     );
     expect(scene((d) => (d.statics[0].profile.segments[0].slope = 95))).toBe('scenes/aerials-site.json: statics[0].profile.segments[0].slope: 95 is outside [-89, 89]');
     expect(scene((d) => (d.statics[0].color = 'white'))).toBe('scenes/aerials-site.json: statics[0].color: expected a colour like "#3a7bd5", got the string "white"');

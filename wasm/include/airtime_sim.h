@@ -18,7 +18,7 @@
 extern "C" {
 #endif
 
-#define SIM_ABI_VERSION 4
+#define SIM_ABI_VERSION 5
 #define SIM_IO_DOUBLES 512
 #define SIM_MAX_BODIES 24
 #define SIM_MAX_JOINTS 24
@@ -87,12 +87,15 @@ double* sim_build_ptr(void);
 int sim_begin(void);
 // io: [0] shape, [1..3] shape dims, [4] mass, [5..7] inertia diag (body frame),
 //     [8..10] position of the centre of mass in the zero pose, [11] collides (0/1),
-//     [12] water drag normal Cd, [13] water drag axial Cd, [14] contact material (-1 none).
+//     [12] water drag normal Cd, [13] water drag axial Cd, [14] contact material (-1 none),
+//     [15..18] orientation in the zero pose, a unit quaternion x y z w (0 0 0 1: none). The body's
+//     shape, inertia and the dof axes of the joint whose child it is are in this rotated frame.
+//     [19] sidecut radius (m; 0 for none): a board's or ski's edge arc (sim_set_contact_edge).
 // Returns the body index, or -1.
 int sim_add_body(void);
 // io: [0] kind, [1] parent, [2] child, [3..5] anchor (zero pose, world),
 //     [6] dof count n (ball 3, universal 2, hinge 1, fixed 0: welded in the zero pose, no servo),
-//     then per dof i at 7 + 7*i: axis x y z (zero-pose frame, a unit axis), lo, hi, kp, kd,
+//     then per dof i at 7 + 7*i: axis x y z (a unit body axis of the child, in its zero-pose frame), lo, hi, kp, kd,
 //     then at 7 + 7*n: torque limit (N*m, magnitude of the joint torque vector).
 // Returns the index of the joint's first dof, or -1.
 int sim_add_joint(void);
@@ -113,6 +116,26 @@ int sim_add_static(void);
 //     body's frame (along a ski), [7] soft ERP, [8] soft CFM.  mu is a coefficient of the normal
 //     force (ODE's friction pyramid, dContactApprox1), anisotropic through dContactMu2/FDir1.
 int sim_add_contact_material(void);
+// The edge model of a contact material already added (a board or ski on snow; see edgeContact in
+// simulation.cpp): mu across blends from the material's flat value to a hold value as the base
+// rolls onto an edge, friction on edge follows the body's sidecut (sim_add_body io[19]), and a
+// leading edge dug in while sliding sideways catches.
+// io: [0] material, [1] surface, [2..4] the base's normal (up) in the body's frame, across the
+//     material's axis, [5] mu across on edge, [6] edge angle (rad) where the blend starts, [7] where
+//     it ends, [8] catch: sideways slip (m/s) toward the lowered edge, [9] catch: its roll (rad),
+//     [10] mu across while caught.
+int sim_set_contact_edge(void);
+// SIM_EDGE_COUNT doubles (in snapshots once an edge is set).
+#define SIM_EDGE_CATCH_TIME 0 /* the first step an edge caught, s; -1 before */
+#define SIM_EDGE_CATCH_SIDE 1 /* which edge caught: +1 the one on cross(axis, up) (a board along +X
+                                 with up +Y: +Z, the toe edge), -1 the other */
+#define SIM_EDGE_ANGLE 2      /* this step's edge angle at the first edged contact, rad, + when the
+                                 +1 edge is the lower; 0 with none */
+#define SIM_EDGE_SLIP 3       /* the sideways slip speed there, m/s, + toward the +1 edge */
+#define SIM_EDGE_DUG 4        /* 1 while a caught edge is dug in: until the board rolls back off it
+                                 (under half the catch roll) or slides away from it */
+#define SIM_EDGE_COUNT 6
+double* sim_edge_ptr(void);
 // io: [0] surface y, [1] density, [2] linear drag scale, [3] angular decay rate while submerged (1/s),
 //     [4] axis-from body a, [5] axis-from body b, [6] axis-to body, [7] upper-body count k,
 //     [8..8+k) body indices of the upper body.

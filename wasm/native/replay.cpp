@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
       read(io);
       if (name == "enable_stabilizer") { sim_enable_stabilizer(static_cast<int>(io[0])); continue; }
       static const std::map<std::string, int (*)(void)> kCalls = {
-          {"begin", sim_begin}, {"add_body", sim_add_body}, {"add_joint", sim_add_joint},
+          {"begin", sim_begin}, {"add_body", sim_add_body}, {"set_contact_edge", sim_set_contact_edge}, {"add_joint", sim_add_joint},
           {"add_static", sim_add_static}, {"add_contact_material", sim_add_contact_material},
           {"add_grip", sim_add_grip}, {"add_channel_drive", sim_add_channel_drive},
           {"set_water", sim_set_water}, {"set_air", sim_set_air}, {"set_balance_config", sim_set_balance_config},

@@ -22,6 +22,8 @@ int sim_add_body(void) { return sim().addBody(); }
 int sim_add_joint(void) { return sim().addJoint(); }
 int sim_add_static(void) { return sim().addStatic(); }
 int sim_add_contact_material(void) { return sim().addContactMaterial(); }
+int sim_set_contact_edge(void) { return sim().setContactEdge(); }
+double* sim_edge_ptr(void) { return sim().edge(); }
 int sim_set_water(void) { return sim().setWater(); }
 int sim_set_air(void) { return sim().setAir(); }
 int sim_set_balance_config(void) { return sim().setBalanceConfig(); }

@@ -113,6 +113,8 @@ void Simulation::destroyWorld() {
   dofs_.clear();
   statics_.clear();
   materials_.clear();
+  anyEdge_ = false;
+  edgeState_ = EdgeState{};
   fixedJoints_.clear();
   fixedPairs_.clear();
   build_.clear();
@@ -183,6 +185,13 @@ int Simulation::addBody() {
   d.cdAxial = io[13];
   d.material = static_cast<int>(io[14]);
   if (d.material < -1 || d.material >= SIM_MAX_MATERIALS) return fail("body material out of range");
+  const Quat q0{io[18], io[15], io[16], io[17]};  // io order x y z w
+  const double qlen = std::sqrt(q0.w * q0.w + q0.x * q0.x + q0.y * q0.y + q0.z * q0.z);
+  if (!(std::fabs(qlen - 1) < 1e-6)) return fail("a body's zero-pose rotation must be a unit quaternion");
+  d.rotated = !(q0.w == 1 && q0.x == 0 && q0.y == 0 && q0.z == 0);
+  d.sidecut = io[19];
+  if (!(d.sidecut >= 0)) return fail("a sidecut radius must not be negative");
+  d.zeroRot = d.rotated ? q0 : Quat{};
   if (!(d.mass > 0) || !(d.inertia.x > 0 && d.inertia.y > 0 && d.inertia.z > 0))
     return fail("body mass and inertia must be positive");
 
@@ -192,6 +201,10 @@ int Simulation::addBody() {
   dMassSetParameters(&m, d.mass, 0, 0, 0, d.inertia.x, d.inertia.y, d.inertia.z, 0, 0, 0);
   dBodySetMass(body.id, &m);
   dBodySetPosition(body.id, d.zeroPos.x, d.zeroPos.y, d.zeroPos.z);
+  if (d.rotated) {
+    const dQuaternion q = {d.zeroRot.w, d.zeroRot.x, d.zeroRot.y, d.zeroRot.z};
+    dBodySetQuaternion(body.id, q);
+  }
 
   const double pi = 3.14159265358979323846;
   switch (d.shape) {
@@ -289,11 +302,20 @@ int Simulation::addJoint() {
   }
   j.torqueLimit = io[7 + 7 * j.dofCount];
 
-  // Bodies are still in the zero pose (identity orientations), so world and body axes agree.
-  // ODE's hinge and universal angles measure body1 against body2 with the sign flipped; attaching
-  // the child as body1 makes ODE's angles and stops use this file's sign convention.
+  // Bodies are still in the zero pose. The dof axes are the child's body axes; a child rotated at
+  // rest has them turned into the world for ODE (`world` below), and its angles are measured from
+  // the rest orientation. ODE's hinge and universal angles measure body1 against body2 with the
+  // sign flipped; attaching the child as body1 makes ODE's angles and stops use this file's sign
+  // convention (and they read 0 in the zero pose, where ODE records the joint).
   const dBodyID child = bodies_[j.child].id, parent = bodies_[j.parent].id;
-  const Dof* d = &dofs_[j.firstDof];
+  const BodyDef& pd = bodies_[j.parent].def;
+  const BodyDef& cd = bodies_[j.child].def;
+  j.hasRest = pd.rotated || cd.rotated;
+  if (j.hasRest) j.rest = conjugate(pd.zeroRot) * cd.zeroRot;
+  Dof* d = &dofs_[j.firstDof];
+  const auto world = [&cd](Vec3 a) { return cd.rotated ? rotate(cd.zeroRot, a) : a; };
+  Vec3 axes[3];
+  for (int i = 0; i < j.dofCount; ++i) axes[i] = world(d[i].axis);
   switch (j.kind) {
     case SIM_JOINT_BALL:
       j.id = dJointCreateBall(world_, nullptr);
@@ -304,7 +326,7 @@ int Simulation::addJoint() {
       j.id = dJointCreateHinge(world_, nullptr);
       dJointAttach(j.id, child, parent);
       dJointSetHingeAnchor(j.id, j.anchor.x, j.anchor.y, j.anchor.z);
-      dJointSetHingeAxis(j.id, d[0].axis.x, d[0].axis.y, d[0].axis.z);
+      dJointSetHingeAxis(j.id, axes[0].x, axes[0].y, axes[0].z);
       dJointSetHingeParam(j.id, dParamLoStop, d[0].lo);
       dJointSetHingeParam(j.id, dParamHiStop, d[0].hi);
       break;
@@ -314,8 +336,8 @@ int Simulation::addJoint() {
       j.id = dJointCreateUniversal(world_, nullptr);
       dJointAttach(j.id, child, parent);
       dJointSetUniversalAnchor(j.id, j.anchor.x, j.anchor.y, j.anchor.z);
-      dJointSetUniversalAxis1(j.id, d[1].axis.x, d[1].axis.y, d[1].axis.z);
-      dJointSetUniversalAxis2(j.id, d[0].axis.x, d[0].axis.y, d[0].axis.z);
+      dJointSetUniversalAxis1(j.id, axes[1].x, axes[1].y, axes[1].z);
+      dJointSetUniversalAxis2(j.id, axes[0].x, axes[0].y, axes[0].z);
       break;
   }
   // The servo: one user-mode AMotor row per dof about the dof's body axis of the child (body1).
@@ -324,7 +346,7 @@ int Simulation::addJoint() {
   dJointSetAMotorMode(j.motor, dAMotorUser);
   dJointSetAMotorNumAxes(j.motor, j.dofCount);
   for (int i = 0; i < j.dofCount; ++i) {
-    const Vec3 a = d[i].axis * component(d[i].axis, d[i].childAxis);  // the positive body axis
+    const Vec3 a = world(d[i].axis * component(d[i].axis, d[i].childAxis));  // the positive body axis
     dJointSetAMotorAxis(j.motor, i, 1, a.x, a.y, a.z);
   }
   joints_.push_back(j);
@@ -413,6 +435,30 @@ int Simulation::addContactMaterial() {
   if (!(std::fabs(len - 1) < 1e-6)) return fail("contact material: the axis must be a unit vector");
   if (!(c.softErp >= 0 && c.softErp <= 1 && c.softCfm >= 0)) return fail("contact material: soft ERP in [0, 1], CFM >= 0");
   materials_[material * SIM_MAX_SURFACES + surface] = c;
+  return 0;
+}
+
+int Simulation::setContactEdge() {
+  if (!world_ || finalized_) return fail("contact edges must be set between sim_begin and sim_finalize");
+  const int material = static_cast<int>(io[0]), surface = static_cast<int>(io[1]);
+  if (material < 0 || material >= SIM_MAX_MATERIALS || surface < 0 || surface >= SIM_MAX_SURFACES)
+    return fail("contact edge: material or surface out of range");
+  ContactMaterial& c = materials_[material * SIM_MAX_SURFACES + surface];
+  if (!c.set) return fail("contact edge: add the contact material first");
+  c.up = {io[2], io[3], io[4]};
+  c.holdMu = io[5];
+  c.blendFrom = io[6];
+  c.blendTo = io[7];
+  c.catchSlip = io[8];
+  c.catchAngle = io[9];
+  c.catchMu = io[10];
+  if (!(std::fabs(length(c.up) - 1) < 1e-6) || std::fabs(dot(c.up, c.axis)) > 1e-6)
+    return fail("contact edge: the up axis must be a unit vector across the material's axis");
+  if (!(c.holdMu >= 0 && c.catchMu >= 0 && c.catchSlip >= 0 && c.catchAngle >= 0))
+    return fail("contact edge: friction, slip and angle must not be negative");
+  if (!(c.blendFrom >= 0 && c.blendTo > c.blendFrom)) return fail("contact edge: the blend needs 0 <= from < to");
+  c.edged = true;
+  anyEdge_ = true;
   return 0;
 }
 
@@ -668,10 +714,11 @@ int Simulation::reset() {
   const Vec3 place{io[0], io[1], io[2]};
   // With no pitch the turn is the yaw alone, bit for bit (no product with an identity quaternion).
   const Quat turn = io[4] == 0 ? axisAngle({0, 1, 0}, io[3]) : axisAngle({0, 1, 0}, io[3]) * axisAngle({1, 0, 0}, io[4]);
-  dQuaternion q = {turn.w, turn.x, turn.y, turn.z};
   for (Body& b : bodies_) {
     const Vec3 p = rotate(turn, b.def.zeroPos) + place;
     dBodySetPosition(b.id, p.x, p.y, p.z);
+    const Quat o = b.def.rotated ? turn * b.def.zeroRot : turn;
+    const dQuaternion q = {o.w, o.x, o.y, o.z};
     dBodySetQuaternion(b.id, q);
     dBodySetLinearVel(b.id, 0, 0, 0);
     dBodySetAngularVel(b.id, 0, 0, 0);
@@ -690,6 +737,7 @@ int Simulation::reset() {
   }
   ctl_ = ControllerState{};
   touchdownState_ = TouchdownState{};
+  edgeState_ = EdgeState{};
   std::fill(std::begin(channels_), std::end(channels_), 0.0);
   applyChannels();
   blowUp_[0] = blowUp_[1] = blowUp_[2] = 0;
@@ -784,7 +832,7 @@ Vec3 Simulation::bodyAngVel(int i) const { return toVec(dBodyGetAngularVel(bodie
 // Joint angles in the dof order: hinge, the rotation about its axis; ball and universal, the
 // intrinsic Tait-Bryan decomposition of the child's rotation relative to the parent.
 void Simulation::jointAngles(const Joint& j, double* out) const {
-  const Quat rel = conjugate(bodyQuat(j.parent)) * bodyQuat(j.child);
+  const Quat rel = relativeToRest(j);
   const Dof* d = &dofs_[j.firstDof];
   if (j.kind == SIM_JOINT_HINGE) {
     Quat r = rel;
@@ -868,7 +916,7 @@ void Simulation::applyJointServos() {
   static const int kFmax[3] = {dParamFMax, dParamFMax2, dParamFMax3};
   double angles[3];
   for (const Joint& j : joints_) {
-    const Quat rel = conjugate(bodyQuat(j.parent)) * bodyQuat(j.child);
+    const Quat rel = relativeToRest(j);
     // Target orientation from the interpolated dof angles, composed in dof order.
     Quat target;
     for (int i = 0; i < j.dofCount; ++i) {
@@ -1076,8 +1124,62 @@ void Simulation::nearCallback(void* data, dGeomID a, dGeomID b) {
   sim->pairs_[sim->pairCount_++] = ka < kb ? Pair{ka, kb, a, b} : Pair{kb, ka, b, a};
 }
 
+// The edge model for one contact of an edged material (a board or ski on snow). Returns the
+// direction friction holds along (fdir1) and sets mu across it:
+// - flat, mu across is the material's (the board skids); rolled onto an edge by `blendFrom` to
+//   `blendTo`, it rises smoothly to the hold value (a Coulomb mu of 1 could not hold a carve: the
+//   hold stands in for a lateral constraint capped by the snow's shear strength);
+// - on edge, the direction follows the sidecut: at a distance s along the board from its centre it
+//   turns by s / (R cos(edge angle)) toward the lowered edge, so a rigid board that slips nowhere
+//   turns on a radius of R cos(edge angle), as a pressed-in sidecut carves;
+// - sliding sideways toward the lowered edge (it leads, and digs in) faster than `catchSlip` with
+//   more than `catchAngle` of roll is a caught edge: mu across jumps to the catch value and stays
+//   there while the edge is dug in, so the board pivots on that edge and throws the rider. The
+//   first catch is recorded (sim_edge_ptr) and switches the stabilizer off, so the fall is not
+//   propped up.
+Vec3 Simulation::edgeContact(const ContactMaterial& m, int body, const dContactGeom& g, Vec3 n, Vec3 along, Vec3 up,
+                             Vec3 alongInPlane, double& muAcross) {
+  const Vec3 lateral = cross(n, alongInPlane);  // unit: both factors are unit and orthogonal
+  const double roll = std::atan2(dot(up, lateral), dot(up, n));  // > 0: the +lateral edge is the lower
+  const double angle = std::fabs(roll);
+  const Vec3 low = roll >= 0 ? lateral : lateral * -1.0;  // toward the lowered edge
+  dVector3 v;
+  dBodyGetPointVel(bodies_[body].id, g.pos[0], g.pos[1], g.pos[2], v);
+  const double slip = dot(Vec3{v[0], v[1], v[2]}, low);  // > 0: sliding toward the lowered edge
+  const double side = dot(low, cross(along, up)) >= 0 ? 1.0 : -1.0;  // which edge is down, in the body's terms
+  double* out = edgeState_.out;
+  if (!edgeSeen_) {
+    edgeSeen_ = true;
+    out[SIM_EDGE_ANGLE] = side * angle;  // low points to the +1 edge exactly when side is +1
+    out[SIM_EDGE_SLIP] = side * slip;
+  }
+  const double pi = 3.14159265358979323846;
+  // Once dug in, the edge stays in (it pins the board, so its slip falls to nothing) until the
+  // board rolls back off it or slides away from it.
+  const bool dug = out[SIM_EDGE_DUG] != 0;
+  if (angle < 0.5 * pi && (dug ? angle > 0.5 * m.catchAngle && slip > -0.05 : angle > m.catchAngle && slip > m.catchSlip)) {
+    muAcross = m.catchMu;
+    if (!edgeCaught_) {
+      edgeCaught_ = true;
+      if (out[SIM_EDGE_CATCH_TIME] < 0) out[SIM_EDGE_CATCH_SIDE] = side;
+    }
+    return alongInPlane;
+  }
+  double w = std::max(0.0, std::min(1.0, (angle - m.blendFrom) / (m.blendTo - m.blendFrom)));
+  w = w * w * (3 - 2 * w);
+  muAcross = m.muAcross + w * (m.holdMu - m.muAcross);
+  const double sidecut = bodies_[body].def.sidecut;
+  if (!(sidecut > 0 && w > 0 && angle < 0.5 * pi)) return alongInPlane;
+  const Vec3 centre = toVec(dBodyGetPosition(bodies_[body].id));
+  const double s = dot(Vec3{g.pos[0], g.pos[1], g.pos[2]} - centre, along);
+  const double turn = w * s / (sidecut * std::cos(angle));
+  return alongInPlane * std::cos(turn) + low * std::sin(turn);
+}
+
 void Simulation::collide() {
   pairCount_ = 0;
+  edgeSeen_ = false;
+  edgeCaught_ = false;
   dSpaceCollide(space_, this, &Simulation::nearCallback);
   std::sort(pairs_.begin(), pairs_.begin() + pairCount_,
             [](const Pair& x, const Pair& y) { return x.first != y.first ? x.first < y.first : x.second < y.second; });
@@ -1114,12 +1216,15 @@ void Simulation::collide() {
       cfm = material ? material->softCfm : contactCfm_;
     }
     // An anisotropic material's axis in the world (its direction in each contact plane follows).
-    Vec3 along;
+    Vec3 along, up;
     if (material) {
       const dReal* R = dBodyGetRotation(bodyA);
-      const Vec3 a = material->axis;
-      along = {R[0] * a.x + R[1] * a.y + R[2] * a.z, R[4] * a.x + R[5] * a.y + R[6] * a.z,
-               R[8] * a.x + R[9] * a.y + R[10] * a.z};
+      const auto toWorld = [R](Vec3 a) {
+        return Vec3{R[0] * a.x + R[1] * a.y + R[2] * a.z, R[4] * a.x + R[5] * a.y + R[6] * a.z,
+                    R[8] * a.x + R[9] * a.y + R[10] * a.z};
+      };
+      along = toWorld(material->axis);
+      if (material->edged) up = toWorld(material->up);
     }
     for (int i = 0; i < n; ++i) {
       dContact c;
@@ -1138,9 +1243,11 @@ void Simulation::collide() {
           c.surface.mode |= dContactMu2 | dContactFDir1;
           c.surface.mu = material->muAlong;
           c.surface.mu2 = material->muAcross;
-          c.fdir1[0] = inPlane.x / len;
-          c.fdir1[1] = inPlane.y / len;
-          c.fdir1[2] = inPlane.z / len;
+          Vec3 dir{inPlane.x / len, inPlane.y / len, inPlane.z / len};  // divided, as before the edge model: the same bits
+          if (material->edged) dir = edgeContact(*material, pair.first, geoms[i], normal, along, up, dir, c.surface.mu2);
+          c.fdir1[0] = dir.x;
+          c.fdir1[1] = dir.y;
+          c.fdir1[2] = dir.z;
         }
       }
       c.geom = geoms[i];
@@ -1177,6 +1284,14 @@ int Simulation::step(int count) {
     }
     updateMetrics(dt_);
     if (touchdown_.enabled) updateTouchdown();
+    if (anyEdge_) {
+      if (!edgeSeen_) edgeState_.out[SIM_EDGE_ANGLE] = edgeState_.out[SIM_EDGE_SLIP] = 0;  // in the air
+      edgeState_.out[SIM_EDGE_DUG] = edgeCaught_ ? 1 : 0;
+      if (edgeCaught_ && edgeState_.out[SIM_EDGE_CATCH_TIME] < 0) {
+        edgeState_.out[SIM_EDGE_CATCH_TIME] = ctl_.time;
+        ctl_.stabilizerOn = 0;
+      }
+    }
   }
   return status();
 }
@@ -1300,6 +1415,7 @@ void Simulation::transferState(size_t& at) {
   field(ctl_);
   if (touchdown_.enabled) field(touchdownState_);
   if (!drives_.empty()) field(channels_);
+  if (anyEdge_) field(edgeState_);
 }
 
 int Simulation::saveSnapshot() {

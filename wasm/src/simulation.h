@@ -20,9 +20,12 @@ struct BodyDef {
   double mass = 0;
   Vec3 inertia;   // principal moments, body frame
   Vec3 zeroPos;   // centre of mass in the zero pose (feet on y = 0, facing +Z)
+  Quat zeroRot;   // orientation in the zero pose: identity but for a splayed leg or an angled foot
+  bool rotated = false;  // zeroRot is not the identity (the identity path stays bit for bit as before)
   bool collides = true;
   double cdNormal = 1.0, cdAxial = 0.2;
   int material = -1;  // contact material row, -1 none
+  double sidecut = 0; // a board's or ski's sidecut radius (m), 0 for none: its edge carves an arc
 };
 
 struct Body {
@@ -55,6 +58,10 @@ struct Joint {
   int firstDof = 0, dofCount = 0;
   double torqueLimit = 0;
   Vec3 anchor;
+  // The child's orientation relative to the parent in the zero pose (conj(parent) * child); the
+  // dof angles are measured from it. Identity, and skipped, unless a body is rotated at rest.
+  Quat rest;
+  bool hasRest = false;
   dJointID id = nullptr;
   dJointID motor = nullptr;  // user-mode AMotor: one row per dof, the PD servo
 };
@@ -76,6 +83,18 @@ struct ContactMaterial {
   double muAlong = 0, muAcross = 0;
   Vec3 axis{0, 0, 1};  // body frame
   double softErp = 0.2, softCfm = 1e-5;
+  // The edge model (sim_set_contact_edge): a board rolled onto its edge holds across.
+  bool edged = false;
+  Vec3 up{0, 1, 0};             // the base's normal, body frame
+  double holdMu = 0;            // mu across once fully on edge
+  double blendFrom = 0, blendTo = 0;  // edge angles (rad) over which mu across goes from flat to hold
+  double catchSlip = 0, catchAngle = 0;  // the leading edge catches past this slip (m/s) and roll (rad)
+  double catchMu = 0;           // mu across while an edge catches
+};
+
+// What the edge model saw (sim_edge_ptr): the first catch, and the last step's edge angle and slip.
+struct EdgeState {
+  double out[SIM_EDGE_COUNT] = {-1, 0, 0, 0, 0, 0};
 };
 
 // Contact between two of the character's own segments that no joint connects.
@@ -179,6 +198,10 @@ class Simulation {
   int addJoint();
   int addStatic();
   int addContactMaterial();
+  int setContactEdge();
+  Vec3 edgeContact(const ContactMaterial& m, int body, const dContactGeom& g, Vec3 n, Vec3 along, Vec3 up, Vec3 alongInPlane,
+                   double& muAcross);
+  double* edge() { return edgeState_.out; }
   double* buildData() { return build_.empty() ? nullptr : build_.data(); }
   int setWater();
   int setAir();
@@ -259,6 +282,11 @@ class Simulation {
   Vec3 bodyPos(int index) const;
   Vec3 bodyAngVel(int index) const;
   void jointAngles(const Joint& joint, double* out) const;
+  // The child against the parent, from the joint's rest (zero-pose) orientation: in the child's frame.
+  Quat relativeToRest(const Joint& j) const {
+    const Quat rel = conjugate(bodyQuat(j.parent)) * bodyQuat(j.child);
+    return j.hasRest ? conjugate(j.rest) * rel : rel;
+  }
   static void nearCallback(void* data, dGeomID a, dGeomID b);
   void collide();
   template <bool kLoad>
@@ -317,6 +345,9 @@ class Simulation {
   std::vector<unsigned char> snapshot_;
   char hash_[17] = {};
   double blowUp_[3] = {0, 0, 0};  // SIM_BLOWUP_* reason, body index, speed or spin
+  EdgeState edgeState_;  // in snapshots once a contact material has an edge
+  bool anyEdge_ = false;
+  bool edgeSeen_ = false, edgeCaught_ = false;  // within one step's collide
 };
 
 }  // namespace airtime

@@ -3,12 +3,14 @@
 // arms hanging. Angles in files are degrees; everything else is SI. See docs/model-format.md.
 import type { Static } from '@sinclair/typebox';
 import { fieldPath, ModelError, readDocument } from './check';
+import { detCos, detSin } from './detmath';
 import { CHARACTER_FORMAT, CharacterFile, type BodyFile, type Grip, type JointFile, type SelfCollision, type Shape, type BodyPoint as BodyPointSchema } from './schema/character';
 
 export type ShapeDef = Static<typeof Shape>;
 
-/** A body as the file gives it, with `collides` (default true) and `drag` (default 1.1, 0.2) filled in. */
-export type BodyDef = BodyFile & Required<Pick<BodyFile, 'collides' | 'drag'>>;
+/** A body as the file gives it, with `collides` (default true) and `drag` (default 1.1, 0.2) filled
+ *  in, and its zero-pose orientation as a quaternion (x, y, z, w; the identity without a rotation). */
+export type BodyDef = BodyFile & Required<Pick<BodyFile, 'collides' | 'drag'>> & { quaternion: [number, number, number, number] };
 
 export type JointType = JointFile['type'];
 
@@ -54,6 +56,8 @@ export type GripDef = Static<typeof Grip>;
 
 export interface CharacterDef {
   name: string;
+  /** A board rider's stance (the file's `stance`); undefined for a character on no board. */
+  stance?: 'regular' | 'goofy';
   bodies: BodyDef[];
   joints: JointDef[];
   /** All dofs in ABI order (joint order, then dof order within a joint). */
@@ -80,6 +84,7 @@ export function parseCharacter(file: string, text: string): CharacterDef {
   doc.bodies.forEach((b, i) => {
     const [a, bb, c] = b.inertia;
     if (a > bb + c || bb > a + c || c > a + bb) fail('moments break the triangle inequality (no rigid body has them)', 'bodies', i, 'inertia');
+    if (b.rotation && Math.abs(Math.hypot(...b.rotation.axis) - 1) > 1e-6) fail('must be a unit vector', 'bodies', i, 'rotation', 'axis');
   });
   doc.joints.forEach((j, i) => {
     (j.dofs ?? []).forEach((d, k) => {
@@ -122,11 +127,15 @@ export function parseCharacter(file: string, text: string): CharacterDef {
     })),
     torqueLimit: j.type === 'fixed' ? 0 : j.torqueLimit,
   }));
-  const children = new Set<string>();
+  // A tree, but for welds that close a loop: a board under both feet has two bindings. A dof is
+  // measured against one parent, so only a fixed joint may give a body its second.
+  const children = new Map<string, JointType>();
   joints.forEach((j, i) => {
-    if (children.has(j.child)) fail(`body "${j.child}" already has a parent joint`, 'joints', i, 'child');
+    const first = children.get(j.child);
+    if (first && (first !== 'fixed' || j.type !== 'fixed'))
+      fail(`body "${j.child}" already has a parent joint (only fixed joints may share a child, to close a loop)`, 'joints', i, 'child');
     if (j.parent === j.child) fail('a joint cannot join a body to itself', 'joints', i, 'child');
-    children.add(j.child);
+    children.set(j.child, j.type);
   });
   const dofs = joints.flatMap((j) => j.dofs);
   const dofNames = new Map(dofs.map((d, i) => [d.id, i]));
@@ -163,6 +172,7 @@ export function parseCharacter(file: string, text: string): CharacterDef {
 
   return {
     name: doc.name,
+    stance: doc.stance,
     bodies,
     joints,
     dofs,
@@ -195,5 +205,13 @@ function bodyDef(b: BodyFile): BodyDef {
     collides: b.collides ?? true,
     drag: { normal: b.drag?.normal ?? 1.1, axial: b.drag?.axial ?? 0.2 },
     material: b.material,
+    sidecut: b.sidecut,
+    quaternion: b.rotation ? axisAngleQuaternion(b.rotation.axis, b.rotation.degrees * DEG) : [0, 0, 0, 1],
   };
+}
+
+/** (x, y, z, w) for a turn about a unit axis; detmath's trigonometry, so Node and the browser agree. */
+function axisAngleQuaternion(axis: [number, number, number], angle: number): [number, number, number, number] {
+  const s = detSin(angle / 2);
+  return [axis[0] * s, axis[1] * s, axis[2] * s, detCos(angle / 2)];
 }

@@ -6,11 +6,11 @@ import type { CharacterDef } from './character';
 import { fieldPath, ModelError, readDocument } from './check';
 import { detCos, detSin } from './detmath';
 import {
-  MAX_HEIGHT_SAMPLES, SCENE_FORMAT, SceneFile, type Camera, type HeightfieldStatic, type Physics, type ProfileStatic, type RunEnd,
-  type Scenery, type Stabilizer, type Air,
+  MAX_HEIGHT_SAMPLES, MAX_SWEEP_DOUBLES, SCENE_FORMAT, SceneFile, type Camera, type HeightfieldStatic, type Physics, type ProfileStatic,
+  type RunEnd, type Scenery, type Stabilizer, type SweepStatic, type Air, type ContactMaterial,
 } from './schema/scene';
 
-export { MAX_HEIGHT_SAMPLES, MAX_MESH_TRIANGLES, MAX_MESH_VERTICES } from './schema/scene';
+export { MAX_HEIGHT_SAMPLES, MAX_MESH_TRIANGLES, MAX_MESH_VERTICES, MAX_SWEEP_DOUBLES } from './schema/scene';
 
 interface StaticCommon {
   name: string;
@@ -36,8 +36,10 @@ export type StaticDef =
   | (StaticCommon & { shape: 'plane'; normal: [number, number, number]; offset: number })
   | (StaticCommon & { shape: 'heightfield'; center: [number, number, number]; grid: HeightGrid })
   /** A triangle mesh: `vertices` flat x,y,z (m from center), `triangles` flat i,j,k (0-based vertex
-   *  indices, counter-clockwise seen from the side the character stands on). */
-  | ({ shape: 'mesh'; center: [number, number, number]; vertices: number[]; triangles: number[] } & StaticCommon);
+   *  indices, counter-clockwise seen from the side the character stands on). `lines`, from a sweep:
+   *  polylines flat x,y,z in world coordinates (center added) along the top edge of each vertical
+   *  of its section (the copings: the lips of a pipe's walls), for the view to draw; the core never sees them. */
+  | ({ shape: 'mesh'; center: [number, number, number]; vertices: number[]; triangles: number[]; lines?: number[][] } & StaticCommon);
 
 /** Friction and give between a body material and a surface; `axis` (body frame) is the direction
  *  of `along` (a ski's length), `across` holds every other way. */
@@ -49,6 +51,8 @@ export interface ContactMaterialDef {
   axis: [number, number, number];
   softErp: number;
   softCfm: number;
+  /** The edge model, angles in radians (see the schema's `edge`). */
+  edge?: { up: [number, number, number]; hold: number; blendFrom: number; blendTo: number; catchSlip: number; catchAngle: number; catchMu: number };
 }
 
 /** A box only the eye sees, with its colour and opacity filled in. */
@@ -208,6 +212,116 @@ function sweptProfile(f: Static<typeof ProfileStatic>, thickness: number, fail: 
   return { grid: { width, depth: z1 - z0, columns: 2, rows, heights, thickness }, midZ: (z0 + z1) / 2 };
 }
 
+/** A sweep's arcs are drawn in steps of at most this, its straights in pieces of at most SWEEP_PIECE m. */
+const SWEEP_STEP = 3 * DEG;
+const SWEEP_PIECE = 5;
+
+type Drawn = { start: [number, number]; segments: ({ length: number; slope: number } | { radius: number; to: number })[] };
+
+/**
+ * The polyline [u, v] of a drawn line (a sweep's section, u = x, or its path, u = z), as
+ * profileFromSegments reads one, but finer-grained and with the arcs' vertices on the circle: each
+ * arc step is the chord 2 R sin(dTheta / 2) at the step's mean slope, in steps of at most 3
+ * degrees; each straight is split into equal pieces of at most 5 m, and one at 90 or -90 degrees
+ * is exactly vertical. The trigonometry is detmath's (the same bits in Node and the browser).
+ */
+function sweepLineFromSegments(d: Drawn): number[][] {
+  let [u, v] = d.start;
+  const out: number[][] = [[u, v]];
+  let slope: number | undefined;
+  for (const sf of d.segments) {
+    if ('length' in sf) {
+      slope = sf.slope * DEG;
+      const vertical = Math.abs(sf.slope) === 90;
+      const du = vertical ? 0 : sf.length * detCos(slope), dv = vertical ? Math.sign(sf.slope) * sf.length : sf.length * detSin(slope);
+      const n = Math.max(1, Math.ceil(sf.length / SWEEP_PIECE));
+      for (let k = 1; k < n; k++) out.push([u + (du * k) / n, v + (dv * k) / n]);
+      u += du;
+      v += dv;
+      out.push([u, v]);
+    } else {
+      const to = sf.to * DEG;
+      const from = slope ?? 0;
+      slope = to;
+      if (to === from) continue; // no turn: no point (a repeated one would make flat triangles)
+      const steps = Math.max(1, Math.ceil(Math.abs(to - from) / SWEEP_STEP - 1e-9));
+      const chord = 2 * sf.radius * detSin(Math.abs(to - from) / (2 * steps));
+      for (let k = 1; k <= steps; k++) {
+        const a = from + ((to - from) * (k - 0.5)) / steps;
+        u += chord * detCos(a);
+        v += chord * detSin(a);
+        out.push([u, v]);
+      }
+    }
+  }
+  return out;
+}
+
+/** Points given one by one, each gap split into equal pieces of at most 5 m. */
+function splitPoints(points: number[][]): number[][] {
+  const out: number[][] = [[points[0][0], points[0][1]]];
+  for (let i = 1; i < points.length; i++) {
+    const [u0, v0] = points[i - 1], [u1, v1] = points[i];
+    // Math.sqrt is correctly rounded (hypot is not): the same piece count everywhere.
+    const n = Math.max(1, Math.ceil(Math.sqrt((u1 - u0) * (u1 - u0) + (v1 - v0) * (v1 - v0)) / SWEEP_PIECE - 1e-9));
+    for (let k = 1; k <= n; k++) out.push(k === n ? [u1, v1] : [u0 + ((u1 - u0) * k) / n, v0 + ((v1 - v0) * k) / n]);
+  }
+  return out;
+}
+
+/**
+ * A cross-section (X-Y) swept along a path (Y-Z) into a triangle mesh: the vertex of section point
+ * i (x, ys) at path point j (z, yp) is vertices[j * sectionPoints + i] = (x, yp + ys, z). Each quad
+ * between two section and two path points is two triangles counter-clockwise seen from above, or
+ * from the inside of a vertical: the side a rider stands on. The section's x never decreases (equal:
+ * a vertical); the path's z increases. The lines follow the top of each vertical along the path.
+ */
+function sweptSection(f: Static<typeof SweepStatic>, fail: Fail, at: Path): { vertices: number[]; triangles: number[]; lines: number[][] } {
+  const sf = f.section, pf = f.path;
+  if (Array.isArray(sf)) {
+    sf.forEach((p, i) => {
+      if (i === 0) return;
+      if (p[0] < sf[i - 1][0]) fail(`x must never decrease across the section (${p[0]} after ${sf[i - 1][0]})`, ...at, 'section', i);
+      if (p[0] === sf[i - 1][0] && p[1] === sf[i - 1][1]) fail('the point repeats the one before it', ...at, 'section', i);
+    });
+  }
+  if (Array.isArray(pf)) {
+    pf.forEach((p, i) => {
+      if (i > 0 && !(p[0] > pf[i - 1][0])) fail(`z must increase along the path (${p[0]} after ${pf[i - 1][0]})`, ...at, 'path', i);
+    });
+  }
+  const section = Array.isArray(sf) ? splitPoints(sf) : sweepLineFromSegments(sf);
+  const path = Array.isArray(pf) ? splitPoints(pf) : sweepLineFromSegments(pf);
+  const ns = section.length, np = path.length;
+  const nv = ns * np, nt = 2 * (ns - 1) * (np - 1);
+  if (3 * (nv + nt) > MAX_SWEEP_DOUBLES) {
+    fail(`${ns} section points x ${np} path points make ${nv} vertices and ${nt} triangles: 3 x (vertices + triangles) = ${3 * (nv + nt)} numbers, more than the core's build buffer of ${MAX_SWEEP_DOUBLES}; use fewer or longer pieces`,
+      ...at, np >= ns ? 'path' : 'section');
+  }
+  const vertices: number[] = [];
+  for (const [z, yp] of path) for (const [x, ys] of section) vertices.push(x, yp + ys, z);
+  const triangles: number[] = [];
+  for (let j = 0; j + 1 < np; j++) {
+    for (let i = 0; i + 1 < ns; i++) {
+      // a and b along +x at path point j, d and c the same at j + 1: (a d c) and (a c b) face +y.
+      const a = j * ns + i, b = a + 1, d = a + ns, c = d + 1;
+      triangles.push(a, d, c, a, c, b);
+    }
+  }
+  // The top of each run of vertical pieces: the coping of a pipe's wall.
+  const lines: number[][] = [];
+  const [cx, cy, cz] = f.center;
+  for (let i = 0; i + 1 < ns; i++) {
+    if (section[i + 1][0] !== section[i][0]) continue;
+    let e = i + 1;
+    while (e + 1 < ns && section[e + 1][0] === section[i][0]) e++;
+    const top = section[e][1] > section[i][1] ? section[e] : section[i];
+    lines.push(path.flatMap(([z, yp]) => [cx + top[0], cy + yp + top[1], cz + z]));
+    i = e - 1;
+  }
+  return { vertices, triangles, lines };
+}
+
 const isUnit = (v: number[], tolerance = 1e-6) => Math.abs(Math.hypot(...v) - 1) <= tolerance;
 
 export function parseScene(file: string, text: string): SceneDef {
@@ -245,6 +359,7 @@ export function parseScene(file: string, text: string): SceneDef {
       };
     }
     const common: StaticCommon = { name: f.name, friction: f.friction, surface: f.surface, color: f.color ?? '#9aa4ad' };
+    if (f.shape === 'sweep') return { ...common, shape: 'mesh', center: f.center, ...sweptSection(f, fail, at) };
     if (f.shape === 'box') return { ...common, shape: f.shape, size: f.size, center: f.center };
     if (f.shape === 'plane') {
       if (!isUnit(f.normal)) fail('must be a unit vector', ...at, 'normal');
@@ -272,6 +387,7 @@ export function parseScene(file: string, text: string): SceneDef {
       axis,
       softErp: f.softErp ?? physics.contactErp,
       softCfm: f.softCfm ?? physics.contactCfm,
+      edge: f.edge && edgeModel(f.edge, axis, (problem, ...path) => fail(problem, 'contactMaterials', i, 'edge', ...path)),
     };
   });
   const pairs = new Set<string>();
@@ -368,4 +484,13 @@ export function checkSceneAgainstCharacter(file: string, scene: SceneDef, charac
     need(scene.water.axisTo, 'water.bodyAxis.to');
     scene.water.upperBody.forEach((n) => need(n, 'water.upperBody'));
   }
+}
+
+function edgeModel(e: NonNullable<Static<typeof ContactMaterial>['edge']>, axis: number[], fail: Fail): ContactMaterialDef['edge'] {
+  const up = e.up ?? [0, 1, 0];
+  if (!isUnit(up)) fail('must be a unit vector', 'up');
+  if (Math.abs(up[0] * axis[0] + up[1] * axis[1] + up[2] * axis[2]) > 1e-6) fail('must be at right angles to the material\'s axis', 'up');
+  const [from, to] = e.blend;
+  if (!(from >= 0 && to > from && to <= 90)) fail(`needs 0 <= from < to <= 90 degrees, got [${from}, ${to}]`, 'blend');
+  return { up, hold: e.hold, blendFrom: from * DEG, blendTo: to * DEG, catchSlip: e.catch.slip, catchAngle: e.catch.angle * DEG, catchMu: e.catch.friction };
 }

@@ -3,9 +3,9 @@
 // while the user orbits it. Poses are interpolated between the last two frames from the worker
 // with preallocated scratch objects: nothing is allocated per rendered frame.
 import {
-  ACESFilmicToneMapping, BackSide, BoxGeometry, BufferGeometry, CapsuleGeometry, Color, DirectionalLight, DoubleSide,
+  ACESFilmicToneMapping, BackSide, BoxGeometry, BufferGeometry, CapsuleGeometry, CatmullRomCurve3, Color, DirectionalLight, DoubleSide,
   Float32BufferAttribute, Fog, FogExp2, HemisphereLight, Mesh, MeshStandardMaterial, PCFShadowMap, PerspectiveCamera,
-  PlaneGeometry, Quaternion, Scene, ShaderMaterial, SphereGeometry, SRGBColorSpace, Vector3, WebGLRenderer,
+  PlaneGeometry, Quaternion, Scene, ShaderMaterial, SphereGeometry, SRGBColorSpace, TubeGeometry, Vector3, WebGLRenderer,
   type Material,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -22,6 +22,8 @@ const SKIN = '#e2b08c';
 const SUIT = '#d6453d';
 const SKY_TOP = '#5f9fd6';
 const SKY_HORIZON = '#dbe8f2';
+/** A pipe's coping (the lip of each wall). */
+const COPING = '#1d3f8f';
 
 /** Segments dressed in the swimsuit colour; the rest is skin. */
 const SUIT_BODIES = /pelvis|torso|trunk|chest|abdomen|hips/i;
@@ -186,6 +188,14 @@ export class SceneView {
         g.computeVertexNormals();
         mesh = new Mesh(g, mat);
         mesh.position.set(...s.center);
+        // A sweep's lines (a pipe's copings, world coordinates): dark blue tubes along the lips.
+        for (const [k, l] of (s.lines ?? []).entries()) {
+          const points = Array.from({ length: l.length / 3 }, (_, i) => new Vector3(l[3 * i], l[3 * i + 1], l[3 * i + 2]));
+          const tube = new TubeGeometry(new CatmullRomCurve3(points, false, 'centripetal'), 4 * points.length, 0.09, 6);
+          const coping = new Mesh(tube, new MeshStandardMaterial({ color: COPING, roughness: 0.5, metalness: 0 }));
+          coping.name = `coping:${s.name}:${k}`;
+          this.add(coping);
+        }
       } else {
         mesh = new Mesh(heightFieldGeometry(s.grid), mat);
         mesh.position.set(...s.center);
@@ -235,6 +245,7 @@ export class SceneView {
       mesh.castShadow = true;
       mesh.receiveShadow = true;
       mesh.position.set(...b.com);
+      mesh.quaternion.set(...b.quaternion);
       this.scene.add(mesh);
       return mesh;
     });

@@ -4,7 +4,7 @@
 import type { SceneBundle } from '../model/bundle';
 import type { ResolvedAction } from '../model/palette';
 import {
-  BLOWUP, CHANNEL_DRIVE, FRAME_FLOATS_PER_BODY, SIM_MAX_CHANNELS, JOINT, METRIC, RUN_END, SENSOR, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
+  BLOWUP, CHANNEL_DRIVE, EDGE, FRAME_FLOATS_PER_BODY, SIM_MAX_CHANNELS, JOINT, METRIC, RUN_END, SENSOR, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
   type AirtimeModule,
 } from './abi';
 
@@ -38,6 +38,20 @@ export interface TouchdownReading {
   impact: number;
 }
 
+/** What the edge model saw (SimCore.edge). */
+export interface EdgeReading {
+  /** Simulated time of the first caught edge; undefined while none has caught. */
+  caughtAt: number | undefined;
+  /** Which edge caught: +1 the edge on cross(axis, up) (a board's toe edge), -1 the other. */
+  caughtSide: number;
+  /** The edge angle this step, degrees, + when the +1 edge is the lower; 0 in the air. */
+  angleDeg: number;
+  /** The sideways slip speed at the contact, m/s, + toward the +1 edge. */
+  slip: number;
+  /** A caught edge is dug in this step. */
+  dug: boolean;
+}
+
 export class SimError extends Error {
   override name = 'SimError';
 }
@@ -55,6 +69,8 @@ export class SimCore {
   private readonly metricsView: Float64Array;
   private readonly blowUpView: Float64Array;
   private readonly sensorView: Float64Array;
+  private readonly edgeView: Float64Array;
+  private readonly hasEdge: boolean;
   private readonly snapshotView: Uint8Array;
   private readonly angleView: Float64Array;
   private readonly targetView: Float64Array;
@@ -78,6 +94,8 @@ export class SimCore {
     this.metricsView = new Float64Array(heap, m._sim_metrics_ptr(), METRIC.count);
     this.blowUpView = new Float64Array(heap, m._sim_blowup_ptr(), 3);
     this.sensorView = new Float64Array(heap, m._sim_sensor_ptr(), SENSOR.count);
+    this.edgeView = new Float64Array(heap, m._sim_edge_ptr(), EDGE.count);
+    this.hasEdge = bundle.scene.contactMaterials.some((c) => c.edge);
     this.snapshotView = new Uint8Array(heap, m._sim_snapshot_ptr(), m._sim_snapshot_size());
     this.angleView = new Float64Array(heap, m._sim_dof_angle_ptr(), this.dofCount);
     this.targetView = new Float64Array(heap, m._sim_dof_target_ptr(), this.dofCount);
@@ -110,7 +128,7 @@ export class SimCore {
       const s = b.shape;
       const dims = s.type === 'box' ? s.size : s.type === 'capsule' ? [s.radius, s.length, 0] : [s.radius, 0, 0];
       this.put([SHAPE[s.type], ...dims, b.mass, ...b.inertia, ...b.com, b.collides ? 1 : 0, b.drag.normal, b.drag.axial,
-        b.material ? materials.get(b.material)! : -1]);
+        b.material ? materials.get(b.material)! : -1, ...b.quaternion, b.sidecut ?? 0]);
       this.check(m._sim_add_body(), `body ${b.name}`);
     }
     for (const j of character.joints) {
@@ -139,6 +157,11 @@ export class SimCore {
     for (const c of scene.contactMaterials) {
       this.put([materials.get(c.material)!, surfaces.get(c.surface)!, c.along, c.across, ...c.axis, c.softErp, c.softCfm]);
       this.check(m._sim_add_contact_material(), `contact material ${c.material} on ${c.surface}`);
+      const e = c.edge;
+      if (e) {
+        this.put([materials.get(c.material)!, surfaces.get(c.surface)!, ...e.up, e.hold, e.blendFrom, e.blendTo, e.catchSlip, e.catchAngle, e.catchMu]);
+        this.check(m._sim_set_contact_edge(), `contact edge ${c.material} on ${c.surface}`);
+      }
     }
     if (scene.water) {
       const w = scene.water;
@@ -299,6 +322,21 @@ export class SimCore {
       otherContact: v[SENSOR.otherContact] === 1,
       windowClosed: v[SENSOR.windowClosed] === 1,
       impact: v[SENSOR.impact],
+    };
+  }
+
+  /** The edge model (a contact material's `edge`): the first caught edge, and this step's edge angle
+   *  and sideways slip; undefined when the scene has no edge model. Side +1 is the edge on
+   *  cross(axis, up): a board along +X with up +Y, the toe edge (+Z). */
+  edge(): EdgeReading | undefined {
+    if (!this.hasEdge) return undefined;
+    const v = this.edgeView;
+    return {
+      caughtAt: v[EDGE.catchTime] >= 0 ? v[EDGE.catchTime] : undefined,
+      caughtSide: v[EDGE.catchSide],
+      angleDeg: v[EDGE.angle] * RAD_TO_DEG,
+      slip: v[EDGE.slip],
+      dug: v[EDGE.dug] === 1,
     };
   }
 

@@ -1,7 +1,7 @@
 // Mirrors wasm/include/airtime_sim.h: constants and the module's exported functions.
 // tests/abi.test.ts checks these against the built module.
 
-export const SIM_ABI_VERSION = 4;
+export const SIM_ABI_VERSION = 5;
 export const SIM_IO_DOUBLES = 512;
 export const SIM_BUILD_DOUBLES = 65536;
 export const SIM_MAX_MATERIALS = 8;
@@ -20,6 +20,9 @@ export const RUN_END = { none: 0, submerged: 1, landed: 2 } as const;
 
 /** The touchdown sensor's outputs: sim_sensor_ptr()[...]. */
 export const SENSOR = { touchdownTime: 0, airtime: 1, axisError: 2, otherContact: 3, windowClosed: 4, impact: 5, count: 8 } as const;
+
+/** The edge model's readings: sim_edge_ptr() (SIM_EDGE_* in airtime_sim.h). */
+export const EDGE = { catchTime: 0, catchSide: 1, angle: 2, slip: 3, dug: 4, count: 6 } as const;
 
 /** Why stepping stopped: sim_blowup_ptr()[0]. */
 export const BLOWUP = { none: 0, notFinite: 1, speed: 2, spin: 3 } as const;
@@ -50,6 +53,8 @@ export interface AirtimeModule {
   _sim_add_joint(): number;
   _sim_add_static(): number;
   _sim_add_contact_material(): number;
+  _sim_set_contact_edge(): number;
+  _sim_edge_ptr(): number;
   _sim_set_water(): number;
   _sim_set_air(): number;
   _sim_set_balance_config(): number;

@@ -5,10 +5,11 @@ import type { SimCore } from '../sim/SimCore';
 import type { Take } from '../sim/Take';
 import { aerials } from './aerials';
 import { diving } from './diving';
+import { halfpipe } from './halfpipe';
 import { recordOfRun } from './record';
 import type { Sport, Verdict } from './sport';
 
-const SPORTS: Record<string, Sport<any>> = { [diving.id]: diving, [aerials.id]: aerials }; // eslint-disable-line @typescript-eslint/no-explicit-any
+const SPORTS: Record<string, Sport<any>> = { [diving.id]: diving, [aerials.id]: aerials, [halfpipe.id]: halfpipe }; // eslint-disable-line @typescript-eslint/no-explicit-any
 
 export const SPORT_IDS = Object.keys(SPORTS);
 

@@ -28,11 +28,16 @@ export const Body = Strict({
     axial: Range(0, 5, 'Drag coefficient along the long axis (default 0.2).'),
   }, { description: 'Water and air drag coefficients.' })),
   material: Type.Optional(Text(40, { description: 'What it is made of, for the scene\'s contact materials ("ski base", "clothing"); at most 8 per character.' })),
+  sidecut: Type.Optional(Positive('m: the radius of a board\'s or ski\'s edge arc; on edge, with a contact material\'s edge model, it carves a turn of radius sidecut × cos(edge angle).')),
+  rotation: Type.Optional(Strict({
+    axis: Vector3({ description: 'A unit axis (zero-pose frame).' }),
+    degrees: Range(-180, 180, 'The angle about it, by the right-hand rule.'),
+  }, { description: 'The body\'s orientation in the zero pose (default none: aligned with the world). A splayed leg, a foot turned on a binding. Its dof axes and shape are in its own, rotated frame.' })),
 });
 
 export const Dof = Strict({
   name: Text(200, { description: 'Poses name the dof "joint.dof", e.g. "hip_l.flex".' }),
-  axis: Vector3({ description: 'A signed body axis of the child: one of ±[1,0,0], ±[0,1,0], ±[0,0,1]; positive angles turn by the right-hand rule. No two dofs of a joint share an axis.' }),
+  axis: Vector3({ description: 'A signed body axis of the child (in its own frame, which is the world\'s in the zero pose unless the child has a rotation): one of ±[1,0,0], ±[0,1,0], ±[0,0,1]; positive angles turn by the right-hand rule from the zero pose. No two dofs of a joint share an axis.' }),
   range: Vector2({ description: '[lo, hi] in degrees, lo <= hi.' }),
   kp: Type.Number({ minimum: 0, description: 'N·m/rad, on that body axis of the child.' }),
   kd: Type.Number({ minimum: 0, description: 'N·m·s/rad.' }),
@@ -41,7 +46,7 @@ export const Dof = Strict({
 const jointCommon = {
   name: Text(200),
   parent: Text(200, { description: 'A body.' }),
-  child: Text(200, { description: 'A body; each body is the child of at most one joint.' }),
+  child: Text(200, { description: 'A body; each body is the child of at most one joint, but for fixed joints, which may share a child to close a loop.' }),
   anchor: Vector3({ description: 'The joint\'s centre in the zero pose (m).' }),
 };
 const servoJoint = <T extends 'ball' | 'universal' | 'hinge'>(type: T, n: number, what: string) =>
@@ -95,6 +100,7 @@ export const CharacterFile = Strict({
   ...header(CHARACTER_FORMAT, 1),
   name: Text(200),
   description: Description,
+  stance: Type.Optional(Type.Union([Type.Literal('regular'), Type.Literal('goofy')], { description: 'A rider on a board: regular leads with the left foot (the board\'s nose toward the character\'s left, +X), goofy with the right. Judges read it for frontside and backside, and which hand is the front one.' })),
   bodies: Type.Array(Body, { minItems: 1, maxItems: 24 }),
   joints: Type.Array(Joint, { maxItems: 24 }),
   balance: Type.Optional(Balance),
@@ -102,7 +108,7 @@ export const CharacterFile = Strict({
   grips: Type.Optional(Type.Array(Grip, { maxItems: 8 })),
 }, {
   title: 'Airtime character',
-  description: 'Rigid segments and the joints between them, given in the zero pose: upright, feet on y = 0, facing +Z, the character\'s left along +X, arms hanging (web/src/model/character.ts, parseCharacter). Rules JSON Schema cannot state, which parseCharacter also enforces: body names are unique and every reference names a body (or, for balance.ankles, a dof); a body is the child of at most one joint and never its own parent; a dof range\'s lo <= hi; a dof axis is a signed body axis and no two dofs of a joint share one; the moments of inertia satisfy the triangle inequality; at most 8 materials; grip names are unique and a grip joins two different bodies.',
+  description: 'Rigid segments and the joints between them, given in the zero pose: upright, feet on y = 0, facing +Z, the character\'s left along +X, arms hanging (web/src/model/character.ts, parseCharacter). Rules JSON Schema cannot state, which parseCharacter also enforces: body names are unique and every reference names a body (or, for balance.ankles, a dof); a body is the child of at most one joint (fixed joints may share a child, closing a loop: a board under two feet) and never its own parent; a dof range\'s lo <= hi; a dof axis is a signed body axis and no two dofs of a joint share one; the moments of inertia satisfy the triangle inequality; at most 8 materials; grip names are unique and a grip joins two different bodies.',
 });
 
 export type CharacterFile = Static<typeof CharacterFile>;

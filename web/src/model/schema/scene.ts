@@ -1,8 +1,8 @@
 // The scene file format (public/models/scenes/*.json): the physics settings, where the character
 // starts, the terrain it touches (statics: boxes, planes, height fields, swept profiles, triangle
-// meshes), contact materials between its body materials and the terrain's surfaces, the media
-// (water, air), the sensors and helpers inside the step (touchdown, stabilizer, run end), and what
-// only the eye sees (scenery, camera).
+// meshes, sections swept along a path), contact materials between its body materials and the
+// terrain's surfaces, the media (water, air), the sensors and helpers inside the step (touchdown,
+// stabilizer, run end), and what only the eye sees (scenery, camera).
 import { Type, type Static } from '@sinclair/typebox';
 import { Color, Description, header, NamePair, Positive, Range, Strict, Text, Vector2, Vector3, vector, type Vec3 } from './common';
 
@@ -100,7 +100,33 @@ export const MeshStatic = Strict({
   center: Type.Optional(Vector3({ description: 'Where the vertices\' origin goes (default [0, 0, 0]).' })),
 }, { description: 'A triangle mesh: any terrain, overhangs included.' });
 
-export const TerrainStatic = Type.Union([BoxStatic, PlaneStatic, HeightfieldStatic, ProfileStatic, MeshStatic]);
+/** A sweep's mesh goes through the core's build buffer (SIM_BUILD_DOUBLES): 3 doubles per vertex and 3 per triangle. */
+export const MAX_SWEEP_DOUBLES = 65536;
+
+export const SectionSegment = Type.Union([
+  Strict({ length: Positive('m along the section.'), slope: Range(-90, 90, 'deg, + up as x grows; 90 or -90: a vertical.') }),
+  Strict({ radius: Positive('m.'), to: Range(-90, 90, 'The slope (deg) at the arc\'s end; it starts at the slope before it.') }),
+], { description: 'A straight run or a circular arc (drawn in steps of at most 3 degrees, the vertices on the circle).' });
+
+export const SweepStatic = Strict({
+  shape: Type.Literal('sweep'),
+  ...staticCommon,
+  section: Type.Union([
+    Type.Array(Vector2({ description: '[x, y]' }), { minItems: 2, description: 'Points [x, y] with x never decreasing (equal x: a vertical), linear between them.' }),
+    Strict({
+      start: Vector2({ description: '[x, y] where the section starts (the left deck\'s outer edge).' }),
+      segments: Type.Array(SectionSegment, { minItems: 1 }),
+    }, { description: 'Drawn along +X: straights and arcs from a start point.' }),
+  ], { description: 'The cross-section in the X-Y plane, from the left deck over the left wall, the flat bottom and the right wall to the right deck; y is added to the path\'s height.' }),
+  path: Type.Union(ProfileStatic.properties.profile.anyOf, {
+    description: 'The line the section is swept along, as a profile: [z, y] with z increasing, z and y from center. Its arcs are drawn in steps of at most 3 degrees, its straights in pieces of at most 5 m.',
+  }),
+  center: Vector3(),
+}, {
+  description: 'A cross-section swept along a path (a pipe with walls), made into a triangle mesh: the vertex of section point (x, ys) at path point (z, yp) is (x, yp + ys, z) from center. Section points times path points must fit the core\'s build buffer: 3 x (vertices + triangles) at most 65536.',
+});
+
+export const TerrainStatic = Type.Union([BoxStatic, PlaneStatic, HeightfieldStatic, ProfileStatic, MeshStatic, SweepStatic]);
 
 export const ContactMaterial = Strict({
   material: Text(40, { description: 'A body material of the scene\'s character.' }),
@@ -112,6 +138,16 @@ export const ContactMaterial = Strict({
   axis: Type.Optional(Vector3({ description: 'Body frame, unit: the direction of "along" (default [0, 0, 1], a ski\'s length).' })),
   softErp: Type.Optional(Range(0, 1, 'The surface\'s give (default: the scene\'s contactErp).')),
   softCfm: Type.Optional(Range(0, 1, 'Default: the scene\'s contactCfm.')),
+  edge: Type.Optional(Strict({
+    up: Type.Optional(Vector3({ description: 'The base\'s normal, body frame, unit and across `axis` (default [0, 1, 0]).' })),
+    hold: Range(0, 20, 'Mu across once fully on edge: a lateral hold capped as the snow\'s shear strength caps it (a Coulomb mu of 1 cannot hold a carve).'),
+    blend: Vector2({ description: 'Edge angles (degrees) over which mu across rises smoothly from `friction.across` (flat: the board skids) to `hold`.' }),
+    catch: Strict({
+      slip: Range(0, 20, 'm/s of sideways slide toward the lowered edge (it leads and digs in)...'),
+      angle: Range(0, 45, '...with this much roll (degrees) onto it: the edge catches.'),
+      friction: Range(0, 20, 'Mu across while it catches: the board pivots on that edge and throws the rider.'),
+    }),
+  }, { description: 'The edge model (a board or ski on snow): flat skid, edged hold along the body\'s sidecut arc, and a caught edge.' })),
 }, { description: 'Friction and give between a body material and a surface.' });
 
 // --- Media, sensors, helpers inside the step ---------------------------------------------------
@@ -196,7 +232,7 @@ export const SceneFile = Strict({
   camera: Camera,
 }, {
   title: 'Airtime scene',
-  description: 'The physics settings, where the character starts, the terrain it touches, contact materials, water and air, the sensors, and what only the eye sees (web/src/model/scene.ts, parseScene). Rules JSON Schema cannot state, which parseScene and the scene loader also enforce: defaultPlacement names a placement; normals, axes, runs and water.outward are unit vectors (outward horizontal); a height field\'s rows are all of one length, at most 65536 samples; a profile\'s z increases; a mesh\'s triangle indices are in range and distinct; at most 16 surface names, and every contact material names a static\'s surface and a material of the character; each material and surface pair has one row; runEnd "submerged" needs water and "landed" the touchdown sensor; body names are the character\'s.',
+  description: 'The physics settings, where the character starts, the terrain it touches, contact materials, water and air, the sensors, and what only the eye sees (web/src/model/scene.ts, parseScene). Rules JSON Schema cannot state, which parseScene and the scene loader also enforce: defaultPlacement names a placement; normals, axes, runs and water.outward are unit vectors (outward horizontal); a height field\'s rows are all of one length, at most 65536 samples; a profile\'s z increases; a mesh\'s triangle indices are in range and distinct; a sweep\'s section never goes back in x, its path\'s z increases, and its mesh fits the core\'s build buffer; at most 16 surface names, and every contact material names a static\'s surface and a material of the character; each material and surface pair has one row; runEnd "submerged" needs water and "landed" the touchdown sensor; body names are the character\'s.',
 });
 
 export type SceneFile = Static<typeof SceneFile>;

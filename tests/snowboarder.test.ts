@@ -1,0 +1,134 @@
+// The snowboarder (characters/snowboarder.json) on snow: 34 dofs, a board welded under both feet in
+// a splayed, duck stance (bodies rotated in the zero pose), the half-pipe palette's crouch with its
+// balance; and a caught edge throwing the rider while the uphill edge holds.
+import { describe, expect, it } from 'vitest';
+import { parseCharacter, type CharacterDef } from '../web/src/model/character';
+import type { SceneBundle } from '../web/src/model/bundle';
+import { parsePalette, resolveAction } from '../web/src/model/palette';
+import { parseScene } from '../web/src/model/scene';
+import type { SimCore } from '../web/src/sim/SimCore';
+import { newCore, RAD, readModel } from './helpers';
+
+const character = (): CharacterDef => parseCharacter('characters/snowboarder.json', readModel('characters/snowboarder.json'));
+
+/** The snowboarder on a plane sloping down toward +Z (the way the rider faces at yaw 0, so the toe
+ *  edge is the downhill one), placed square to it, with the pipes' snow. */
+function slopeBundle(slopeDeg: number): SceneBundle {
+  const c = character();
+  const s = slopeDeg * RAD;
+  const scene = parseScene('slope scene', JSON.stringify({
+    format: 'airtime-scene', version: 1, id: 'slope', name: 'slope', sport: 'halfpipe', character: 'characters/snowboarder.json', palette: 'palettes/halfpipe.json',
+    physics: { dt: 0.002, gravity: -9.81, contactErp: 0.2, contactCfm: 1e-5, jointErp: 0.6, maxSpeed: 60, solverIterations: 20 },
+    duration: 4, placements: { start: { position: [0, 0.003, 0], yaw: 0, pitch: slopeDeg } }, defaultPlacement: 'start',
+    statics: [{ name: 'slope', shape: 'plane', normal: [0, Math.cos(s), Math.sin(s)], offset: 0, friction: 0.3, surface: 'snow' }],
+    contactMaterials: [
+      { material: 'board base', surface: 'snow', friction: { along: 0.04, across: 0.4 }, axis: [1, 0, 0], softErp: 0.2, softCfm: 1e-4,
+        edge: { hold: 3, blend: [5, 15], catch: { slip: 0.5, angle: 3, friction: 3 } } },
+      { material: 'clothing', surface: 'snow', friction: 0.3, softErp: 0.2, softCfm: 1e-4 },
+    ],
+    stabilizer: { body: 'pelvis', kp: 600, kd: 60, maxTorque: 150 },
+    camera: { follow: 'pelvis', offset: [0, 2, -5] },
+  }));
+  const palette = parsePalette('palettes/halfpipe.json', readModel('palettes/halfpipe.json'), c);
+  return { scene, character: c, palette };
+}
+
+function press(core: SimCore, action: string, x: number, y: number) {
+  const { palette, character: c } = core.bundle;
+  core.apply(resolveAction(palette.action(action)!, x, y, c));
+}
+
+function states(core: SimCore) {
+  const s = new Float64Array(core.bundle.character.bodies.length * 13);
+  core.readState(s);
+  return s;
+}
+
+function upOf(s: Float64Array, body: number): number[] {
+  const [x, y, z, w] = [s[body * 13 + 3], s[body * 13 + 4], s[body * 13 + 5], s[body * 13 + 6]];
+  return [2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)];
+}
+
+describe('the snowboarder', () => {
+  it('has the paper\'s 34 dofs: the diver\'s 32 and a third in each ankle, and a board under both feet', () => {
+    const c = character();
+    expect(c.dofs.length + 6).toBe(34);
+    expect(c.joints.find((j) => j.name === 'ankle_l')!.dofs.map((d) => d.name)).toEqual(['plantar', 'invert', 'rotate']);
+    expect(c.joints.filter((j) => j.child === 'board').map((j) => j.parent).sort()).toEqual(['foot_l', 'foot_r']);
+    expect(c.stance).toBe('regular');
+    // The stance: binding centres 0.50 m apart, the feet turned +15 / -15 degrees (a duck stance).
+    const anchor = (n: string) => c.joints.find((j) => j.name === n)!.anchor;
+    expect(anchor('binding_l')[0] - anchor('binding_r')[0]).toBeCloseTo(0.5, 6);
+    const foot = c.bodies.find((b) => b.name === 'foot_l')!;
+    expect(foot.quaternion.map((v) => Number(v.toFixed(6)))).toEqual([0, Number(Math.sin(7.5 * RAD).toFixed(6)), 0, Number(Math.cos(7.5 * RAD).toFixed(6))]);
+  });
+
+  it('stands still in its zero pose with every dof reading 0, the feet and board rigidly together', async () => {
+    const core = await newCore(slopeBundle(0));
+    const angles = new Float64Array(core.dofCount);
+    core.readDofs(angles);
+    expect(Math.max(...angles.map(Math.abs))).toBeLessThan(1e-9);
+    const c = core.bundle.character;
+    const [fl, fr, board] = ['foot_l', 'foot_r', 'board'].map((n) => c.bodyIndex(n));
+    const relative = (s: Float64Array) => [fl, fr].map((f) => [0, 1, 2].map((k) => s[f * 13 + k] - s[board * 13 + k]));
+    const before = relative(states(core));
+    press(core, 'crouch-left', 0.5, 0.5);
+    core.step(1000);
+    const s = states(core);
+    // Two seconds of crouching and balancing later the feet have not moved on the board (the welds
+    // are rigid, the loop through the legs closes), and the rider stands.
+    const after = relative(s);
+    for (let f = 0; f < 2; f++) for (let k = 0; k < 3; k++) expect(Math.abs(after[f][k] - before[f][k])).toBeLessThan(2e-3);
+    expect(upOf(s, c.bodyIndex('pelvis'))[1]).toBeGreaterThan(Math.cos(20 * RAD));
+    expect(core.touchingMask).toBe(1 << board);
+    core.readDofs(angles);
+    expect(angles[c.dofIndex('knee_l.flex')] / RAD).toBeGreaterThan(40);
+  });
+
+  // On a 25 degree slope, square to the fall line, toes downhill, the pelvis held up by the
+  // stabilizer: crouched, the rider stands on the uphill (heel) edge. Pointing the toes (plantar
+  // 45 degrees) rolls the board flat, where its mu across (0.4) is less than tan 25 (0.47), so it
+  // side-slips, and on over onto its downhill edge, the one that leads the slide: it catches, pins
+  // the board and throws the rider down the hill. Toes up (-20) keeps the uphill edge in: it holds.
+  async function sideslip(plantarDeg: number) {
+    const core = await newCore(slopeBundle(25));
+    core.setStabilizer(true);
+    press(core, 'crouch-left', 0.5, 0.5);
+    core.step(400);
+    const c0 = core.bundle.character;
+    const targets = new Float64Array(core.dofCount).fill(NaN);
+    targets[c0.dofIndex('ankle_l.plantar')] = targets[c0.dofIndex('ankle_r.plantar')] = plantarDeg * RAD;
+    core.apply({ duration: 0.2, targets, balance: { enabled: false, forward: 0, lateral: 0 } });
+    const c = core.bundle.character;
+    const board = c.bodyIndex('board');
+    const z0 = states(core)[board * 13 + 2];
+    let lowestUp = 1;
+    let others = 0;
+    for (let k = 0; k < 1000; k++) {
+      core.step(1);
+      others |= core.touchingMask & ~(1 << board);
+      lowestUp = Math.min(lowestUp, upOf(states(core), c.bodyIndex('torso'))[1]);
+    }
+    // A fall: the torso pitched past 50 degrees and a body other than the board on the snow.
+    const fell = lowestUp < Math.cos(50 * RAD) && others !== 0;
+    return { core, fell, others, slide: states(core)[board * 13 + 2] - z0 };
+  }
+
+  it('catches its downhill edge when the toes roll it over in a side-slip, and falls', async () => {
+    const { core, fell, others } = await sideslip(45);
+    const e = core.edge()!;
+    expect(e.caughtAt).toBeGreaterThan(0);
+    expect(e.caughtSide).toBe(1); // the toe edge (+Z on the board)
+    expect(fell).toBe(true);
+    expect(others).not.toBe(0);
+  });
+
+  it('holds on its uphill edge with the toes up, and stays up', async () => {
+    const { core, fell, others, slide } = await sideslip(-20);
+    expect(core.edge()!.caughtAt).toBeUndefined();
+    expect(Math.abs(slide)).toBeLessThan(0.05);
+    expect(fell).toBe(false);
+    expect(others).toBe(0);
+    expect(core.edge()!.angleDeg).toBeLessThan(-5); // the heel edge is the lower
+  });
+});
