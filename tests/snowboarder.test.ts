@@ -7,7 +7,11 @@ import type { SceneBundle } from '../web/src/model/bundle';
 import { parsePalette, resolveAction } from '../web/src/model/palette';
 import { parseScene } from '../web/src/model/scene';
 import type { SimCore } from '../web/src/sim/SimCore';
-import { newCore, RAD, readModel } from './helpers';
+import { loadSceneBundle } from '../web/src/model/bundle';
+import { nodeReader } from '../web/src/model/nodeReader';
+import { loadMotion, newCore, RAD, readModel } from './helpers';
+import { MotionPlayer } from '../web/src/sim/MotionPlayer';
+import { runMotion } from '../web/src/sim/runMotion';
 
 const character = (): CharacterDef => parseCharacter('characters/snowboarder.json', readModel('characters/snowboarder.json'));
 
@@ -130,5 +134,34 @@ describe('the snowboarder', () => {
     expect(fell).toBe(false);
     expect(others).toBe(0);
     expect(core.edge()!.angleDeg).toBeLessThan(-5); // the heel edge is the lower
+  });
+});
+
+describe('the half-pipe run, bit for bit', () => {
+  // The edge model's state (a dug-in edge, the first catch) is part of the snapshot: a run from a
+  // restored snapshot, or after a reset, gives the same bits as the first.
+  it('rides the bench run to the same hash after a reset and from a restored snapshot', async () => {
+    const bundle = await loadSceneBundle(nodeReader, 'halfpipe-18ft');
+    const motion = loadMotion('bench/halfpipe-ride.json');
+    const core = await newCore(bundle);
+    const first = runMotion(core, motion).stateHash;
+    expect(runMotion(core, motion).stateHash).toBe(first);
+    const fresh = await newCore(bundle);
+    expect(runMotion(fresh, motion).stateHash).toBe(first);
+    // Half way, then restored: the second half again.
+    const half = await newCore(bundle);
+    const player = new MotionPlayer(half);
+    player.start(motion.events);
+    const halfSteps = Math.round(motion.duration! / 2 / half.dt);
+    player.advance(halfSteps);
+    const snap = half.saveSnapshot();
+    player.advance(halfSteps);
+    const end = half.stateHash();
+    expect(end).toBe(first);
+    half.loadSnapshot(snap);
+    player.resume(motion.events);
+    player.advance(halfSteps);
+    expect(half.stateHash()).toBe(end);
+    expect(half.edge()!.caughtAt).toBe(core.edge()!.caughtAt);
   });
 });

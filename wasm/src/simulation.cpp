@@ -56,14 +56,16 @@ void quatToMatrix(Quat q, double m[3][3]) {
   m[2][0] = 2 * (xz - wy);     m[2][1] = 2 * (yz + wx);     m[2][2] = 1 - 2 * (xx + yy);
 }
 
+// Bounded: a layout that outgrows the buffer sized at finalize stops writing (and the caller,
+// seeing `at` past the end, reports it) instead of corrupting the heap.
 template <typename T>
 void put(std::vector<unsigned char>& buf, size_t& at, const T& value) {
-  std::memcpy(buf.data() + at, &value, sizeof(T));
+  if (at + sizeof(T) <= buf.size()) std::memcpy(buf.data() + at, &value, sizeof(T));
   at += sizeof(T);
 }
 template <typename T>
 void take(const std::vector<unsigned char>& buf, size_t& at, T& value) {
-  std::memcpy(&value, buf.data() + at, sizeof(T));
+  if (at + sizeof(T) <= buf.size()) std::memcpy(&value, buf.data() + at, sizeof(T));
   at += sizeof(T);
 }
 
@@ -702,7 +704,7 @@ int Simulation::finalize() {
   const size_t size = 4 * sizeof(uint32_t) + bodies_.size() * 25 * sizeof(double) +
                       dofs_.size() * 5 * sizeof(double) + grips_.size() * sizeof(GripState) +
                       sizeof(ControllerState) + (touchdown_.enabled ? sizeof(TouchdownState) : 0) +
-                      (drives_.empty() ? 0 : sizeof(channels_));
+                      (drives_.empty() ? 0 : sizeof(channels_)) + (anyEdge_ ? sizeof(EdgeState) : 0);
   snapshot_.assign(size, 0);
   finalized_ = true;
   io[0] = 0; io[1] = 0; io[2] = 0; io[3] = 0;
@@ -1426,6 +1428,7 @@ int Simulation::saveSnapshot() {
   put(snapshot_, at, static_cast<uint32_t>(dofs_.size()));
   put(snapshot_, at, static_cast<uint32_t>(dRandGetSeed()));
   transferState<false>(at);
+  if (at != snapshot_.size()) return fail("the snapshot layout does not match its size (a core bug)");
   return 0;
 }
 
@@ -1440,6 +1443,7 @@ int Simulation::loadSnapshot() {
   if (magic != kSnapshotMagic || nb != bodies_.size() || nd != dofs_.size())
     return fail("the snapshot does not belong to this scene");
   transferState<true>(at);
+  if (at != snapshot_.size()) return fail("the snapshot layout does not match its size (a core bug)");
   applyChannels();
   for (size_t i = 0; i < grips_.size(); ++i) engageGrip(static_cast<int>(i), gripState_[i].engaged != 0);
   for (Body& b : bodies_) {
