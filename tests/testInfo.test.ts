@@ -7,7 +7,7 @@ import { TAKE } from './appHarness';
 
 const view = (): InspectableView => ({
   segments: [{ userData: { segment: 'pelvis' } }, { userData: { segment: 'torso' } }],
-  scene: { children: [{ userData: { segment: 'pelvis' } }, { userData: {} }, { userData: { segment: 'torso' } }] },
+  scene: { children: [{ name: 'segment:pelvis', userData: { segment: 'pelvis' } }, { name: 'ground', userData: {} }, { name: 'segment:torso', userData: { segment: 'torso' } }] },
   canvas: { getBoundingClientRect: () => ({ left: 100, top: 50 }) },
   framesRendered: 7,
   ghostVisible: true,
@@ -48,8 +48,8 @@ describe('test hook', () => {
     expect(t.project('torso')).toEqual({ x: 110, y: 70, visible: true });
     expect(t.projectGhost('torso')).toEqual({ x: 113, y: 75, visible: false });
     expect(t.project('tail')).toBeNull();
-    expect([t.segmentCount, t.framesRendered, t.ghostVisible, t.segmentNames()]).toEqual([2, 7, true, ['pelvis', 'torso']]);
+    expect([t.segmentCount, t.framesRendered, t.ghostVisible, t.segmentNames(), t.sceneObjectNames]).toEqual([2, 7, true, ['pelvis', 'torso'], ['segment:pelvis', 'ground', 'segment:torso']]);
     const none = testInfo({ state: new AppState(), frames: { time: 0, received: 0 }, pool: { size: 1 }, view: null });
-    expect([none.project('torso'), none.segmentCount, none.framesRendered, none.ghostVisible]).toEqual([null, 0, 0, false]);
+    expect([none.project('torso'), none.segmentCount, none.framesRendered, none.ghostVisible, none.sceneObjectNames]).toEqual([null, 0, 0, false, []]);
   });
 });

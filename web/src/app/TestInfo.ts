@@ -38,6 +38,8 @@ export interface TestInfo {
   /** Edits sent to the worker whose resimulated take has not come back yet. */
   readonly busy: boolean;
   segmentNames(): string[];
+  /** The names of the 3D scene's top-level objects (segments, terrain, copings...). */
+  readonly sceneObjectNames: string[];
   /** A body's on-screen centre in page CSS pixels (null without a 3D view). */
   project(bodyName: string): { x: number; y: number; visible: boolean } | null;
   projectGhost(bodyName: string): { x: number; y: number; visible: boolean } | null;
@@ -46,7 +48,7 @@ export interface TestInfo {
 /** What the test hook reads of the 3D view (SceneView). */
 export interface InspectableView {
   readonly segments: readonly { userData: Record<string, unknown> }[];
-  readonly scene: { readonly children: readonly { userData: Record<string, unknown> }[] };
+  readonly scene: { readonly children: readonly { name: string; userData: Record<string, unknown> }[] };
   readonly canvas: { getBoundingClientRect(): { left: number; top: number } };
   readonly framesRendered: number;
   readonly ghostVisible: boolean;
@@ -98,6 +100,7 @@ export function testInfo({ state: s, frames, pool, view: v }: TestSources): Test
     get poolSize() { return pool.size; },
     get busy() { return s.takeHash === null && s.modes.retime === null; },
     segmentNames: () => v?.segments.map((seg) => String(seg.userData.segment)) ?? [],
+    get sceneObjectNames() { return v ? v.scene.children.map((c) => c.name) : []; },
     project: (name: string) => proj(false, name),
     projectGhost: (name: string) => proj(true, name),
   });

@@ -27,6 +27,9 @@ const COPING = '#1d3f8f';
 
 /** Segments dressed in the swimsuit colour; the rest is skin. */
 const SUIT_BODIES = /pelvis|torso|trunk|chest|abdomen|hips/i;
+/** Equipment (a ski, a board: a body with a sidecut, or made of a "... base") in its own colour. */
+const EQUIPMENT = '#263a5e';
+const isEquipment = (b: { sidecut?: number; material?: string }) => b.sidecut !== undefined || /\bbase\b/.test(b.material ?? '');
 
 export interface ScreenPoint {
   x: number;
@@ -238,8 +241,9 @@ export class SceneView {
 
     const skin = new MeshStandardMaterial({ color: SKIN, roughness: 0.55, metalness: 0 });
     const suit = new MeshStandardMaterial({ color: SUIT, roughness: 0.45, metalness: 0.02 });
+    const gear = new MeshStandardMaterial({ color: EQUIPMENT, roughness: 0.35, metalness: 0.1 });
     this.segments = character.bodies.map((b) => {
-      const mesh = new Mesh(segmentGeometry(b), SUIT_BODIES.test(b.name) ? suit : skin);
+      const mesh = new Mesh(segmentGeometry(b), isEquipment(b) ? gear : SUIT_BODIES.test(b.name) ? suit : skin);
       mesh.name = `segment:${b.name}`;
       mesh.userData.segment = b.name;
       mesh.castShadow = true;

@@ -1,0 +1,41 @@
+// Half-pipe snowboarding in the page: choose the 18 ft pipe, see the snowboarder on its board, the
+// pipe's lips and the 6 buttons of Table 3; author a run with the palette and see the page's take
+// match the CLI's replay of the same events, with the half-pipe judge's note.
+import { expect, test } from '@playwright/test';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { cliSim, info, openApp, takeHash } from './helpers';
+
+test('choosing the half-pipe shows the rider on a board, the lips and the 6 buttons of Table 3', async ({ page }) => {
+  await openApp(page);
+  await page.locator('#scene-select').selectOption('halfpipe-18ft');
+  await expect(page.locator('#scene-name')).toHaveText('Half-pipe 18 ft');
+  await expect(page.locator('#entry-cost')).toBeHidden();
+  await expect(page.locator('.pbutton')).toHaveCount(6);
+  for (const a of ['crouch-left', 'crouch-right', 'grab-front', 'grab-back', 'takeoff', 'landing'])
+    await expect(page.locator(`.pbutton[data-action="${a}"]`)).toBeVisible();
+  await expect.poll(async () => (await info(page)).segmentCount, { timeout: 20_000 }).toBe(14);
+  const names = await page.evaluate(() => window.__airtime!.sceneObjectNames);
+  expect(names.filter((n: string) => n.startsWith('coping:'))).toHaveLength(2);
+  expect(await page.evaluate(() => window.__airtime!.segmentNames())).toContain('board');
+});
+
+test('a run authored with the palette: the page\'s take is the CLI\'s, and the judge says there was no hit', async ({ page }) => {
+  test.setTimeout(180_000);
+  await openApp(page);
+  await page.locator('#scene-select').selectOption('halfpipe-18ft');
+  await expect(page.locator('.pbutton')).toHaveCount(6);
+  const face = (await page.locator('.pbutton[data-action="crouch-left"] .pbutton-face').boundingBox())!;
+  await page.mouse.click(face.x + 0.5 * face.width, face.y + 0.5 * face.height);
+  await expect.poll(() => takeHash(page), { timeout: 90_000 }).not.toBeNull();
+  const { events } = await info(page);
+  expect(events.map((e) => e.action)).toEqual(['crouch-left']);
+  const dir = mkdtempSync(join(tmpdir(), 'airtime-hp-'));
+  const file = join(dir, 'ride.json');
+  writeFileSync(file, JSON.stringify({ format: 'airtime-motion', version: 1, scene: 'halfpipe-18ft', name: 'ride', events }));
+  expect(await takeHash(page)).toBe(cliSim(file).stateHash);
+  // Riding straight down the middle never leaves the snow off a wall: the judge's note says so.
+  await expect(page.locator('#judge-verdict')).toContainText('no hit');
+  expect((await info(page)).lastError).toBeNull();
+});
