@@ -1,6 +1,6 @@
 // Half-pipe snowboarding in the page: choose the 18 ft pipe, see the snowboarder on its board, the
 // pipe's lips and the 6 buttons of Table 3; author a run with the palette and see the page's take
-// match the CLI's replay of the same events, with the half-pipe judge's note.
+// match the CLI's replay of the same events, its edge track in the snow, and the judge's note.
 import { expect, test } from '@playwright/test';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -35,6 +35,8 @@ test('a run authored with the palette: the page\'s take is the CLI\'s, and the j
   const file = join(dir, 'ride.json');
   writeFileSync(file, JSON.stringify({ format: 'airtime-motion', version: 1, scene: 'halfpipe-18ft', name: 'ride', events }));
   expect(await takeHash(page)).toBe(cliSim(file).stateHash);
+  // The board's edge leaves its track in the snow: a 14 s ride on the snow, a segment every 10 ms.
+  await expect.poll(() => page.evaluate(() => window.__airtime!.trackSegments)).toBeGreaterThan(1000);
   // Riding straight down the middle never leaves the snow off a wall: the judge's note says so.
   await expect(page.locator('#judge-verdict')).toContainText('no hit');
   expect((await info(page)).lastError).toBeNull();

@@ -24,6 +24,7 @@ export class RecordingDisplay implements Display {
   marked = -1;
   takeName = '';
   takeEnd = 0;
+  tracks: Float32Array[] = [];
   duration = 0;
   speed = 1;
   get lastSaid(): string | undefined {
@@ -47,6 +48,7 @@ export class RecordingDisplay implements Display {
   showMotionChoice(choice: string): void { this.log('showMotionChoice'); this.motionChoice = choice; }
   setDuration(seconds: number): void { this.log('setDuration'); this.duration = seconds; }
   setTakeEnd(seconds: number): void { this.log('setTakeEnd'); this.takeEnd = seconds; }
+  showTracks(tracks: Float32Array[]): void { this.log('showTracks'); this.tracks = tracks; }
   clearCurve(): void { this.log('clearCurve'); }
 }
 
@@ -109,7 +111,7 @@ export function harness(bundle?: SceneBundle): Harness {
     ready: (events = TAKE, durationSteps = 2500) => router.route({ op: 'ready', protocol: 1, sceneId: 'platform-5m', bodyCount: 13, dt: DT, durationSteps, events }),
     resimulated: (stateHash = 'feedfacefeedface') => {
       const m = sim.last('setEvents')!;
-      router.route({ op: 'take', rev: m.rev, events: m.events, steps: 2500, stateHash, blownUp: false, metrics: { cost: 0.5, submerged: 2.1 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: m.ghost ? 2500 : 0 });
+      router.route({ op: 'take', rev: m.rev, events: m.events, steps: 2500, stateHash, blownUp: false, metrics: { cost: 0.5, submerged: 2.1 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: m.ghost ? 2500 : 0, tracks: [] });
     },
   };
   return h;

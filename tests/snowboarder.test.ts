@@ -95,7 +95,12 @@ describe('the snowboarder', () => {
   // side-slips, and on over onto its downhill edge, the one that leads the slide: it catches, pins
   // the board and throws the rider down the hill. Toes up (-20) keeps the uphill edge in: it holds.
   async function sideslip(plantarDeg: number) {
-    const core = await newCore(slopeBundle(25));
+    // Standing still across a steep slope, a rider stands plumb over the uphill edge: here the
+    // balance controller measures in the ground's plane (the shipped rider's measures in the
+    // board's, for the pipe, where it rides perpendicular to the snow).
+    const bundle = slopeBundle(25);
+    bundle.character.balance = { ...bundle.character.balance!, plane: 'ground' };
+    const core = await newCore(bundle);
     core.setStabilizer(true);
     press(core, 'crouch-left', 0.5, 0.5);
     core.step(400);

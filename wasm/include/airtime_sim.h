@@ -146,7 +146,9 @@ int sim_set_water(void);
 int sim_set_air(void);
 // io: [0] ankle-pitch dof left, [1] ankle-pitch dof right, [2] kp (rad per m of CoM error),
 //     [3] kd (rad per m/s), [4] max offset (rad), [5] heading body, [6] support body left,
-//     [7] support body right.
+//     [7] support body right, [8] 1: "forward" is the heading body's +Z as it stands (a board's
+//     toe direction, so the centre of mass is held over the board in the board's plane, as the
+//     paper's rider on a board does), 0: flattened onto the ground.
 int sim_set_balance_config(void);
 // A touchdown sensor, computed inside the step: after at least `min air` seconds with nothing of
 // the character touching the surroundings, the first step in which a landing body touches records

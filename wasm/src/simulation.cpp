@@ -510,6 +510,7 @@ int Simulation::setBalanceConfig() {
   c.headingBody = static_cast<int>(io[5]);
   c.supportL = static_cast<int>(io[6]);
   c.supportR = static_cast<int>(io[7]);
+  c.inHeadingPlane = io[8] != 0;
   const int nd = static_cast<int>(dofs_.size()), nb = static_cast<int>(bodies_.size());
   if (c.ankleDofL < 0 || c.ankleDofL >= nd || c.ankleDofR < 0 || c.ankleDofR >= nd)
     return fail("balance ankle dof out of range");
@@ -886,9 +887,9 @@ void Simulation::jointAngles(const Joint& j, double* out) const {
 double Simulation::balanceOffset() {
   if (!ctl_.balanceEnabled) return 0;
   const BalanceConfig& c = balance_;
-  // Heading: the heading body's forward (+Z) axis, flattened onto the ground.
+  // Heading: the heading body's forward (+Z) axis, flattened onto the ground (or in its own plane).
   Vec3 fwd = rotate(bodyQuat(c.headingBody), {0, 0, 1});
-  fwd.y = 0;
+  if (!c.inHeadingPlane) fwd.y = 0;
   const double len = length(fwd);
   if (len < 1e-6) return 0;
   fwd = fwd * (1.0 / len);

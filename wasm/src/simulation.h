@@ -138,6 +138,9 @@ struct BalanceConfig {
   int ankleDofL = -1, ankleDofR = -1;
   double kp = 0, kd = 0, maxOffset = 0;
   int headingBody = 0, supportL = -1, supportR = -1;
+  // Forward is the heading body's +Z flattened onto the ground (a standing body), or as it stands
+  // (a board: the centre of mass is then held over the board in its own plane, on a pipe's wall too).
+  bool inHeadingPlane = false;
 };
 
 // Everything a snapshot holds beyond ODE's bodies.

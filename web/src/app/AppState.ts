@@ -123,6 +123,8 @@ export interface Display {
   setDuration(seconds: number, dt: number): void;
   /** How far the take is simulated. */
   setTakeEnd(seconds: number): void;
+  /** The take's tracks in the snow (polylines, flat x y z). */
+  showTracks(tracks: Float32Array[]): void;
   /** Removes an optimization's cost curve from the timeline. */
   clearCurve(): void;
 }

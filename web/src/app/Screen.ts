@@ -97,6 +97,10 @@ export class Screen implements Display {
     this.timeline.setTakeEnd(seconds);
   }
 
+  showTracks(tracks: Float32Array[]): void {
+    this.view()?.setTracks(tracks);
+  }
+
   clearCurve(): void {
     this.timeline.setCurve(null);
   }

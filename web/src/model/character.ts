@@ -43,6 +43,8 @@ export interface BalanceDef {
   kd: number;
   /** Radians (the file's degrees). */
   maxOffset: number;
+  /** Where "forward" lies: flattened onto the ground, or in the heading body's own plane. */
+  plane: 'ground' | 'heading';
 }
 
 /** Contact between segments that no joint connects. */
@@ -153,6 +155,7 @@ export function parseCharacter(file: string, text: string): CharacterDef {
       kp: bf.kp,
       kd: bf.kd,
       maxOffset: bf.maxOffset * DEG,
+      plane: bf.plane ?? 'ground',
     };
   }
 

@@ -5,7 +5,7 @@
 import {
   ACESFilmicToneMapping, BackSide, BoxGeometry, BufferGeometry, CapsuleGeometry, CatmullRomCurve3, Color, DirectionalLight, DoubleSide,
   Float32BufferAttribute, Fog, FogExp2, HemisphereLight, Mesh, MeshStandardMaterial, PCFShadowMap, PerspectiveCamera,
-  PlaneGeometry, Quaternion, Scene, ShaderMaterial, SphereGeometry, SRGBColorSpace, TubeGeometry, Vector3, WebGLRenderer,
+  LineBasicMaterial, LineSegments, PlaneGeometry, Quaternion, Scene, ShaderMaterial, SphereGeometry, SRGBColorSpace, TubeGeometry, Vector3, WebGLRenderer,
   type Material,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -24,6 +24,10 @@ const SKY_TOP = '#5f9fd6';
 const SKY_HORIZON = '#dbe8f2';
 /** A pipe's coping (the lip of each wall). */
 const COPING = '#1d3f8f';
+/** Edge tracks in the snow. */
+const TRACK = '#7d93ad';
+/** Tracks sit this far above the surface, out of its depth fight. */
+const TRACK_LIFT = 0.012;
 
 /** Segments dressed in the swimsuit colour; the rest is skin. */
 const SUIT_BODIES = /pelvis|torso|trunk|chest|abdomen|hips/i;
@@ -57,6 +61,8 @@ export class SceneView {
   framesRendered = 0;
 
   private world: (Mesh | HemisphereLight | DirectionalLight)[] = [];
+  /** The take's tracks in the snow (setTracks): one object, rebuilt once per take. */
+  private readonly tracks = new LineSegments(new BufferGeometry(), new LineBasicMaterial({ color: TRACK, transparent: true, opacity: 0.55 }));
   private sun = new DirectionalLight('#fff3df', 2.4);
   private hemi = new HemisphereLight('#dcecff', '#6d604f', 1.1);
   private followIndex = 0;
@@ -171,6 +177,7 @@ export class SceneView {
       m.geometry.dispose();
     }
     this.world = [];
+    this.setTracks([]);
     const { scene, character } = bundle;
 
     for (const s of scene.statics) {
@@ -271,6 +278,28 @@ export class SceneView {
     this.camera.fov = scene.camera.fov;
     this.camera.updateProjectionMatrix();
     this.placed = false;
+    this.markDirty();
+  }
+
+  /** The take's tracks: polylines (flat x y z) drawn as segments just above the snow. */
+  setTracks(lines: Float32Array[]): void {
+    if (!this.tracks.parent) {
+      this.tracks.name = 'tracks';
+      this.scene.add(this.tracks);
+    }
+    let n = 0;
+    for (const l of lines) n += Math.max(0, l.length / 3 - 1);
+    const pos = new Float32Array(n * 6);
+    let at = 0;
+    for (const l of lines)
+      for (let i = 3; i < l.length; i += 3) {
+        pos.set([l[i - 3], l[i - 2] + TRACK_LIFT, l[i - 1], l[i], l[i + 1] + TRACK_LIFT, l[i + 2]], at);
+        at += 6;
+      }
+    this.tracks.geometry.dispose();
+    this.tracks.geometry = new BufferGeometry();
+    this.tracks.geometry.setAttribute('position', new Float32BufferAttribute(pos, 3));
+    this.tracks.userData.segments = n;
     this.markDirty();
   }
 

@@ -188,7 +188,7 @@ export class SimCore {
     if (character.balance) {
       const b = character.balance;
       this.put([character.dofIndex(b.ankles[0]), character.dofIndex(b.ankles[1]), b.kp, b.kd, b.maxOffset,
-        character.bodyIndex(b.heading), character.bodyIndex(b.support[0]), character.bodyIndex(b.support[1])]);
+        character.bodyIndex(b.heading), character.bodyIndex(b.support[0]), character.bodyIndex(b.support[1]), b.plane === 'heading' ? 1 : 0]);
       this.check(m._sim_set_balance_config(), 'balance');
     }
     if (character.selfCollision) {

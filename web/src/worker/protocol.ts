@@ -156,6 +156,8 @@ export interface TakeMsg {
   wallMs: number;
   /** Steps of the ghost take (0: no ghost). */
   ghostSteps: number;
+  /** The tracks edged bodies (a board) left in the snow: polylines, flat x y z (analysis/edgeTracks.ts). */
+  tracks: Float32Array[];
 }
 
 export type FrameCause = 'step' | 'load' | 'seek' | 'take' | 'retime';

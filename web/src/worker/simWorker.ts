@@ -8,6 +8,7 @@
 //
 // Invariant: the core is at the take's last simulated step (core.stepCount === take.length); the
 // playhead is at or before it. Poses before the end come from the take's recorded frames.
+import { edgeTracks } from '../analysis/edgeTracks';
 import { loadSceneBundle, type ModelReader } from '../model/bundle';
 import { ModelError } from '../model/check';
 import { checkMotionActions, type Motion, type MotionEvent } from '../model/motion';
@@ -181,7 +182,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     post({
       op: 'take', rev, events: copyEvents(take.eventList), steps: take.length, stateHash: r.stateHash,
       blownUp: r.blownUp, error: r.error, metrics: core.entryMetrics(), verdict: judge(),
-      resumedFrom: r.resumedFrom, wallMs, ghostSteps: ghost ? ghostSteps : 0,
+      resumedFrom: r.resumedFrom, wallMs, ghostSteps: ghost ? ghostSteps : 0, tracks: edgeTracks(core.bundle, take.record()),
     });
   };
 

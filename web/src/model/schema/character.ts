@@ -76,6 +76,7 @@ export const Balance = Strict({
   kp: Type.Number({ description: 'rad per m of centre-of-mass error.' }),
   kd: Type.Number({ description: 'rad per m/s.' }),
   maxOffset: Range(0, 90, 'deg, the largest ankle correction.'),
+  plane: Type.Optional(Type.Union([Type.Literal('ground'), Type.Literal('heading')], { description: '"ground" (default): forward is the heading body\'s +Z flattened onto the ground. "heading": as it stands, so the centre of mass is held over the heading body (a board) in its own plane, as the paper\'s rider on a board does, on a wall too.' })),
 }, { description: 'The balance controller of stand and crouch actions.' });
 
 export const SelfCollision = Strict({
