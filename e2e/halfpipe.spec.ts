@@ -35,8 +35,22 @@ test('a run authored with the palette: the page\'s take is the CLI\'s, and the j
   const file = join(dir, 'ride.json');
   writeFileSync(file, JSON.stringify({ format: 'airtime-motion', version: 1, scene: 'halfpipe-18ft', name: 'ride', events }));
   expect(await takeHash(page)).toBe(cliSim(file).stateHash);
-  // The board's edge leaves its track in the snow: a 14 s ride on the snow, a segment every 10 ms.
+  // The board's edge leaves its track in the snow: a 14 s ride on the snow, a segment every 10 ms,
+  // drawn as far as the playhead has come (none at the start, all of it at the end).
   await expect.poll(() => page.evaluate(() => window.__airtime!.trackSegments)).toBeGreaterThan(1000);
+  const total = await page.evaluate(() => window.__airtime!.trackSegments);
+  const svg = (await page.locator('.timeline-svg').boundingBox())!;
+  const scrub = async (t: number) => {
+    await page.mouse.click(svg.x + 14 + (t / 14) * (svg.width - 28), svg.y + 90);
+    await expect.poll(async () => Math.abs((await info(page)).time - t), { timeout: 20_000 }).toBeLessThan(0.05);
+  };
+  const shown = () => page.evaluate(() => window.__airtime!.trackSegmentsShown);
+  // One second in: under 100 segments of 10 ms (the board lands on the deck from 5 cm first).
+  await scrub(1);
+  await expect.poll(shown).toBeGreaterThan(75);
+  expect(await shown()).toBeLessThan(106);
+  await scrub(14);
+  await expect.poll(shown).toBe(total);
   // Riding straight down the middle never leaves the snow off a wall: the judge's note says so.
   await expect(page.locator('#judge-verdict')).toContainText('no hit');
   expect((await info(page)).lastError).toBeNull();

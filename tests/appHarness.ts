@@ -1,5 +1,6 @@
 // The app's DOM-free parts wired as App.ts wires them, against a recording Display and a fake
 // worker port: what the page would show and what it would send the worker, without a browser.
+import type { EdgeTrack } from '../web/src/analysis/edgeTracks';
 import type { SceneBundle } from '../web/src/model/bundle';
 import type { MotionEvent } from '../web/src/model/motion';
 import { AppState, type Display, type SimPort } from '../web/src/app/AppState';
@@ -24,7 +25,7 @@ export class RecordingDisplay implements Display {
   marked = -1;
   takeName = '';
   takeEnd = 0;
-  tracks: Float32Array[] = [];
+  tracks: EdgeTrack[] = [];
   duration = 0;
   speed = 1;
   get lastSaid(): string | undefined {
@@ -48,7 +49,7 @@ export class RecordingDisplay implements Display {
   showMotionChoice(choice: string): void { this.log('showMotionChoice'); this.motionChoice = choice; }
   setDuration(seconds: number): void { this.log('setDuration'); this.duration = seconds; }
   setTakeEnd(seconds: number): void { this.log('setTakeEnd'); this.takeEnd = seconds; }
-  showTracks(tracks: Float32Array[]): void { this.log('showTracks'); this.tracks = tracks; }
+  showTracks(tracks: EdgeTrack[]): void { this.log('showTracks'); this.tracks = tracks; }
   clearCurve(): void { this.log('clearCurve'); }
 }
 

@@ -25,15 +25,17 @@ describe('edge tracks', () => {
       // On the snow for steps 1-100 and 201-300, in the air between.
       touching: (k) => (k <= 100 || k > 200 ? 1 << board : 0),
     };
-    const lines = edgeTracks(bundle, record);
-    expect(lines.map((l) => l.length / 3)).toEqual([20, 20]);
-    const [first] = lines;
+    const tracks = edgeTracks(bundle, record);
+    expect(tracks.map((l) => l.points.length / 3)).toEqual([20, 20]);
+    // Each stretch starts at its first 10 ms sample on the snow.
+    expect(tracks.map((l) => [l.start, l.every].map((v) => Number(v.toFixed(9))))).toEqual([[0.01, 0.01], [0.41, 0.01]]);
+    const first = tracks[0].points;
     // Every 10 ms (5 steps): the first point is at step 5, under the centre (x 0.05).
     expect(first[0]).toBeCloseTo(0.05, 5);
     // Half the board's 0.02 m thickness down its up axis, half its 0.25 m width along the toe side.
     expect(first[1]).toBeCloseTo(1 - 0.01 * Math.cos(roll) - 0.125 * Math.sin(roll), 5);
     expect(first[2]).toBeCloseTo(-0.01 * Math.sin(roll) + 0.125 * Math.cos(roll), 5);
-    expect(lines[1][0]).toBeCloseTo(2.05, 5);
+    expect(tracks[1].points[0]).toBeCloseTo(2.05, 5);
   });
 
   it('are none in a scene without an edge model', async () => {

@@ -7,14 +7,21 @@ import { cross, rotate, type V3 } from './geometry';
 
 const EVERY_S = 0.01;
 
+/** One stretch on the snow: its points (flat x y z), the first at `start` seconds, one every `every`. */
+export interface EdgeTrack {
+  points: Float32Array;
+  start: number;
+  every: number;
+}
+
 /**
- * Polylines, flat x y z, one per stretch on the snow (a stretch ends when the body leaves it). The
- * lower edge: the body's centre less half its thickness along its up axis, moved half its width
- * toward the side of its base that hangs lower in the world.
+ * Polylines, one per stretch on the snow (a stretch ends when the body leaves it), in time order
+ * per body. The lower edge: the body's centre less half its thickness along its up axis, moved
+ * half its width toward the side of its base that hangs lower in the world.
  */
-export function edgeTracks(bundle: SceneBundle, record: RunRecord): Float32Array[] {
+export function edgeTracks(bundle: SceneBundle, record: RunRecord): EdgeTrack[] {
   const { character, scene } = bundle;
-  const out: Float32Array[] = [];
+  const out: EdgeTrack[] = [];
   for (const m of scene.contactMaterials) {
     if (!m.edge) continue;
     const up: V3 = m.edge.up;
@@ -26,8 +33,9 @@ export function edgeTracks(bundle: SceneBundle, record: RunRecord): Float32Array
       const thick = half(up), width = half(side);
       const every = Math.max(1, Math.round(EVERY_S / record.dt));
       let line: number[] = [];
+      let start = 0;
       const flush = () => {
-        if (line.length >= 6) out.push(Float32Array.from(line));
+        if (line.length >= 6) out.push({ points: Float32Array.from(line), start, every: every * record.dt });
         line = [];
       };
       for (let k = every; k <= record.steps; k += every) {
@@ -37,6 +45,7 @@ export function edgeTracks(bundle: SceneBundle, record: RunRecord): Float32Array
           flush();
           continue;
         }
+        if (line.length === 0) start = k * record.dt;
         const p = record.pose(k);
         const o = i * record.stride;
         const u = rotate(p, o + 3, up), sd = rotate(p, o + 3, side);

@@ -2,6 +2,7 @@
 // RetimeCommands, WorkerRouter, the test hook), and `Display`, what they ask the page to show.
 // The modules change the state and then call Display, which only renders the state: so each module
 // is tested in Node against a recording Display (tests/appCommands.test.ts, tests/workerRouter.test.ts).
+import type { EdgeTrack } from '../analysis/edgeTracks';
 import type { SceneBundle } from '../model/bundle';
 import type { Motion, MotionEvent } from '../model/motion';
 import type { EntryMetrics } from '../sim/SimCore';
@@ -123,8 +124,8 @@ export interface Display {
   setDuration(seconds: number, dt: number): void;
   /** How far the take is simulated. */
   setTakeEnd(seconds: number): void;
-  /** The take's tracks in the snow (polylines, flat x y z). */
-  showTracks(tracks: Float32Array[]): void;
+  /** The take's tracks in the snow. */
+  showTracks(tracks: EdgeTrack[]): void;
   /** Removes an optimization's cost curve from the timeline. */
   clearCurve(): void;
 }

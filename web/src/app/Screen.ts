@@ -1,5 +1,6 @@
 // The Display the command modules talk to, on the real page: renders the app's state into the page's
 // elements (PageView), the timeline, the palette and the gallery. Holds no state of its own.
+import type { EdgeTrack } from '../analysis/edgeTracks';
 import type { SceneView } from '../render/SceneView';
 import { sportOf } from '../sports';
 import type { Gallery } from '../ui/Gallery';
@@ -97,7 +98,7 @@ export class Screen implements Display {
     this.timeline.setTakeEnd(seconds);
   }
 
-  showTracks(tracks: Float32Array[]): void {
+  showTracks(tracks: EdgeTrack[]): void {
     this.view()?.setTracks(tracks);
   }
 

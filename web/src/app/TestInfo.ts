@@ -40,8 +40,9 @@ export interface TestInfo {
   segmentNames(): string[];
   /** The names of the 3D scene's top-level objects (segments, terrain, copings...). */
   readonly sceneObjectNames: string[];
-  /** Line segments of the edge tracks drawn in the snow. */
+  /** Line segments of the take's edge tracks, and how many are drawn (those laid down by the playhead). */
   readonly trackSegments: number;
+  readonly trackSegmentsShown: number;
   /** A body's on-screen centre in page CSS pixels (null without a 3D view). */
   project(bodyName: string): { x: number; y: number; visible: boolean } | null;
   projectGhost(bodyName: string): { x: number; y: number; visible: boolean } | null;
@@ -104,6 +105,7 @@ export function testInfo({ state: s, frames, pool, view: v }: TestSources): Test
     segmentNames: () => v?.segments.map((seg) => String(seg.userData.segment)) ?? [],
     get sceneObjectNames() { return v ? v.scene.children.map((c) => c.name) : []; },
     get trackSegments() { return Number(v?.scene.children.find((c) => c.name === 'tracks')?.userData.segments ?? 0); },
+    get trackSegmentsShown() { return Number(v?.scene.children.find((c) => c.name === 'tracks')?.userData.shown ?? 0); },
     project: (name: string) => proj(false, name),
     projectGhost: (name: string) => proj(true, name),
   });

@@ -12,6 +12,7 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { SceneBundle } from '../model/bundle';
 import type { BodyDef } from '../model/character';
 import type { HeightGrid } from '../model/scene';
+import type { EdgeTrack } from '../analysis/edgeTracks';
 import { FRAME_FLOATS_PER_BODY } from '../sim/abi';
 
 export class WebGLUnavailableError extends Error {
@@ -62,6 +63,8 @@ export class SceneView {
 
   private world: (Mesh | HemisphereLight | DirectionalLight)[] = [];
   /** The take's tracks in the snow (setTracks): one object, rebuilt once per take. */
+  private trackTimes = new Float32Array(0);
+  private tracksShown = -1;
   private readonly tracks = new LineSegments(new BufferGeometry(), new LineBasicMaterial({ color: TRACK, transparent: true, opacity: 0.55 }));
   private sun = new DirectionalLight('#fff3df', 2.4);
   private hemi = new HemisphereLight('#dcecff', '#6d604f', 1.1);
@@ -281,25 +284,44 @@ export class SceneView {
     this.markDirty();
   }
 
-  /** The take's tracks: polylines (flat x y z) drawn as segments just above the snow. */
-  setTracks(lines: Float32Array[]): void {
+  /** The take's tracks, drawn as segments just above the snow (up to the playhead: showTracksUntil). */
+  setTracks(tracks: readonly EdgeTrack[]): void {
     if (!this.tracks.parent) {
       this.tracks.name = 'tracks';
       this.scene.add(this.tracks);
     }
     let n = 0;
-    for (const l of lines) n += Math.max(0, l.length / 3 - 1);
+    for (const t of tracks) n += Math.max(0, t.points.length / 3 - 1);
     const pos = new Float32Array(n * 6);
+    // Each segment's end time; the tracks come in time order, so the times rise.
+    this.trackTimes = new Float32Array(n);
     let at = 0;
-    for (const l of lines)
+    for (const { points: l, start, every } of tracks)
       for (let i = 3; i < l.length; i += 3) {
-        pos.set([l[i - 3], l[i - 2] + TRACK_LIFT, l[i - 1], l[i], l[i + 1] + TRACK_LIFT, l[i + 2]], at);
-        at += 6;
+        pos.set([l[i - 3], l[i - 2] + TRACK_LIFT, l[i - 1], l[i], l[i + 1] + TRACK_LIFT, l[i + 2]], 6 * at);
+        this.trackTimes[at++] = start + (i / 3) * every;
       }
     this.tracks.geometry.dispose();
     this.tracks.geometry = new BufferGeometry();
     this.tracks.geometry.setAttribute('position', new Float32BufferAttribute(pos, 3));
     this.tracks.userData.segments = n;
+    this.tracksShown = -1;
+    this.markDirty();
+  }
+
+  /** Draws the tracks laid down by simulated time t (a binary search; nothing allocated). */
+  showTracksUntil(t: number): void {
+    const times = this.trackTimes;
+    let lo = 0, hi = times.length;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (times[mid] <= t + 1e-6) lo = mid + 1;
+      else hi = mid;
+    }
+    if (lo === this.tracksShown) return;
+    this.tracksShown = lo;
+    this.tracks.geometry.setDrawRange(0, 2 * lo);
+    this.tracks.userData.shown = lo;
     this.markDirty();
   }
 

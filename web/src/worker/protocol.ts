@@ -19,6 +19,7 @@
 import type { Motion, MotionEvent } from '../model/motion';
 import type { Verdict } from '../sports/sport';
 import type { EntryMetrics } from '../sim/SimCore';
+import type { EdgeTrack } from '../analysis/edgeTracks';
 
 export const PROTOCOL_VERSION = 2;
 
@@ -156,8 +157,8 @@ export interface TakeMsg {
   wallMs: number;
   /** Steps of the ghost take (0: no ghost). */
   ghostSteps: number;
-  /** The tracks edged bodies (a board) left in the snow: polylines, flat x y z (analysis/edgeTracks.ts). */
-  tracks: Float32Array[];
+  /** The tracks edged bodies (a board) left in the snow (analysis/edgeTracks.ts). */
+  tracks: EdgeTrack[];
 }
 
 export type FrameCause = 'step' | 'load' | 'seek' | 'take' | 'retime';
