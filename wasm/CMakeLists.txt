@@ -30,7 +30,7 @@ set(ODE_WITH_GIMPACT OFF CACHE BOOL "" FORCE)
 set(ODE_NO_TRIMESH OFF CACHE BOOL "" FORCE)
 add_subdirectory(${ODE_DIR} ode EXCLUDE_FROM_ALL)
 
-set(CORE_SOURCES src/simulation.cpp src/api.cpp)
+set(CORE_SOURCES src/simulation.cpp src/body.cpp src/contact.cpp src/media.cpp src/control.cpp src/sensors.cpp src/api.cpp)
 
 if(EMSCRIPTEN)
   add_executable(airtime_sim ${CORE_SOURCES})
