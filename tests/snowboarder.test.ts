@@ -142,6 +142,41 @@ describe('the snowboarder', () => {
   });
 });
 
+describe('the palette\'s grabs', () => {
+  // In the air (no gravity, nothing to touch), crouched, then each grab held: its hand reaches its
+  // board zone (the judge's: within 0.12 m of the edge between the bindings) and the grip engages.
+  for (const [action, hand, grip, z] of [['grab-front', 'forearm_r', 'toe_r', 0.125], ['grab-back', 'forearm_l', 'heel_l', -0.125]] as const)
+    it(`${action}: the ${hand === 'forearm_r' ? 'rear' : 'front'} hand on the ${grip.split('_')[0]} edge, held by its grip`, async () => {
+      const c = character();
+      const scene = parseScene('air', JSON.stringify({
+        format: 'airtime-scene', version: 1, id: 'air', name: 'air', sport: 'halfpipe', character: 'c', palette: 'p',
+        physics: { dt: 0.002, gravity: 0, contactErp: 0.2, contactCfm: 1e-5, jointErp: 0.6, maxSpeed: 60, solverIterations: 20 },
+        duration: 2, placements: { start: { position: [0, 5, 0], yaw: 0 } }, defaultPlacement: 'start', statics: [],
+        camera: { follow: 'pelvis', offset: [0, 2, -5] },
+      }));
+      const core = await newCore({ scene, character: c, palette: parsePalette('palettes/halfpipe.json', readModel('palettes/halfpipe.json'), c) });
+      press(core, 'crouch-left', 0.5, 0.5);
+      core.step(300);
+      press(core, action, 0.5, 0.2);
+      core.step(400);
+      const s = states(core);
+      const h = c.bodyIndex(hand), b = c.bodyIndex('board');
+      const at = (body: number, p: [number, number, number]) => {
+        const [x, y, zz, w] = [s[body * 13 + 3], s[body * 13 + 4], s[body * 13 + 5], s[body * 13 + 6]];
+        const tx = 2 * (y * p[2] - zz * p[1]), ty = 2 * (zz * p[0] - x * p[2]), tz = 2 * (x * p[1] - y * p[0]);
+        return [p[0] + w * tx + (y * tz - zz * ty), p[1] + w * ty + (zz * tx - x * tz), p[2] + w * tz + (x * ty - y * tx)].map((v, i) => v + s[body * 13 + i]);
+      };
+      const handAt = at(h, [0, -0.17, 0]);
+      let nearest = Infinity;
+      for (let x = -0.25; x <= 0.25; x += 0.01) {
+        const p = at(b, [x, 0.01, z]);
+        nearest = Math.min(nearest, Math.hypot(p[0] - handAt[0], p[1] - handAt[1], p[2] - handAt[2]));
+      }
+      expect(nearest).toBeLessThan(0.12);
+      expect(core.gripEngaged(c.grips.findIndex((g) => g.name === grip))).toBe(true);
+    });
+});
+
 describe('the half-pipe run, bit for bit', () => {
   // The edge model's state (a dug-in edge, the first catch) is part of the snapshot: a run from a
   // restored snapshot, or after a reset, gives the same bits as the first.
