@@ -4,6 +4,7 @@
 // holds; on edge and moving, its sidecut turns it on a radius of sidecut x cos(edge angle); sliding
 // sideways onto a lowered leading edge catches it and the rig is thrown.
 import { describe, expect, it } from 'vitest';
+import { rotate, type V3 } from '../web/src/analysis/geometry';
 import type { SimCore } from '../web/src/sim/SimCore';
 import { bench } from './benches';
 import { newCore, RAD } from './helpers';
@@ -22,7 +23,7 @@ function rig(o: { rollDeg: number; slopeDeg: number; downhill: 'along' | 'across
   // The plane through the origin, its normal tilted away from the downhill direction, and the
   // board lying on it: the tilt of the plane, then the roll about the board's own long axis.
   const tilt: Quat = o.downhill === 'along' ? axisAngle([0, 0, 1], -slope) : axisAngle([1, 0, 0], -slope);
-  const normal = rotate(tilt, [0, 1, 0]);
+  const normal = rotate(tilt, 0, [0, 1, 0]);
   const board = multiply(tilt, axisAngle([1, 0, 0], roll));
   // The board's centre above the plane: its lowered edge just touching (half the width rolled, half the thickness).
   const lift = 0.5 * BOARD.width * Math.abs(Math.sin(roll)) + 0.5 * BOARD.thickness * Math.cos(roll) + 0.002;
@@ -57,11 +58,6 @@ function multiply(a: Quat, b: Quat): Quat {
   const [ax, ay, az, aw] = a, [bx, by, bz, bw] = b;
   return [aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz];
 }
-function rotate(q: Quat, v: [number, number, number]): [number, number, number] {
-  const [x, y, z, w] = q;
-  const tx = 2 * (y * v[2] - z * v[1]), ty = 2 * (z * v[0] - x * v[2]), tz = 2 * (x * v[1] - y * v[0]);
-  return [v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)];
-}
 /** A character file's `rotation` ({axis, degrees}) for a quaternion. */
 function rotationField(q: Quat) {
   const s = Math.hypot(q[0], q[1], q[2]);
@@ -82,9 +78,7 @@ function bodyState(core: SimCore, body: number) {
 }
 
 /** World direction of a body axis from a state slice (quaternion x y z w at 3..6). */
-function axisOf(s: Float64Array, v: [number, number, number]): [number, number, number] {
-  return rotate([s[3], s[4], s[5], s[6]], v);
-}
+const axisOf = (s: Float64Array, v: V3): V3 => rotate(s, 3, v);
 
 const BOARD_BODY = 1;
 const POST = 0;

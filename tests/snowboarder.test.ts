@@ -2,6 +2,7 @@
 // a splayed, duck stance (bodies rotated in the zero pose), the half-pipe palette's crouch with its
 // balance; and a caught edge throwing the rider while the uphill edge holds.
 import { describe, expect, it } from 'vitest';
+import { rotate, type V3 } from '../web/src/analysis/geometry';
 import { parseCharacter, type CharacterDef } from '../web/src/model/character';
 import type { SceneBundle } from '../web/src/model/bundle';
 import { parsePalette, resolveAction } from '../web/src/model/palette';
@@ -48,10 +49,7 @@ function states(core: SimCore) {
   return s;
 }
 
-function upOf(s: Float64Array, body: number): number[] {
-  const [x, y, z, w] = [s[body * 13 + 3], s[body * 13 + 4], s[body * 13 + 5], s[body * 13 + 6]];
-  return [2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)];
-}
+const upOf = (s: Float64Array, body: number) => rotate(s, body * 13 + 3, [0, 1, 0]);
 
 describe('the snowboarder', () => {
   it('has the paper\'s 34 dofs: the diver\'s 32 and a third in each ankle, and a board under both feet', () => {
@@ -161,11 +159,7 @@ describe('the palette\'s grabs', () => {
       core.step(400);
       const s = states(core);
       const h = c.bodyIndex(hand), b = c.bodyIndex('board');
-      const at = (body: number, p: [number, number, number]) => {
-        const [x, y, zz, w] = [s[body * 13 + 3], s[body * 13 + 4], s[body * 13 + 5], s[body * 13 + 6]];
-        const tx = 2 * (y * p[2] - zz * p[1]), ty = 2 * (zz * p[0] - x * p[2]), tz = 2 * (x * p[1] - y * p[0]);
-        return [p[0] + w * tx + (y * tz - zz * ty), p[1] + w * ty + (zz * tx - x * tz), p[2] + w * tz + (x * ty - y * tx)].map((v, i) => v + s[body * 13 + i]);
-      };
+      const at = (body: number, p: V3) => rotate(s, body * 13 + 3, p).map((v, i) => v + s[body * 13 + i]);
       const handAt = at(h, [0, -0.17, 0]);
       let nearest = Infinity;
       for (let x = -0.25; x <= 0.25; x += 0.01) {

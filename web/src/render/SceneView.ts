@@ -298,7 +298,9 @@ export class SceneView {
     let at = 0;
     for (const { points: l, start, every } of tracks)
       for (let i = 3; i < l.length; i += 3) {
-        pos.set([l[i - 3], l[i - 2] + TRACK_LIFT, l[i - 1], l[i], l[i + 1] + TRACK_LIFT, l[i + 2]], 6 * at);
+        for (let k = 0; k < 6; k++) pos[6 * at + k] = l[i - 3 + k]; // from point i/3 - 1 to point i/3
+        pos[6 * at + 1] += TRACK_LIFT;
+        pos[6 * at + 4] += TRACK_LIFT;
         this.trackTimes[at++] = start + (i / 3) * every;
       }
     this.tracks.geometry.dispose();

@@ -1,5 +1,6 @@
 // Freestyle aerial skiing as a sport module: the aerials judge, its verdict panel, the gallery's
 // reading of jump codes (bLTL...) and the CLI's verdict JSON.
+import { touchdownLandingCost } from '../landingCost';
 import type { Sport } from '../sport';
 import { aerialsDD, FLIP_WORDS, jumpName, parseJumpCode, type AerialsVerdict } from './aerialsJudge';
 import { judgeAerialsRecord } from './aerialsRun';
@@ -43,9 +44,7 @@ export const aerials: Sport<AerialsVerdict> = {
       const angle = core.entryMetrics().angleAtTouchDeg;
       return angle !== undefined ? ((180 - angle) * Math.PI) / 180 : null;
     }
-    const t = core.touchdown();
-    if (!t || !t.windowClosed) return null;
-    return (t.axisErrorDeg * Math.PI) / 180 + (t.otherContact ? 1 : 0);
+    return touchdownLandingCost(core);
   },
   audit: { header: AERIALS_AUDIT_HEADER, line: (core, bundle, motion, name) => aerialsAuditLine(name, auditJump(core, bundle, motion)) },
   toJson: (v) => ({

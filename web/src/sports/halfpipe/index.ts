@@ -1,5 +1,6 @@
 // Half-pipe snowboarding as a sport module: the half-pipe judge, its verdict panel, the gallery's
 // reading of hit codes (bs360-indy...) and the CLI's verdict JSON.
+import { touchdownLandingCost } from '../landingCost';
 import type { Sport } from '../sport';
 import { halfpipeName, parseHalfpipeCode, type HalfpipeVerdict } from './halfpipeJudge';
 import { judgeHalfpipeRecord } from './halfpipeRun';
@@ -33,11 +34,7 @@ export const halfpipe: Sport<HalfpipeVerdict> = {
   // The landing: the rider's axis (feet to head) against the snow's normal under the board at
   // touchdown (rad), plus 1 when another body than the board touched the snow in the second after
   // it (a hand drag, a fall): the paper's wall landing, square to the transition.
-  timingCost(core) {
-    const t = core.touchdown();
-    if (!t || !t.windowClosed) return null;
-    return (t.axisErrorDeg * Math.PI) / 180 + (t.otherContact ? 1 : 0);
-  },
+  timingCost: touchdownLandingCost,
   toJson: (v) => ({
     code: v.code,
     name: v.name,
