@@ -44,7 +44,7 @@ function rig(o: { rollDeg: number; slopeDeg: number; downhill: 'along' | 'across
     statics: [{ name: 'slope', shape: 'plane', normal, offset: 0, friction: 0.3, surface: 'snow' }],
     sceneExtra: {
       contactMaterials: [{ material: 'board base', surface: 'snow', friction: { along: 0.04, across: 0.4 }, axis: [1, 0, 0], softErp: 0.2, softCfm: 1e-4, edge: EDGE }],
-      stabilizer: { body: 'post', kp: 4000, kd: 400, maxTorque: 3000 },
+      stabilizer: { kind: 'upright', body: 'post', kp: 4000, kd: 400, maxTorque: 3000 },
     },
   });
 }

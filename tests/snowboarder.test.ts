@@ -31,7 +31,7 @@ function slopeBundle(slopeDeg: number): SceneBundle {
         edge: { hold: 3, blend: [5, 15], catch: { slip: 0.5, angle: 3, friction: 3 } } },
       { material: 'clothing', surface: 'snow', friction: 0.3, softErp: 0.2, softCfm: 1e-4 },
     ],
-    stabilizer: { body: 'pelvis', kp: 600, kd: 60, maxTorque: 150 },
+    stabilizer: { kind: 'upright', body: 'pelvis', kp: 600, kd: 60, maxTorque: 150 },
     camera: { follow: 'pelvis', offset: [0, 2, -5] },
   }));
   const palette = parsePalette('palettes/halfpipe.json', readModel('palettes/halfpipe.json'), c);

@@ -333,7 +333,7 @@ describe('the stabilizer', () => {
       bodies: [{ name: 'post', mass: 10, inertia: [0.867, 0.0667, 0.867], com: [0, 0.5, 0], shape: { type: 'box', size: [0.2, 1, 0.2] } }],
       joints: [],
       statics: [{ name: 'ground', shape: 'plane', normal: [0, 1, 0], offset: 0, friction: 1 }],
-      sceneExtra: { stabilizer: { body: 'post', kp: 200, kd: 20, maxTorque } },
+      sceneExtra: { stabilizer: { kind: 'upright', body: 'post', kp: 200, kd: 20, maxTorque } },
     });
     b.scene.placements.start = { position: [0, 0.06, 0], yaw: 0, pitch: 30 * Math.PI / 180 };
     return b;
@@ -369,7 +369,7 @@ describe('the stabilizer', () => {
 describe('scene references to bodies', () => {
   it('name a stabilizer or touchdown body the character lacks', () => {
     const make = (extra: Record<string, unknown>) => bench({ bodies: [sphere('pelvis', 1, 0.01, [0, 1, 0]), sphere('ski', 1, 0.01, [0, 0, 0])], joints: [], sceneExtra: extra });
-    const stab = make({ stabilizer: { body: 'pelvs', kp: 1, kd: 1, maxTorque: 1 } });
+    const stab = make({ stabilizer: { kind: 'upright', body: 'pelvs', kp: 1, kd: 1, maxTorque: 1 } });
     expect(() => checkSceneAgainstCharacter('s.json', stab.scene, stab.character)).toThrow(/stabilizer\.body.*no body named "pelvs"/);
     const td = make({ touchdown: { bodyAxis: { from: ['ski', 'ski'], to: 'head' }, landing: ['ski'] } });
     expect(() => checkSceneAgainstCharacter('s.json', td.scene, td.character)).toThrow(/touchdown\.bodyAxis\.to.*no body named "head"/);

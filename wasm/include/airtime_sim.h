@@ -18,7 +18,7 @@
 extern "C" {
 #endif
 
-#define SIM_ABI_VERSION 5
+#define SIM_ABI_VERSION 6
 #define SIM_IO_DOUBLES 512
 #define SIM_MAX_BODIES 24
 #define SIM_MAX_JOINTS 24
@@ -170,12 +170,32 @@ int sim_set_touchdown_sensor(void);
 #define SIM_SENSOR_COUNT 8
 double* sim_sensor_ptr(void);
 
-// The stabilizer: an external PD torque that tips one body's up axis (local +Y) toward world up,
-// damping only its tilt rates (never its yaw), bounded in magnitude. The paper's stabilizing
-// force for a rider on a board; off until sim_enable_stabilizer(1). Its on/off flag is in snapshots.
-// io: [0] body, [1] kp (N*m/rad), [2] kd (N*m*s/rad), [3] max torque (N*m).
+// The stabilizer, one of two kinds; its on/off flag is in snapshots.
+// Off until sim_enable_stabilizer(1), or from every reset when the scene says so.
+// SIM_STABILIZER_UPRIGHT: an external PD torque that tips one body's up axis (local +Y) toward world
+//   up, damping only its tilt rates (never its yaw), bounded in magnitude (a test rig's hold).
+// SIM_STABILIZER_LEAN: the paper's stabilizing force (section 4.2) for a rider on a board. The lean
+//   is the angle between the up vector (from the midpoint of the two ankles to the centre of mass)
+//   and the vertical plane through both ankles; a PD force on it pushes one body (the pelvis) back
+//   toward that plane. It acts only in a step in which the board touches the surroundings, only at
+//   right angles to the board's long axis (never along it), and never beyond its bound, so a rider
+//   far off balance still falls.
+// io: [0] kind, [1] body acted on, [2] kp (upright: N*m/rad; lean: N/rad), [3] kd (N*m*s/rad;
+//     N*s/rad), [4] bound (N*m; N), [5] 1: on from every reset; lean only: [6] left ankle's body,
+//     [7] right ankle's body (each one's joint to its parent is the ankle), [8] the board,
+//     [9..11] the board's long axis in its frame (unit), [12] 1: the plane is vertical in the
+//     apparent gravity (gravity less the centre of mass's low-passed acceleration: what a rider in
+//     a carve or on a pipe's wall stands against), 0: in world up, as the paper has it.
+#define SIM_STABILIZER_UPRIGHT 0
+#define SIM_STABILIZER_LEAN 1
 int sim_set_stabilizer(void);
 int sim_enable_stabilizer(int on);
+// SIM_STABILIZER_COUNT doubles, this step's stabilizer (recomputed every step, not in snapshots).
+#define SIM_STABILIZER_FORCE 0     /* [0..2] the force (N) or torque (N*m) applied, world frame */
+#define SIM_STABILIZER_LEAN_ANGLE 3 /* the lean (rad), + toward the normal cross(right - left ankle, up) */
+#define SIM_STABILIZER_ACTIVE 4    /* 1 in a step it acted (on, and for the lean kind the board touching) */
+#define SIM_STABILIZER_COUNT 6
+double* sim_stabilizer_ptr(void);
 
 // The run's end, decided inside the step: the step the rule is met on is the last one taken.
 // io: [0] rule: 0 none (the caller's duration), 1 the upper body all under water (the water

@@ -145,7 +145,8 @@ void Simulation::nearCallback(void* data, dGeomID a, dGeomID b) {
 // - on edge, the direction follows the sidecut: at a distance s along the board from its centre it
 //   turns by s / (R cos(edge angle)) toward the lowered edge, so a rigid board that slips nowhere
 //   turns on a radius of R cos(edge angle), as a pressed-in sidecut carves;
-// - sliding sideways toward the lowered edge (it leads, and digs in) faster than `catchSlip` with
+// - the board sliding sideways (its centre's velocity across it) toward the lowered edge (it
+//   leads, and digs in) faster than `catchSlip` with
 //   more than `catchAngle` of roll is a caught edge: mu across jumps to the catch value and stays
 //   there while the edge is dug in, so the board pivots on that edge and throws the rider. The
 //   first catch is recorded (sim_edge_ptr) and switches the stabilizer off, so the fall is not
@@ -156,9 +157,9 @@ Vec3 Simulation::edgeContact(const ContactMaterial& m, int body, const dContactG
   const double roll = std::atan2(dot(up, lateral), dot(up, n));  // > 0: the +lateral edge is the lower
   const double angle = std::fabs(roll);
   const Vec3 low = roll >= 0 ? lateral : lateral * -1.0;  // toward the lowered edge
-  dVector3 v;
-  dBodyGetPointVel(bodies_[body].id, g.pos[0], g.pos[1], g.pos[2], v);
-  const double slip = dot(Vec3{v[0], v[1], v[2]}, low);  // > 0: sliding toward the lowered edge
+  // The board's own sideways slide, at its centre: a contact point's velocity would count the
+  // nose and tail sweeping round a clean carve (yaw rate x lever, 1.5 m/s at 15 m/s) as slip.
+  const double slip = dot(toVec(dBodyGetLinearVel(bodies_[body].id)), low);  // > 0: toward the lowered edge
   const double side = dot(low, cross(along, up)) >= 0 ? 1.0 : -1.0;  // which edge is down, in the body's terms
   double* out = edgeState_.out;
   if (!edgeSeen_) {

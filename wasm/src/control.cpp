@@ -37,10 +37,40 @@ int Simulation::setBalanceConfig() {
 
 int Simulation::setStabilizer() {
   if (!world_ || finalized_) return fail("the stabilizer must be set between sim_begin and sim_finalize");
-  const int body = static_cast<int>(io[0]);
-  if (body < 0 || body >= static_cast<int>(bodies_.size())) return fail("stabilizer: body out of range");
-  if (!(io[1] >= 0 && io[2] >= 0 && io[3] > 0)) return fail("stabilizer: gains must not be negative and the torque bound positive");
-  stabilizer_ = StabilizerConfig{true, body, io[1], io[2], io[3]};
+  const int nb = static_cast<int>(bodies_.size());
+  StabilizerConfig c;
+  c.configured = true;
+  c.kind = static_cast<int>(io[0]);
+  c.body = static_cast<int>(io[1]);
+  c.kp = io[2];
+  c.kd = io[3];
+  c.bound = io[4];
+  c.onAtReset = io[5] != 0;
+  if (c.kind != SIM_STABILIZER_UPRIGHT && c.kind != SIM_STABILIZER_LEAN) return fail("stabilizer: unknown kind");
+  if (c.body < 0 || c.body >= nb) return fail("stabilizer: body out of range");
+  if (!(c.kp >= 0 && c.kd >= 0 && c.bound > 0)) return fail("stabilizer: gains must not be negative and the bound positive");
+  if (c.kind == SIM_STABILIZER_LEAN) {
+    c.footL = static_cast<int>(io[6]);
+    c.footR = static_cast<int>(io[7]);
+    c.board = static_cast<int>(io[8]);
+    c.boardAxis = {io[9], io[10], io[11]};
+    c.apparent = io[12] != 0;
+    for (int b : {c.footL, c.footR, c.board})
+      if (b < 0 || b >= nb) return fail("stabilizer: ankle or board body out of range");
+    if (c.footL == c.footR) return fail("stabilizer: the two ankles must be two bodies");
+    if (std::fabs(length(c.boardAxis) - 1) > 1e-6) return fail("stabilizer: the board axis must be a unit vector");
+    // Each ankle is the anchor of the joint that hangs the foot from its parent, fixed in the foot.
+    for (int side = 0; side < 2; ++side) {
+      const int foot = side == 0 ? c.footL : c.footR;
+      const Joint* j = nullptr;
+      for (const Joint& k : joints_)
+        if (k.child == foot && k.parent >= 0) j = &k;
+      if (!j) return fail("stabilizer: an ankle body has no joint to a parent");
+      const BodyDef& d = bodies_[foot].def;
+      (side == 0 ? c.ankleL : c.ankleR) = rotateInverse(d.zeroRot, j->anchor - d.zeroPos);
+    }
+  }
+  stabilizer_ = c;
   return 0;
 }
 
@@ -51,7 +81,7 @@ int Simulation::enableStabilizer(int on) {
   return 0;
 }
 
-void Simulation::applyStabilizer() {
+void Simulation::applyUprightTorque() {
   const Body& b = bodies_[stabilizer_.body];
   const Vec3 up = rotate(bodyQuat(stabilizer_.body), {0, 1, 0});
   const Vec3 world{0, 1, 0};
@@ -62,8 +92,91 @@ void Simulation::applyStabilizer() {
   const Vec3 tilt = w - world * dot(w, world);  // yaw is the rider's, not the stabilizer's
   Vec3 torque = (s > 1e-12 ? axis * (stabilizer_.kp * angle / s) : Vec3{}) - tilt * stabilizer_.kd;
   const double mag = length(torque);
-  if (mag > stabilizer_.maxTorque) torque = torque * (stabilizer_.maxTorque / mag);
+  if (mag > stabilizer_.bound) torque = torque * (stabilizer_.bound / mag);
   dBodyAddTorque(b.id, torque.x, torque.y, torque.z);
+  stabilizerOut_[0] = torque.x, stabilizerOut_[1] = torque.y, stabilizerOut_[2] = torque.z;
+  stabilizerOut_[SIM_STABILIZER_LEAN_ANGLE] = angle;
+  stabilizerOut_[SIM_STABILIZER_ACTIVE] = 1;
+}
+
+// The centre of mass's acceleration, low-passed with a 50 ms time constant (a step's difference
+// of velocities alone is all contact noise): every step, so it is current at touchdown. The
+// stabilizer's own push is taken out: left in, it would tilt the vertical it pushes toward.
+void Simulation::trackComAcceleration() {
+  double mass = 0;
+  Vec3 vel;
+  for (const Body& b : bodies_) {
+    mass += b.def.mass;
+    vel = vel + toVec(dBodyGetLinearVel(b.id)) * b.def.mass;
+  }
+  vel = vel * (1.0 / mass);
+  double* v0 = ctl_.comVelocity;
+  double* a = ctl_.comAcceleration;
+  const double k = dt_ / (0.05 + dt_);
+  const double* f = ctl_.stabilizerForce;
+  if (ctl_.steps > 0) {
+    a[0] += ((vel.x - v0[0]) / dt_ - f[0] / mass - a[0]) * k;
+    a[1] += ((vel.y - v0[1]) / dt_ - f[1] / mass - a[1]) * k;
+    a[2] += ((vel.z - v0[2]) / dt_ - f[2] / mass - a[2]) * k;
+  }
+  v0[0] = vel.x, v0[1] = vel.y, v0[2] = vel.z;
+}
+
+// Called after collision, so "the board touches" is this step's contact, not the last one's.
+void Simulation::applyLeanForce() {
+  const StabilizerConfig& c = stabilizer_;
+  double* out = stabilizerOut_;
+  out[0] = out[1] = out[2] = out[SIM_STABILIZER_LEAN_ANGLE] = out[SIM_STABILIZER_ACTIVE] = 0;
+  std::fill(std::begin(ctl_.stabilizerForce), std::end(ctl_.stabilizerForce), 0.0);
+  double mass = 0;
+  Vec3 com, vel;
+  for (const Body& b : bodies_) {
+    mass += b.def.mass;
+    com = com + toVec(dBodyGetPosition(b.id)) * b.def.mass;
+    vel = vel + toVec(dBodyGetLinearVel(b.id)) * b.def.mass;
+  }
+  com = com * (1.0 / mass);
+  vel = vel * (1.0 / mass);
+  dVector3 pl, pr, vl, vr;
+  const dBodyID fl = bodies_[c.footL].id, fr = bodies_[c.footR].id;
+  dBodyGetRelPointPos(fl, c.ankleL.x, c.ankleL.y, c.ankleL.z, pl);
+  dBodyGetRelPointPos(fr, c.ankleR.x, c.ankleR.y, c.ankleR.z, pr);
+  dBodyGetRelPointVel(fl, c.ankleL.x, c.ankleL.y, c.ankleL.z, vl);
+  dBodyGetRelPointVel(fr, c.ankleR.x, c.ankleR.y, c.ankleR.z, vr);
+  const Vec3 left = toVec(pl), right = toVec(pr);
+  // The vertical: world up, or the apparent one (what a rider on a pipe's wall or in a carve
+  // balances against: gravity less his acceleration), world up again when that is too weak to
+  // stand against (in the air, just after it).
+  Vec3 vertical{0, 1, 0};
+  if (c.apparent) {
+    const double* a = ctl_.comAcceleration;
+    const Vec3 apparent{a[0], a[1] - gravityY_, a[2]};
+    const double alen = length(apparent);
+    if (alen > 0.3 * std::fabs(gravityY_)) vertical = apparent * (1.0 / alen);
+  }
+  // The normal of the vertical plane through both ankles: across the ankle line.
+  Vec3 normal = cross(right - left, vertical);
+  const double nlen = length(normal);
+  const Vec3 up = com - (left + right) * 0.5;
+  const double ulen = length(up);
+  if (nlen < 1e-6 || ulen < 1e-6) return;  // ankles one above the other: no plane to lean from
+  normal = normal * (1.0 / nlen);
+  const double offset = dot(up, normal) / ulen;
+  const double lean = std::asin(std::max(-1.0, std::min(1.0, offset)));
+  out[SIM_STABILIZER_LEAN_ANGLE] = lean;
+  if (!bodies_[c.board].touching) return;
+  // The lean's rate from the centre of mass moving across the plane relative to the ankles (the
+  // plane's own turning is left out: it is the rider's yaw, not his lean).
+  const double rate = dot(vel - (toVec(vl) + toVec(vr)) * 0.5, normal) / ulen;
+  Vec3 force = normal * -(c.kp * lean + c.kd * rate);
+  const Vec3 along = rotate(bodyQuat(c.board), c.boardAxis);
+  force = force - along * dot(force, along);  // never along the board
+  const double mag = length(force);
+  if (mag > c.bound) force = force * (c.bound / mag);
+  dBodyAddForce(bodies_[c.body].id, force.x, force.y, force.z);
+  out[0] = force.x, out[1] = force.y, out[2] = force.z;
+  ctl_.stabilizerForce[0] = force.x, ctl_.stabilizerForce[1] = force.y, ctl_.stabilizerForce[2] = force.z;
+  out[SIM_STABILIZER_ACTIVE] = 1;
 }
 
 int Simulation::addGrip() {

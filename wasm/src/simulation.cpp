@@ -92,6 +92,7 @@ void Simulation::destroyWorld() {
   water_ = WaterConfig{};
   air_ = AirConfig{};
   stabilizer_ = StabilizerConfig{};
+  std::fill(std::begin(stabilizerOut_), std::end(stabilizerOut_), 0.0);
   runEndRule_ = SIM_RUN_END_NONE;
   runEndDelaySteps_ = 0;
   balance_ = BalanceConfig{};
@@ -206,6 +207,7 @@ int Simulation::reset() {
     gripState_[i] = GripState{};
   }
   ctl_ = ControllerState{};
+  ctl_.stabilizerOn = stabilizer_.configured && stabilizer_.onAtReset ? 1 : 0;
   touchdownState_ = TouchdownState{};
   edgeState_ = EdgeState{};
   std::fill(std::begin(channels_), std::end(channels_), 0.0);
@@ -253,9 +255,15 @@ int Simulation::step(int count) {
     applyJointServos();
     if (water_.enabled) applyWater();
     if (air_.enabled) applyAir();
-    if (ctl_.stabilizerOn) applyStabilizer();
+    if (ctl_.stabilizerOn && stabilizer_.kind == SIM_STABILIZER_UPRIGHT) applyUprightTorque();
     updateGrips();
     collide();
+    if (stabilizer_.apparent) trackComAcceleration();
+    if (ctl_.stabilizerOn && stabilizer_.kind == SIM_STABILIZER_LEAN) applyLeanForce();
+    else if (!ctl_.stabilizerOn) {
+      std::fill(std::begin(stabilizerOut_), std::end(stabilizerOut_), 0.0);
+      std::fill(std::begin(ctl_.stabilizerForce), std::end(ctl_.stabilizerForce), 0.0);
+    }
     if (solverIterations_ > 0) dWorldQuickStep(world_, dt_);
     else dWorldStep(world_, dt_);
     dJointGroupEmpty(contacts_);
@@ -403,7 +411,7 @@ const char* Simulation::stateHash() {
   return hash_;
 }
 
-static_assert(sizeof(ControllerState) == 11 * sizeof(double) + 6 * sizeof(int32_t), "no padding");
+static_assert(sizeof(ControllerState) == 20 * sizeof(double) + 6 * sizeof(int32_t), "no padding");
 static_assert(sizeof(GripState) == 6 * sizeof(double) + 2 * sizeof(int32_t), "no padding");
 static_assert(SIM_MAX_BODIES <= 32, "body masks are 32 bits");
 

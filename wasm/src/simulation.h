@@ -129,8 +129,14 @@ struct AirConfig {
 
 struct StabilizerConfig {
   bool configured = false;
+  int kind = SIM_STABILIZER_UPRIGHT;
   int body = -1;
-  double kp = 0, kd = 0, maxTorque = 0;
+  double kp = 0, kd = 0, bound = 0;
+  bool onAtReset = false;
+  bool apparent = false;  // the lean kind: lean from the apparent vertical (gravity less acceleration)
+  // The lean kind: the ankles (a point fixed in each foot: its joint's anchor), the board's axis.
+  int footL = -1, footR = -1, board = -1;
+  Vec3 ankleL, ankleR, boardAxis;
 };
 
 struct BalanceConfig {
@@ -149,6 +155,11 @@ struct ControllerState {
   double time = 0;
   double balanceForward = 0, balanceLateral = 0;
   double metrics[8] = {-1, -1, 0, 0, 0, 0, 0, 0};
+  // The lean stabilizer's apparent vertical: the centre of mass's velocity a step ago and its
+  // acceleration, low-passed (unused, and zero, otherwise).
+  double comVelocity[3] = {0, 0, 0};
+  double comAcceleration[3] = {0, 0, 0};
+  double stabilizerForce[3] = {0, 0, 0};  // the force it applied in the step before
   int32_t steps = 0;
   int32_t status = 0;
   int32_t balanceEnabled = 0;
@@ -205,6 +216,7 @@ class Simulation {
   Vec3 edgeContact(const ContactMaterial& m, int body, const dContactGeom& g, Vec3 n, Vec3 along, Vec3 up, Vec3 alongInPlane,
                    double& muAcross);
   double* edge() { return edgeState_.out; }
+  double* stabilizerOut() { return stabilizerOut_; }
   double* buildData() { return build_.empty() ? nullptr : build_.data(); }
   int setWater();
   int setAir();
@@ -272,7 +284,9 @@ class Simulation {
   void applyJointServos();
   void applyWater();
   void applyAir();
-  void applyStabilizer();
+  void applyUprightTorque();
+  void applyLeanForce();
+  void trackComAcceleration();
   void updateGrips();
   void engageGrip(int i, bool on);
   void updateMetrics(double dt);
@@ -315,6 +329,7 @@ class Simulation {
   WaterConfig water_;
   AirConfig air_;
   StabilizerConfig stabilizer_;
+  double stabilizerOut_[SIM_STABILIZER_COUNT] = {0, 0, 0, 0, 0, 0};
   int runEndRule_ = SIM_RUN_END_NONE;
   int runEndDelaySteps_ = 0;
   BalanceConfig balance_;

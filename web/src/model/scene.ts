@@ -115,7 +115,7 @@ export interface SceneDef {
   /** Where a run ends before its duration, decided inside the step (the core's sim_set_run_end):
    *  `delay` seconds after the upper body is under water, or after the touchdown window closes. */
   runEnd?: Required<Static<typeof RunEnd>>;
-  /** The stabilizer (the core's sim_set_stabilizer): an external torque holding one body upright. */
+  /** The stabilizer (the core's sim_set_stabilizer): the paper's lean force, or an upright torque. */
   stabilizer?: Static<typeof Stabilizer>;
   /** A touchdown sensor (the core's sim_set_touchdown_sensor): the landing after a flight. */
   touchdown?: TouchdownDef;
@@ -435,7 +435,8 @@ export function parseScene(file: string, text: string): SceneDef {
   if (runEnd?.after === 'submerged' && !doc.water) fail('"submerged" needs the scene\'s water', 'runEnd', 'after');
   if (runEnd?.after === 'landed' && !doc.touchdown) fail('"landed" needs the scene\'s touchdown sensor', 'runEnd', 'after');
   const sf = doc.stabilizer;
-  const stabilizer = sf && { body: sf.body, kp: sf.kp, kd: sf.kd, maxTorque: sf.maxTorque };
+  if (sf?.kind === 'lean' && !isUnit(sf.axis)) fail('must be a unit vector', 'stabilizer', 'axis');
+  const stabilizer = sf && { ...sf };
   const af = doc.air;
   const air = af && { density: af.density, wind: af.wind ?? [0, 0, 0] };
   return {
@@ -473,7 +474,13 @@ export function checkSceneAgainstCharacter(file: string, scene: SceneDef, charac
     if (!materials.has(m.material))
       throw new ModelError(file, `contactMaterials[${i}].material`, `no body of character "${character.name}" is made of "${m.material}" (materials: ${[...materials].join(', ') || 'none'})`);
   });
-  if (scene.stabilizer) need(scene.stabilizer.body, 'stabilizer.body');
+  if (scene.stabilizer) {
+    need(scene.stabilizer.body, 'stabilizer.body');
+    if (scene.stabilizer.kind === 'lean') {
+      scene.stabilizer.ankles.forEach((n, i) => need(n, `stabilizer.ankles[${i}]`));
+      need(scene.stabilizer.board, 'stabilizer.board');
+    }
+  }
   if (scene.touchdown) {
     scene.touchdown.axisFrom.forEach((n) => need(n, 'touchdown.bodyAxis.from'));
     need(scene.touchdown.axisTo, 'touchdown.bodyAxis.to');

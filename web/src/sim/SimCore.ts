@@ -4,7 +4,7 @@
 import type { SceneBundle } from '../model/bundle';
 import type { ResolvedAction } from '../model/palette';
 import {
-  BLOWUP, CHANNEL_DRIVE, EDGE, FRAME_FLOATS_PER_BODY, SIM_MAX_CHANNELS, JOINT, METRIC, RUN_END, SENSOR, SHAPE, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
+  BLOWUP, CHANNEL_DRIVE, EDGE, FRAME_FLOATS_PER_BODY, SIM_MAX_CHANNELS, JOINT, METRIC, RUN_END, SENSOR, SHAPE, STABILIZER, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
   type AirtimeModule,
 } from './abi';
 
@@ -58,6 +58,13 @@ export class SimError extends Error {
 
 const RAD_TO_DEG = 180 / Math.PI;
 
+/** SimCore.stabilizer(): the stabilizer in the last step. */
+export interface StabilizerReading {
+  active: boolean;
+  leanDeg: number;
+  force: [number, number, number];
+}
+
 export class SimCore {
   readonly bodyCount: number;
   readonly dofCount: number;
@@ -70,6 +77,8 @@ export class SimCore {
   private readonly blowUpView: Float64Array;
   private readonly sensorView: Float64Array;
   private readonly edgeView: Float64Array;
+  private readonly stabilizerView: Float64Array;
+  private readonly stabilizerReading: StabilizerReading = { active: false, leanDeg: 0, force: [0, 0, 0] };
   private readonly hasEdge: boolean;
   private readonly snapshotView: Uint8Array;
   private readonly angleView: Float64Array;
@@ -95,6 +104,7 @@ export class SimCore {
     this.blowUpView = new Float64Array(heap, m._sim_blowup_ptr(), 3);
     this.sensorView = new Float64Array(heap, m._sim_sensor_ptr(), SENSOR.count);
     this.edgeView = new Float64Array(heap, m._sim_edge_ptr(), EDGE.count);
+    this.stabilizerView = new Float64Array(heap, m._sim_stabilizer_ptr(), STABILIZER.count);
     this.hasEdge = bundle.scene.contactMaterials.some((c) => c.edge);
     this.snapshotView = new Uint8Array(heap, m._sim_snapshot_ptr(), m._sim_snapshot_size());
     this.angleView = new Float64Array(heap, m._sim_dof_angle_ptr(), this.dofCount);
@@ -178,7 +188,10 @@ export class SimCore {
     }
     if (scene.stabilizer) {
       const s = scene.stabilizer;
-      this.put([character.bodyIndex(s.body), s.kp, s.kd, s.maxTorque]);
+      const b = (n: string) => character.bodyIndex(n);
+      this.put(s.kind === 'upright'
+        ? [STABILIZER.upright, b(s.body), s.kp, s.kd, s.maxTorque, s.on ? 1 : 0]
+        : [STABILIZER.lean, b(s.body), s.kp, s.kd, s.maxForce, s.on ? 1 : 0, b(s.ankles[0]), b(s.ankles[1]), b(s.board), ...s.axis, s.vertical === 'apparent' ? 1 : 0]);
       this.check(m._sim_set_stabilizer(), 'stabilizer');
     }
     if (scene.air) {
@@ -338,6 +351,19 @@ export class SimCore {
       slip: v[EDGE.slip],
       dug: v[EDGE.dug] === 1,
     };
+  }
+
+  /** The stabilizer in the last step: whether it acted, the lean it measured (the lean kind) or
+   *  the tilt (the upright kind), and the force (N) or torque (N·m) it applied. One object, reused:
+   *  copy what you keep. */
+  stabilizer(): StabilizerReading {
+    const v = this.stabilizerView, r = this.stabilizerReading;
+    r.active = v[STABILIZER.active] === 1;
+    r.leanDeg = v[STABILIZER.leanAngle] * RAD_TO_DEG;
+    r.force[0] = v[STABILIZER.force];
+    r.force[1] = v[STABILIZER.force + 1];
+    r.force[2] = v[STABILIZER.force + 2];
+    return r;
   }
 
   /** The bodies that touched the surroundings in the last step, body i as bit i. */

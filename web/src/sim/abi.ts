@@ -1,7 +1,7 @@
 // Mirrors wasm/include/airtime_sim.h: constants and the module's exported functions.
 // tests/abi.test.ts checks these against the built module.
 
-export const SIM_ABI_VERSION = 5;
+export const SIM_ABI_VERSION = 6;
 export const SIM_IO_DOUBLES = 512;
 export const SIM_BUILD_DOUBLES = 65536;
 export const SIM_MAX_MATERIALS = 8;
@@ -23,6 +23,9 @@ export const SENSOR = { touchdownTime: 0, airtime: 1, axisError: 2, otherContact
 
 /** The edge model's readings: sim_edge_ptr() (SIM_EDGE_* in airtime_sim.h). */
 export const EDGE = { catchTime: 0, catchSide: 1, angle: 2, slip: 3, dug: 4, count: 6 } as const;
+
+/** The stabilizer's kinds and its readings: sim_stabilizer_ptr() (SIM_STABILIZER_* in airtime_sim.h). */
+export const STABILIZER = { upright: 0, lean: 1, force: 0, leanAngle: 3, active: 4, count: 6 } as const;
 
 /** Why stepping stopped: sim_blowup_ptr()[0]. */
 export const BLOWUP = { none: 0, notFinite: 1, speed: 2, spin: 3 } as const;
@@ -63,6 +66,7 @@ export interface AirtimeModule {
   _sim_set_stabilizer(): number;
   _sim_set_run_end(): number;
   _sim_enable_stabilizer(on: number): number;
+  _sim_stabilizer_ptr(): number;
   _sim_sensor_ptr(): number;
   _sim_add_grip(): number;
   _sim_add_channel_drive(): number;

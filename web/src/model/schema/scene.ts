@@ -185,12 +185,29 @@ export const RunEnd = Strict({
   delay: Type.Optional(Range(0, 60, 's after that (default 0).')),
 }, { description: 'Where a run ends before its duration, decided inside the step.' });
 
-export const Stabilizer = Strict({
+export const UprightStabilizer = Strict({
+  kind: Type.Literal('upright'),
   body: Text(200),
   kp: Range(0, 1e5, 'N·m/rad.'),
   kd: Range(0, 1e4, 'N·m·s/rad.'),
   maxTorque: Range(0.001, 1e5, 'N·m.'),
-}, { description: 'An external torque tipping the body\'s up axis toward world up; off until turned on.' });
+  on: Type.Optional(Type.Boolean({ description: 'On from the start of every run (default false: off until turned on).' })),
+}, { description: 'An external torque tipping the body\'s up axis toward world up (a test rig\'s hold); off until turned on.' });
+
+export const LeanStabilizer = Strict({
+  kind: Type.Literal('lean'),
+  body: Text(200, { description: 'The body the force acts on (the pelvis).' }),
+  ankles: Type.Tuple([Text(200), Text(200)], { description: 'The left and right feet: each one\'s joint to its parent is an ankle.' }),
+  board: Text(200, { description: 'The board: the force acts only while it touches the snow, and never along its axis.' }),
+  axis: Vector3({ description: 'The board\'s long axis in its own frame (unit).' }),
+  kp: Range(0, 1e5, 'N per rad of lean.'),
+  kd: Range(0, 1e4, 'N per rad/s of lean rate.'),
+  maxForce: Range(0.001, 1e5, 'N: the bound, so a rider far off balance still falls.'),
+  vertical: Type.Optional(Type.Union([Type.Literal('world'), Type.Literal('apparent')], { description: '"world" (default, the paper\'s): the plane through the ankles is vertical; "apparent": vertical in gravity less the centre of mass\'s acceleration, what a rider in a carve or on a pipe\'s wall balances against.' })),
+  on: Type.Optional(Type.Boolean({ description: 'On from the start of every run (default false: off until turned on).' })),
+}, { description: 'The paper\'s stabilizing force (section 4.2): a bounded PD force on the pelvis against the lean of the ankles-to-centre-of-mass line out of the vertical plane through both ankles, while the board is on the snow; off until turned on.' });
+
+export const Stabilizer = Type.Union([UprightStabilizer, LeanStabilizer]);
 
 // --- What only the eye sees ---------------------------------------------------------------------
 
