@@ -43,6 +43,8 @@ export class AppState {
   ghostSteps = 0;
   takeName = 'untitled take';
   motionDuration: number | undefined;
+  /** The take's recorded controls (a driven take: the gamepad snowboarder), as the worker last sent them. */
+  controls: Record<string, number[]> | null = null;
   presetIndex = -1;
   /** The take being loaded: it becomes the take's name and preset when the worker is ready. */
   pendingTake: { name: string; duration?: number; preset: number } | null = null;
@@ -95,7 +97,9 @@ export class AppState {
 
   /** The take as a motion (saved, shared, autosaved). */
   currentMotion(): Motion {
-    return { scene: this.bundle?.scene.id ?? '', name: this.takeName, events: copyEvents(this.edits.list), duration: this.motionDuration };
+    const motion: Motion = { scene: this.bundle?.scene.id ?? '', name: this.takeName, events: copyEvents(this.edits.list), duration: this.motionDuration };
+    if (this.controls && Object.keys(this.controls).length > 0) motion.controls = this.controls;
+    return motion;
   }
 }
 

@@ -108,6 +108,7 @@ export class WorkerRouter {
         s.finished = true;
         s.playing = false;
         s.finalHash = msg.stateHash;
+        if (msg.controls) s.controls = msg.controls;
         s.metrics = msg.metrics;
         d.showMetrics();
         if (!s.takeHash) {
@@ -146,6 +147,9 @@ export class WorkerRouter {
         }
         d.updateButtons();
         break;
+      case 'controls':
+        s.controls = msg.controls;
+        break;
       default: {
         const never: never = msg;
         void never;
@@ -157,9 +161,11 @@ export class WorkerRouter {
     const s = this.state;
     const before = s.events;
     if (!s.edits.accept(msg.rev, msg.events)) return; // a newer edit is on its way
-    s.takeHash = msg.stateHash;
+    // A driven take is simulated as it is played: its hash and verdict come when it finishes.
+    s.takeHash = msg.complete ? msg.stateHash : null;
     s.takeCost = msg.metrics.submerged !== undefined ? msg.metrics.cost : null;
-    s.verdict = msg.verdict;
+    s.verdict = msg.complete ? msg.verdict : null;
+    s.controls = msg.controls ?? null;
     s.ghostSteps = msg.ghostSteps;
     s.takeSteps = msg.steps;
     this.display.setTakeEnd(msg.steps * s.dt);

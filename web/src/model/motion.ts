@@ -6,6 +6,7 @@
 import type { Static } from '@sinclair/typebox';
 import { fieldPath, ModelError, readDocument } from './check';
 import type { PaletteDef } from './palette';
+import { ControlTrack } from './controlTrack';
 import { MAX_EVENTS, MOTION_FORMAT, MOTION_VERSION, MotionFile, type MotionEvent as MotionEventSchema } from './schema/motion';
 
 export { MAX_EVENTS, MOTION_FORMAT, MOTION_VERSION };
@@ -19,6 +20,8 @@ export interface Motion {
   events: MotionEvent[];
   /** Simulated seconds to run; defaults to the scene's duration. */
   duration?: number;
+  /** Recorded continuous controls, per palette channel id (the file form: sim/ControlTrack.ts). */
+  controls?: Record<string, number[]>;
 }
 
 export function parseMotion(source: string, text: string): Motion {
@@ -28,20 +31,32 @@ export function parseMotion(source: string, text: string): Motion {
   for (let i = 1; i < events.length; i++)
     if (events[i].t < events[i - 1].t)
       throw new ModelError(source, fieldPath('events', i, 't'), `events must be in time order (${events[i].t} < ${events[i - 1].t})`);
-  return { scene: doc.scene, name: doc.name ?? 'untitled', events, duration: doc.duration };
+  const motion: Motion = { scene: doc.scene, name: doc.name ?? 'untitled', events, duration: doc.duration };
+  if (doc.controls && Object.keys(doc.controls).length > 0) motion.controls = doc.controls;
+  return motion;
 }
 
-/** Checks every event names an action of the scene's palette. */
+/** Checks every event names an action of the scene's palette, and the controls its channels. */
 export function checkMotionActions(source: string, motion: Motion, palette: PaletteDef): void {
+  if (motion.controls) controlTrackOf(source, motion, palette);
   motion.events.forEach((e, i) => {
     if (!palette.action(e.action))
       throw new ModelError(source, `events[${i}].action`, `"${e.action}" is not a button of the ${palette.sport} palette (${palette.actions.map((a) => a.id).join(', ')})`);
   });
 }
 
+/** The motion's control track, checked against the palette's channels (empty without controls). */
+export function controlTrackOf(source: string, motion: Motion, palette: PaletteDef): ControlTrack {
+  return motion.controls ? ControlTrack.fromJson(source, motion.controls, palette.channels.map((c) => c.id)) : new ControlTrack();
+}
+
 export function serializeMotion(motion: Motion): string {
   const out: Record<string, unknown> = { format: MOTION_FORMAT, version: MOTION_VERSION, scene: motion.scene, name: motion.name };
   if (motion.duration !== undefined) out.duration = motion.duration;
   out.events = motion.events.map((e) => ({ t: e.t, action: e.action, x: e.x, y: e.y }));
-  return JSON.stringify(out, null, 2) + '\n';
+  if (!motion.controls) return JSON.stringify(out, null, 2) + '\n';
+  // The controls' arrays on one line each: a file of thousands of numbers stays readable.
+  out.controls = motion.controls;
+  const text = JSON.stringify(out, (key, value) => (key !== '' && Array.isArray(value) && value.every((v) => typeof v === 'number') ? `@@${JSON.stringify(value)}@@` : value), 2);
+  return text.replace(/"@@(\[[^"]*\])@@"/g, '$1') + '\n';
 }

@@ -111,6 +111,8 @@ export interface SceneDef {
   statics: StaticDef[];
   contactMaterials: ContactMaterialDef[];
   scenery: SceneryDef[];
+  /** Gates to ride through, in order (the flags terrain); drawn as flags, counted from the frames. */
+  course?: { gates: { left: [number, number, number]; right: [number, number, number] }[] };
   water?: WaterDef;
   /** Where a run ends before its duration, decided inside the step (the core's sim_set_run_end):
    *  `delay` seconds after the upper body is under water, or after the touchdown window closes. */
@@ -453,6 +455,7 @@ export function parseScene(file: string, text: string): SceneDef {
     statics,
     contactMaterials,
     scenery,
+    course: doc.course && { gates: doc.course.gates.map((g) => ({ left: [...g.left] as [number, number, number], right: [...g.right] as [number, number, number] })) },
     water,
     touchdown,
     stabilizer,

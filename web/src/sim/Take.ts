@@ -109,8 +109,8 @@ export class Take {
    * `events` (to time 0 when there is none) and makes `events` the take's events. Returns the step.
    * A saved state at step k holds the events of step k, so it must come strictly before the change.
    */
-  rewind(events: readonly MotionEvent[], toStart = false): number {
-    const changed = toStart || this.framesValid <= 1 ? 0 : this.firstDifference(this.player.eventList, events);
+  rewind(events: readonly MotionEvent[], toStart = false, changedAt = Infinity): number {
+    const changed = toStart || this.framesValid <= 1 ? 0 : Math.min(changedAt, this.firstDifference(this.player.eventList, events));
     const from = Math.max(0, this.nearestSnapshot(Math.min(changed - 1, this.framesValid - 1, this.durationSteps)));
     if (from > 0) {
       this.core.loadSnapshot(this.snapshots.get(from)!);
@@ -182,6 +182,27 @@ export class Take {
     return k;
   }
 
+  /**
+   * Drives the take live with the channels' values (stick positions, by the palette's channel
+   * order) from `step` (default: the live edge). Driving inside the take cuts it there: the events
+   * and control changes after that step are dropped and the run goes on live from its state there.
+   */
+  drive(values: ArrayLike<number>, step = this.length): void {
+    const k = Math.max(0, Math.min(step, this.length));
+    if (k < this.core.stepCount) this.cutAt(k);
+    this.player.drive(values);
+    this.last = undefined;
+  }
+
+  /** Cuts the take after `step`: later events and control changes are dropped, the state is `step`'s. */
+  cutAt(step: number): void {
+    const kept = this.player.eventList.filter((e) => this.player.stepOf(e.t) <= step);
+    this.player.controls.truncateAfter(step);
+    // The state at `step` holds that step's events and changes, so a saved state there is valid.
+    this.rewind(kept, false, step + 1);
+    if (this.length < step) this.advance(step - this.length);
+  }
+
   /** The take's events with a press at `step` added (after the events due there); the take is unchanged. */
   withPress(action: string, x: number, y: number, step: number): { events: MotionEvent[]; event: MotionEvent; index: number } {
     const event = { t: Number((step * this.core.dt).toFixed(6)), action, x, y };
@@ -218,6 +239,11 @@ export class Take {
     this.rewind(events);
     this.advance(this.durationSteps);
     return this.last ?? this.summary();
+  }
+
+  /** The take as it stands, finished or not (a take driven live is simulated as it goes). */
+  summaryNow(): TakeResult {
+    return this.summary();
   }
 
   private summary(): TakeResult {

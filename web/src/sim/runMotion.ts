@@ -1,7 +1,7 @@
 // Runs a whole motion from time 0 on a SimCore: the one definition of "simulating a motion file"
 // that the CLI, the tests and the page's final-state hash share.
 import type { Motion } from '../model/motion';
-import { checkMotionActions } from '../model/motion';
+import { checkMotionActions, controlTrackOf } from '../model/motion';
 import { STATE_DOUBLES_PER_BODY } from './abi';
 import { MotionPlayer } from './MotionPlayer';
 import type { EntryMetrics, SimCore } from './SimCore';
@@ -36,6 +36,7 @@ export function durationSteps(core: SimCore, motion: Motion): number {
 export function runMotion(core: SimCore, motion: Motion, options: { trajectory?: boolean; source?: string } = {}): RunResult {
   checkMotionActions(options.source ?? 'motion', motion, core.bundle.palette);
   const player = new MotionPlayer(core);
+  player.setControls(controlTrackOf(options.source ?? 'motion', motion, core.bundle.palette));
   player.start(motion.events);
   const total = durationSteps(core, motion);
   const sampleEvery = Math.max(1, Math.round(TRAJECTORY_DT / core.dt));

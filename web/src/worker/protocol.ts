@@ -46,7 +46,11 @@ export interface StepMsg {
   buffer?: Float32Array;
   /** A spent ghost pose buffer handed back for reuse (transferred). */
   ghostBuffer?: Float32Array;
-  /** Reserved for continuous inputs (gamepad sticks, ...); unused by the action palette. */
+  /**
+   * Driving (a palette with channels: the gamepad snowboarder): each channel's value in [-1, 1], by
+   * the palette's channel order, from the playhead on. Inside the take this cuts it at the
+   * playhead and goes on live. Absent: a replay of what the take holds.
+   */
   controls?: Float64Array;
 }
 
@@ -121,9 +125,14 @@ export interface RestoreMsg {
   rev: number;
 }
 
+/** Asks for the take's control track (answered by a `controls`): the page asks when it stops driving. */
+export interface ControlsMsg {
+  op: 'controls';
+}
+
 export type ToWorker =
   | LoadMsg | StepMsg | SeekMsg | SetEventsMsg | SetActionMsg | RetimeMsg | StateBeforeMsg | HashMsg
-  | ResetMsg | SnapshotMsg | RestoreMsg;
+  | ResetMsg | SnapshotMsg | RestoreMsg | ControlsMsg;
 
 // ---------------------------------------------------------------- worker -> page
 
@@ -159,6 +168,10 @@ export interface TakeMsg {
   ghostSteps: number;
   /** The tracks edged bodies (a board) left in the snow (analysis/edgeTracks.ts). */
   tracks: EdgeTrack[];
+  /** The take's control track in the file form (model/controlTrack.ts); absent without channels. */
+  controls?: Record<string, number[]>;
+  /** The take runs to its end (false for a driven take, simulated as the playhead goes). */
+  complete: boolean;
 }
 
 export type FrameCause = 'step' | 'load' | 'seek' | 'take' | 'retime';
@@ -200,6 +213,14 @@ export interface FinishedMsg {
   blownUp: boolean;
   metrics: EntryMetrics;
   verdict: Verdict | null;
+  /** The take's control track in the file form; absent without channels. */
+  controls?: Record<string, number[]>;
+}
+
+/** The take's control track in the file form (the answer to a `controls`). */
+export interface ControlsReplyMsg {
+  op: 'controls';
+  controls: Record<string, number[]>;
 }
 
 export interface StateBeforeReplyMsg {
@@ -251,7 +272,7 @@ export interface SnapshotReplyMsg {
 }
 
 export type FromWorker =
-  | ReadyMsg | TakeMsg | FrameMsg | EventsMsg | FinishedMsg | StateBeforeReplyMsg | HashReplyMsg | SnapshotReplyMsg | ErrorMsg;
+  | ReadyMsg | TakeMsg | FrameMsg | EventsMsg | FinishedMsg | StateBeforeReplyMsg | HashReplyMsg | SnapshotReplyMsg | ErrorMsg | ControlsReplyMsg;
 
 // ---------------------------------------------------------------- optimization pool
 

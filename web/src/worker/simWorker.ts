@@ -11,7 +11,7 @@
 import { edgeTracks } from '../analysis/edgeTracks';
 import { loadSceneBundle, type ModelReader } from '../model/bundle';
 import { ModelError } from '../model/check';
-import { checkMotionActions, type Motion, type MotionEvent } from '../model/motion';
+import { checkMotionActions, controlTrackOf, type Motion, type MotionEvent } from '../model/motion';
 import type { Verdict } from '../sports/sport';
 import type { AirtimeModule } from '../sim/abi';
 import { durationSteps } from '../sim/runMotion';
@@ -171,18 +171,26 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
       finishedSent = true;
       post({
         op: 'finished', stateHash: core.stateHash(), time: core.time, stepCount: core.stepCount,
-        blownUp: core.blownUp, metrics: core.entryMetrics(), verdict: judge(),
+        blownUp: core.blownUp, metrics: core.entryMetrics(), verdict: judge(), controls: controlsJson(),
       });
     }
   };
 
+  /** The take's control track in the file form, when the palette has channels. */
+  const controlsJson = (): Record<string, number[]> | undefined => {
+    const { core, take } = sim!;
+    const ids = core.bundle.palette.channels.map((c) => c.id);
+    return ids.length > 0 ? take.player.controls.toJson(ids) : undefined;
+  };
+
   const postTake = (rev: number, wallMs: number) => {
     const { core, take } = sim!;
-    const r = take.last!;
+    const r = take.last ?? take.summaryNow();
     post({
       op: 'take', rev, events: copyEvents(take.eventList), steps: take.length, stateHash: r.stateHash,
       blownUp: r.blownUp, error: r.error, metrics: core.entryMetrics(), verdict: judge(),
       resumedFrom: r.resumedFrom, wallMs, ghostSteps: ghost ? ghostSteps : 0, tracks: edgeTracks(core.bundle, take.record()),
+      controls: controlsJson(), complete: take.finished,
     });
   };
 
@@ -242,7 +250,12 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
       durationSteps: take.durationSteps, events: copyEvents(motion?.events ?? []),
     });
     const t0 = performance.now();
-    take.simulate(motion?.events ?? []);
+    if (bundle.palette.channels.length > 0) {
+      // Driven by sticks (the gamepad snowboarder): the take is simulated as the playhead goes,
+      // live or replaying its recorded controls, not all at once on load.
+      take.player.setControls(controlTrackOf(source, motion ?? { scene: msg.sceneId, name: '', events: [] }, bundle.palette));
+      take.rewind(motion?.events ?? [], true);
+    } else take.simulate(motion?.events ?? []);
     takeChanged();
     postTake(msg.rev ?? 0, performance.now() - t0);
     sendFrame('load');
@@ -264,7 +277,10 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         if (msg.buffer && msg.buffer.length === n0) pool.push(msg.buffer);
         if (msg.ghostBuffer && msg.ghostBuffer.length === n0) ghostPool.push(msg.ghostBuffer);
         const n = Math.max(0, Math.min(MAX_STEPS_PER_REQUEST, Math.floor(Number(msg.steps) || 0)));
-        // msg.controls is reserved for continuous inputs; the action palette has none.
+        if (msg.controls && take.core.bundle.palette.channels.length > 0 && !(playhead >= take.length && take.finished)) {
+          take.drive(msg.controls, playhead);
+          takeChanged();
+        }
         const target = playhead + n;
         if (target > take.length && !take.finished) {
           take.advance(target - take.length);
@@ -359,6 +375,11 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         postTake(msg.rev, performance.now() - t0);
         sendFrame('take');
         checkEnd();
+        return;
+      }
+      case 'controls': {
+        need();
+        post({ op: 'controls', controls: controlsJson() ?? {} });
         return;
       }
       case 'hash': {

@@ -29,6 +29,11 @@ export const MotionFile = Strict({
     description: 'Simulated seconds to run; the scene\'s duration when absent. A scene\'s runEnd may end the run sooner.',
   })),
   events: Type.Array(MotionEvent, { maxItems: MAX_EVENTS, description: 'Palette presses, in time order.' }),
+  controls: Type.Optional(Type.Record(
+    Type.String({ maxLength: 64, pattern: '^[a-z0-9][a-z0-9-]*$' }),
+    Type.Array(Type.Integer({ minimum: -100000, maximum: 100000 }), { maxItems: 200000 }),
+    { description: 'Recorded continuous controls (a gamepad\'s sticks), one array per palette channel id: [steps since that channel\'s previous change, value x 100] pairs, the value in [-100, 100] applied as value / 100 before the step that starts at that step, after its palette events (web/src/model/controlTrack.ts).' },
+  )),
   judge: Type.Optional(Type.Unknown({ description: 'Free-form notes on the expected verdict (ignored by the simulator).' })),
   notes: Type.Optional(Type.Unknown({ description: 'Free-form notes (ignored by the simulator).' })),
 }, {

@@ -219,6 +219,15 @@ export const Scenery = Strict({
   opacity: Type.Optional(Range(0, 1, 'Default 1.')),
 }, { description: 'A box only the eye sees.' });
 
+export const Gate = Strict({
+  left: Vector3({ description: 'The foot of the left pole (as the rider goes down), m.' }),
+  right: Vector3({ description: 'The foot of the right pole, m.' }),
+}, { description: 'A gate: the rider passes it by crossing the line between its poles, and misses it by crossing that line beyond a pole.' });
+
+export const Course = Strict({
+  gates: Type.Array(Gate, { minItems: 1, maxItems: 64, description: 'In the order they are to be passed.' }),
+}, { description: 'A course to ride (the flags terrain): gates drawn as flags and counted, passed or missed, from the run\'s frames.' });
+
 export const Camera = Strict({
   follow: Text(200, { description: 'The body the camera follows.' }),
   offset: Vector3({ description: 'm from that body.' }),
@@ -246,6 +255,7 @@ export const SceneFile = Strict({
   touchdown: Type.Optional(Touchdown),
   stabilizer: Type.Optional(Stabilizer),
   runEnd: Type.Optional(RunEnd),
+  course: Type.Optional(Course),
   camera: Camera,
 }, {
   title: 'Airtime scene',
