@@ -50,6 +50,7 @@ export class RecordingDisplay implements Display {
   setDuration(seconds: number): void { this.log('setDuration'); this.duration = seconds; }
   setTakeEnd(seconds: number): void { this.log('setTakeEnd'); this.takeEnd = seconds; }
   showTracks(tracks: EdgeTrack[]): void { this.log('showTracks'); this.tracks = tracks; }
+  showHud(): void { this.log('showHud'); }
   clearCurve(): void { this.log('clearCurve'); }
 }
 

@@ -31,7 +31,7 @@ function slopeBundle(slopeDeg: number): SceneBundle {
         edge: { hold: 3, blend: [5, 15], catch: { slip: 0.5, angle: 3, friction: 3 } } },
       { material: 'clothing', surface: 'snow', friction: 0.3, softErp: 0.2, softCfm: 1e-4 },
     ],
-    stabilizer: { kind: 'upright', body: 'pelvis', kp: 600, kd: 60, maxTorque: 150 },
+    stabilizer: { kind: 'lean', body: 'pelvis', ankles: ['foot_l', 'foot_r'], board: 'board', axis: [1, 0, 0], kp: 1500, kd: 150, maxForce: 250 },
     camera: { follow: 'pelvis', offset: [0, 2, -5] },
   }));
   const palette = parsePalette('palettes/halfpipe.json', readModel('palettes/halfpipe.json'), c);
@@ -88,7 +88,7 @@ describe('the snowboarder', () => {
   });
 
   // On a 25 degree slope, square to the fall line, toes downhill, the pelvis held up by the
-  // stabilizer: crouched, the rider stands on the uphill (heel) edge. Pointing the toes (plantar
+  // paper's lean stabilizer (bounded: it cannot hold a thrown rider): crouched, the rider stands on the uphill (heel) edge. Pointing the toes (plantar
   // 45 degrees) rolls the board flat, where its mu across (0.4) is less than tan 25 (0.47), so it
   // side-slips, and on over onto its downhill edge, the one that leads the slide: it catches, pins
   // the board and throws the rider down the hill. Toes up (-20) keeps the uphill edge in: it holds.

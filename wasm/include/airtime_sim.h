@@ -185,7 +185,10 @@ double* sim_sensor_ptr(void);
 //     [7] right ankle's body (each one's joint to its parent is the ankle), [8] the board,
 //     [9..11] the board's long axis in its frame (unit), [12] 1: the plane is vertical in the
 //     apparent gravity (gravity less the centre of mass's low-passed acceleration: what a rider in
-//     a carve or on a pipe's wall stands against), 0: in world up, as the paper has it.
+//     a carve or on a pipe's wall stands against), 0: in world up, as the paper has it;
+//     [13] 1: the lean it holds follows the balance controller's target (the rider is held leaning
+//     toward the toes or heels by as much as the target asks, so the ankles can edge the board),
+//     0: upright (the paper's).
 #define SIM_STABILIZER_UPRIGHT 0
 #define SIM_STABILIZER_LEAN 1
 int sim_set_stabilizer(void);

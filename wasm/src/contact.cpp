@@ -149,8 +149,8 @@ void Simulation::nearCallback(void* data, dGeomID a, dGeomID b) {
 //   leads, and digs in) faster than `catchSlip` with
 //   more than `catchAngle` of roll is a caught edge: mu across jumps to the catch value and stays
 //   there while the edge is dug in, so the board pivots on that edge and throws the rider. The
-//   first catch is recorded (sim_edge_ptr) and switches the stabilizer off, so the fall is not
-//   propped up.
+//   first catch is recorded (sim_edge_ptr); while an edge is dug in the stabilizer is off, so the
+//   fall is not propped up.
 Vec3 Simulation::edgeContact(const ContactMaterial& m, int body, const dContactGeom& g, Vec3 n, Vec3 along, Vec3 up,
                              Vec3 alongInPlane, double& muAcross) {
   const Vec3 lateral = cross(n, alongInPlane);  // unit: both factors are unit and orthogonal

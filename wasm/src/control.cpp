@@ -55,6 +55,8 @@ int Simulation::setStabilizer() {
     c.board = static_cast<int>(io[8]);
     c.boardAxis = {io[9], io[10], io[11]};
     c.apparent = io[12] != 0;
+    c.followBalance = io[13] != 0;
+    if (c.followBalance && !balance_.configured) return fail("stabilizer: following the balance target needs the character's balance controller (set it first)");
     for (int b : {c.footL, c.footR, c.board})
       if (b < 0 || b >= nb) return fail("stabilizer: ankle or board body out of range");
     if (c.footL == c.footR) return fail("stabilizer: the two ankles must be two bodies");
@@ -161,14 +163,25 @@ void Simulation::applyLeanForce() {
   const double ulen = length(up);
   if (nlen < 1e-6 || ulen < 1e-6) return;  // ankles one above the other: no plane to lean from
   normal = normal * (1.0 / nlen);
-  const double offset = dot(up, normal) / ulen;
+  double offset = dot(up, normal) / ulen;
   const double lean = std::asin(std::max(-1.0, std::min(1.0, offset)));
   out[SIM_STABILIZER_LEAN_ANGLE] = lean;
+  if (edgeCaught_) return;  // a dug-in edge throws the rider: not propped up while it lasts
+  // Following the balance target: the rider is held leaning toward it (the toes or the heels), so
+  // the ankles can put the board on an edge instead of the force holding the centre of mass
+  // over the ankles.
+  double target = 0;
+  if (c.followBalance && ctl_.balanceEnabled) {
+    Vec3 toes = rotate(bodyQuat(balance_.headingBody), {0, 0, 1});
+    const double side = dot(toes, normal) >= 0 ? 1.0 : -1.0;
+    const double forward = drives_.empty() ? ctl_.balanceForward : ctl_.balanceForward + channelBalanceForward_;
+    target = std::asin(std::max(-1.0, std::min(1.0, side * forward / ulen)));
+  }
   if (!bodies_[c.board].touching) return;
   // The lean's rate from the centre of mass moving across the plane relative to the ankles (the
   // plane's own turning is left out: it is the rider's yaw, not his lean).
   const double rate = dot(vel - (toVec(vl) + toVec(vr)) * 0.5, normal) / ulen;
-  Vec3 force = normal * -(c.kp * lean + c.kd * rate);
+  Vec3 force = normal * -(c.kp * (lean - target) + c.kd * rate);
   const Vec3 along = rotate(bodyQuat(c.board), c.boardAxis);
   force = force - along * dot(force, along);  // never along the board
   const double mag = length(force);

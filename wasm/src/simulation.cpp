@@ -255,7 +255,10 @@ int Simulation::step(int count) {
     applyJointServos();
     if (water_.enabled) applyWater();
     if (air_.enabled) applyAir();
-    if (ctl_.stabilizerOn && stabilizer_.kind == SIM_STABILIZER_UPRIGHT) applyUprightTorque();
+    // A dug-in edge (last step's, for the torque applied before collision) switches the stabilizer
+    // off while it lasts, so the fall it throws is not propped up.
+    const bool dug = anyEdge_ && edgeState_.out[SIM_EDGE_DUG] != 0;
+    if (ctl_.stabilizerOn && stabilizer_.kind == SIM_STABILIZER_UPRIGHT && !dug) applyUprightTorque();
     updateGrips();
     collide();
     if (stabilizer_.apparent) trackComAcceleration();
@@ -284,10 +287,7 @@ int Simulation::step(int count) {
     if (anyEdge_) {
       if (!edgeSeen_) edgeState_.out[SIM_EDGE_ANGLE] = edgeState_.out[SIM_EDGE_SLIP] = 0;  // in the air
       edgeState_.out[SIM_EDGE_DUG] = edgeCaught_ ? 1 : 0;
-      if (edgeCaught_ && edgeState_.out[SIM_EDGE_CATCH_TIME] < 0) {
-        edgeState_.out[SIM_EDGE_CATCH_TIME] = ctl_.time;
-        ctl_.stabilizerOn = 0;
-      }
+      if (edgeCaught_ && edgeState_.out[SIM_EDGE_CATCH_TIME] < 0) edgeState_.out[SIM_EDGE_CATCH_TIME] = ctl_.time;
     }
   }
   return status();

@@ -134,6 +134,7 @@ struct StabilizerConfig {
   double kp = 0, kd = 0, bound = 0;
   bool onAtReset = false;
   bool apparent = false;  // the lean kind: lean from the apparent vertical (gravity less acceleration)
+  bool followBalance = false;  // the lean kind: held leaning toward the balance target, not upright
   // The lean kind: the ankles (a point fixed in each foot: its joint's anchor), the board's axis.
   int footL = -1, footR = -1, board = -1;
   Vec3 ankleL, ankleR, boardAxis;

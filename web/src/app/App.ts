@@ -33,6 +33,7 @@ import { handleKey, renderLegend, type Command } from './Shortcuts';
 import { SimClient } from './SimClient';
 import { testInfo, type TestInfo } from './TestInfo';
 import { TimingOptimizer, type OptimizeHost } from './TimingOptimizer';
+import { RideMode } from './RideMode';
 import { Transport } from './Transport';
 import { WorkerRouter } from './WorkerRouter';
 
@@ -59,6 +60,8 @@ export class App {
   private readonly frames: FrameInterpolator;
   private readonly autosave = new Autosave(() => localStorage, () => (this.state.ready && this.state.bundle ? this.state.currentMotion() : null));
   private index?: ModelIndex;
+  /** The gamepad ride's devices and panel, while the scene's palette has channels. */
+  private ride: RideMode | null = null;
   private readonly modelsBase = new URL('models/', document.baseURI).href;
   /** The frame loop's callback, made once (nothing is allocated per frame). */
   private readonly loop = (now: number) => this.tick(now);
@@ -133,6 +136,14 @@ export class App {
         s.bundle = bundle;
         this.palette.build(bundle.palette);
         this.timeline.setPalette(bundle.palette);
+        this.ride?.dispose();
+        this.ride = RideMode.supports(bundle.palette)
+          ? new RideMode(bundle.palette, this.el.viewport, this.el.palette.closest('.panel') ?? this.el.palette, {
+            press: (action, x, y) => this.editing.press(action, x, y, false),
+            stoppedDriving: () => this.client.requestControls(),
+          })
+          : null;
+        if (!this.ride) this.screen.showHud([]);
         this.view?.build(bundle);
         this.el.sceneName.textContent = bundle.scene.name;
         this.el.scenes.value = bundle.scene.id;
@@ -186,8 +197,10 @@ export class App {
   private tick(now: number): void {
     requestAnimationFrame(this.loop);
     const s = this.state;
-    const steps = s.clock.tick(now, s.playing && s.ready && !s.finished && !s.fatal, !this.client.inFlight);
-    if (steps > 0) this.client.step(steps);
+    const live = s.playing && s.ready && !s.finished && !s.fatal;
+    this.ride?.frame(now, live);
+    const steps = s.clock.tick(now, live, !this.client.inFlight);
+    if (steps > 0) this.client.step(steps, this.ride?.controls);
     const alpha = this.frames.alpha(now);
     if (this.view) {
       const showGhost = this.page.ghostOn && this.frames.hasGhost && s.ghostSteps > 0;

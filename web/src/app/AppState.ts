@@ -6,7 +6,7 @@ import type { EdgeTrack } from '../analysis/edgeTracks';
 import type { SceneBundle } from '../model/bundle';
 import type { Motion, MotionEvent } from '../model/motion';
 import type { EntryMetrics } from '../sim/SimCore';
-import type { Verdict } from '../sports/sport';
+import type { HudItem, Verdict } from '../sports/sport';
 import { Modes } from './Modes';
 import { PlaybackClock } from './PlaybackClock';
 import { copyEvents, TakeEdits } from './TakeEdits';
@@ -43,7 +43,7 @@ export class AppState {
   ghostSteps = 0;
   takeName = 'untitled take';
   motionDuration: number | undefined;
-  /** The take's recorded controls (a driven take: the gamepad snowboarder), as the worker last sent them. */
+  /** The take's recorded controls (a driven take: a gamepad ride), as the worker last sent them. */
   controls: Record<string, number[]> | null = null;
   presetIndex = -1;
   /** The take being loaded: it becomes the take's name and preset when the worker is ready. */
@@ -130,6 +130,8 @@ export interface Display {
   setTakeEnd(seconds: number): void;
   /** The take's tracks in the snow. */
   showTracks(tracks: EdgeTrack[]): void;
+  /** The sport's live readout (the gamepad mode's HUD); empty hides it. */
+  showHud(items: readonly HudItem[]): void;
   /** Removes an optimization's cost curve from the timeline. */
   clearCurve(): void;
 }

@@ -5,7 +5,7 @@
 import type { MotionEvent } from '../model/motion';
 import type { ActionDef } from '../model/palette';
 import type { EntryMetrics } from '../sim/SimCore';
-import type { Sport, Verdict } from '../sports/sport';
+import type { HudItem, Sport, Verdict } from '../sports/sport';
 import { SPEEDS } from './PlaybackClock';
 import type { RetimeRun } from './RetimeRun';
 
@@ -70,7 +70,11 @@ export class PageView {
     errorBanner: $('error-banner'), errorText: $('error-text'), errorAction: $<HTMLButtonElement>('error-action'),
     errorDismiss: $<HTMLButtonElement>('error-dismiss'),
     keys: document.querySelector<HTMLElement>('.panel-section.keys'),
+    rideHud: $('ride-hud'),
   };
+  /** The HUD's value nodes, by line: written in place every frame, rebuilt only when the lines change. */
+  private hudValues: Text[] = [];
+  private hudLabels = '';
   private shownTime = '';
 
   constructor() {
@@ -167,6 +171,28 @@ export class PageView {
   }
 
   /** The water medium's entry sensor; the stat is hidden on scenes without water. */
+  /** The sport's live readout over the view (the gamepad mode's HUD); no lines hide it. */
+  showHud(items: readonly HudItem[]): void {
+    const el = this.el.rideHud;
+    const labels = items.map((h) => h.label).join('|');
+    if (labels !== this.hudLabels) {
+      this.hudLabels = labels;
+      this.hudValues = [];
+      el.replaceChildren(...items.flatMap((h) => {
+        const dt = document.createElement('dt');
+        dt.textContent = h.label;
+        const dd = document.createElement('dd');
+        const value = document.createTextNode(h.value);
+        dd.append(value);
+        this.hudValues.push(value);
+        return [dt, dd];
+      }));
+      el.hidden = items.length === 0;
+      return;
+    }
+    for (let i = 0; i < items.length; i++) if (this.hudValues[i].data !== items[i].value) this.hudValues[i].data = items[i].value;
+  }
+
   showMetrics(m: EntryMetrics | null, water: boolean): void {
     const el = this.el;
     (el.entryCost.parentElement as HTMLElement).hidden = !water;

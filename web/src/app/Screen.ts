@@ -1,5 +1,6 @@
 // The Display the command modules talk to, on the real page: renders the app's state into the page's
 // elements (PageView), the timeline, the palette and the gallery. Holds no state of its own.
+import type { HudItem } from '../sports/sport';
 import type { EdgeTrack } from '../analysis/edgeTracks';
 import type { SceneView } from '../render/SceneView';
 import { sportOf } from '../sports';
@@ -96,6 +97,10 @@ export class Screen implements Display {
 
   setTakeEnd(seconds: number): void {
     this.timeline.setTakeEnd(seconds);
+  }
+
+  showHud(items: readonly HudItem[]): void {
+    this.page.showHud(items);
   }
 
   showTracks(tracks: EdgeTrack[]): void {

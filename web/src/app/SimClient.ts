@@ -75,14 +75,20 @@ export class SimClient {
     if (this.spareGhost.length < 2) this.spareGhost.push(buffer);
   }
 
-  step(steps: number): void {
+  /** Moves the playhead; `controls` (the channels' values) drives the take live from the playhead. */
+  step(steps: number, controls?: Float64Array): void {
     const buffer = this.spare.pop();
     const ghostBuffer = this.spareGhost.pop();
     const transfer: Transferable[] = [];
     if (buffer) transfer.push(buffer.buffer);
     if (ghostBuffer) transfer.push(ghostBuffer.buffer);
     this.inFlight = true;
-    this.send({ op: 'step', steps, buffer, ghostBuffer }, transfer);
+    this.send({ op: 'step', steps, buffer, ghostBuffer, controls }, transfer);
+  }
+
+  /** Asks for the take's control track (the answer updates the page's copy, for Save and Share). */
+  requestControls(): void {
+    this.send({ op: 'controls' });
   }
 
   seek(step: number): void {

@@ -74,6 +74,7 @@ export class WorkerRouter {
           s.metrics = msg.metrics;
           d.showMetrics();
         }
+        if (msg.hud) d.showHud(msg.hud);
         if (msg.cause === 'seek') this.transport.seekArrived(msg.stepCount);
         const was = s.finished;
         s.finished = msg.finished;

@@ -123,7 +123,7 @@ export interface SceneDef {
   touchdown?: TouchdownDef;
   /** Air drag on every segment (see the core's sim_set_air); none: no drag in the air. */
   air?: Required<Static<typeof Air>>;
-  camera: Required<Static<typeof Camera>>;
+  camera: Required<Omit<Static<typeof Camera>, 'chase'>> & { chase?: number };
 }
 
 const DEG = Math.PI / 180;
@@ -461,7 +461,7 @@ export function parseScene(file: string, text: string): SceneDef {
     stabilizer,
     runEnd,
     air,
-    camera: { follow: doc.camera.follow, offset: doc.camera.offset, fov: doc.camera.fov ?? 40, lag: doc.camera.lag ?? 0 },
+    camera: { follow: doc.camera.follow, offset: doc.camera.offset, fov: doc.camera.fov ?? 40, lag: doc.camera.lag ?? 0, chase: doc.camera.chase },
   };
 }
 

@@ -91,6 +91,13 @@ export class SceneView {
   private readonly target = new Vector3();
   private readonly delta = new Vector3();
   private readonly projected = new Vector3();
+  /** The chase camera (scene camera.chase: look-ahead seconds; 0 off): the body's last position,
+   *  its smoothed velocity and heading (horizontal unit). */
+  private chase = 0;
+  private readonly chaseLast = new Vector3();
+  private readonly chaseVelocity = new Vector3();
+  private readonly chaseHeading = new Vector3(0, 0, 1);
+  private readonly chaseScratch = new Vector3();
 
   constructor(
     private readonly host: HTMLElement,
@@ -278,6 +285,9 @@ export class SceneView {
     this.followIndex = Math.max(0, character.bodies.findIndex((b) => b.name === scene.camera.follow));
     this.offset.set(...scene.camera.offset);
     this.lag = scene.camera.lag;
+    this.chase = scene.camera.chase ?? 0;
+    this.chaseVelocity.set(0, 0, 0);
+    this.chaseHeading.set(0, 0, 1);
     this.camera.fov = scene.camera.fov;
     this.camera.updateProjectionMatrix();
     this.placed = false;
@@ -386,6 +396,39 @@ export class SceneView {
     return { x: ((v.x + 1) / 2) * rect.width, y: ((1 - v.y) / 2) * rect.height, visible: v.z > -1 && v.z < 1 && Math.abs(v.x) <= 1 && Math.abs(v.y) <= 1 };
   }
 
+  /**
+   * The chase camera: behind the body along its heading (its velocity over the snow, smoothed over
+   * half a second so a wobble does not swing the view), at the scene's offset in that frame, looking
+   * `chase` seconds of travel ahead. It replaces the orbit while the scene asks for it.
+   */
+  private chaseFollow(body: Vector3, dt: number): void {
+    if (!this.placed) {
+      this.chaseLast.copy(body);
+      this.target.copy(body);
+    }
+    if (dt > 0) {
+      this.chaseScratch.subVectors(body, this.chaseLast).divideScalar(dt);
+      // A teleport (a seek, a restart) is not a velocity.
+      if (this.chaseScratch.lengthSq() < 60 * 60) this.chaseVelocity.lerp(this.chaseScratch, 1 - Math.exp(-dt / 0.5));
+      this.chaseLast.copy(body);
+    }
+    const vx = this.chaseVelocity.x, vz = this.chaseVelocity.z;
+    const speed = Math.hypot(vx, vz);
+    if (speed > 0.5) this.chaseHeading.set(vx / speed, 0, vz / speed);
+    const h = this.chaseHeading;
+    // Right of the heading (x), up (y), along it (z): the scene's offset in the rider's frame.
+    const o = this.offset;
+    this.chaseScratch.set(body.x + o.z * h.x - o.x * h.z, body.y + o.y, body.z + o.z * h.z + o.x * h.x);
+    const k = this.lag > 0 && this.placed ? 1 - Math.exp(-dt / this.lag) : 1;
+    this.camera.position.lerp(this.chaseScratch, k);
+    this.target.copy(body).addScaledVector(this.chaseVelocity, Math.min(this.chase, 1.5));
+    this.controls.target.copy(this.target);
+    this.placed = true;
+    this.dirty = true;
+    this.sun.target.position.copy(body);
+    this.sun.position.set(body.x + 6, body.y + 12, body.z + 4);
+  }
+
   /** Puts the camera back at the scene's offset from the followed body. */
   recenter(): void {
     this.placed = false;
@@ -398,7 +441,8 @@ export class SceneView {
     const now = performance.now();
     const dt = Math.min(0.1, (now - this.lastRender) / 1000);
     this.lastRender = now;
-    if (follow) {
+    if (follow && this.chase > 0) this.chaseFollow(follow.position, dt);
+    else if (follow) {
       if (!this.placed || this.lag === 0) this.target.copy(follow.position);
       else {
         // Catch up with the body by 1 - e^(-dt/lag) of the way each frame (frame-rate independent),

@@ -186,14 +186,6 @@ export class SimCore {
       this.put([character.bodyIndex(t.axisFrom[0]), character.bodyIndex(t.axisFrom[1]), character.bodyIndex(t.axisTo), t.minAir, t.window, landing.length, ...landing]);
       this.check(m._sim_set_touchdown_sensor(), 'touchdown sensor');
     }
-    if (scene.stabilizer) {
-      const s = scene.stabilizer;
-      const b = (n: string) => character.bodyIndex(n);
-      this.put(s.kind === 'upright'
-        ? [STABILIZER.upright, b(s.body), s.kp, s.kd, s.maxTorque, s.on ? 1 : 0]
-        : [STABILIZER.lean, b(s.body), s.kp, s.kd, s.maxForce, s.on ? 1 : 0, b(s.ankles[0]), b(s.ankles[1]), b(s.board), ...s.axis, s.vertical === 'apparent' ? 1 : 0]);
-      this.check(m._sim_set_stabilizer(), 'stabilizer');
-    }
     if (scene.air) {
       this.put([scene.air.density, ...scene.air.wind]);
       this.check(m._sim_set_air(), 'air');
@@ -203,6 +195,14 @@ export class SimCore {
       this.put([character.dofIndex(b.ankles[0]), character.dofIndex(b.ankles[1]), b.kp, b.kd, b.maxOffset,
         character.bodyIndex(b.heading), character.bodyIndex(b.support[0]), character.bodyIndex(b.support[1]), b.plane === 'heading' ? 1 : 0]);
       this.check(m._sim_set_balance_config(), 'balance');
+    }
+    if (scene.stabilizer) {
+      const s = scene.stabilizer;
+      const b = (n: string) => character.bodyIndex(n);
+      this.put(s.kind === 'upright'
+        ? [STABILIZER.upright, b(s.body), s.kp, s.kd, s.maxTorque, s.on ? 1 : 0]
+        : [STABILIZER.lean, b(s.body), s.kp, s.kd, s.maxForce, s.on ? 1 : 0, b(s.ankles[0]), b(s.ankles[1]), b(s.board), ...s.axis, s.vertical === 'apparent' ? 1 : 0, s.target === 'balance' ? 1 : 0]);
+      this.check(m._sim_set_stabilizer(), 'stabilizer');
     }
     if (character.selfCollision) {
       const c = character.selfCollision;

@@ -186,12 +186,15 @@ export class Take {
    * Drives the take live with the channels' values (stick positions, by the palette's channel
    * order) from `step` (default: the live edge). Driving inside the take cuts it there: the events
    * and control changes after that step are dropped and the run goes on live from its state there.
+   * Returns whether it cut.
    */
-  drive(values: ArrayLike<number>, step = this.length): void {
+  drive(values: ArrayLike<number>, step = this.length): boolean {
     const k = Math.max(0, Math.min(step, this.length));
-    if (k < this.core.stepCount) this.cutAt(k);
+    const cut = k < this.core.stepCount;
+    if (cut) this.cutAt(k);
     this.player.drive(values);
     this.last = undefined;
+    return cut;
   }
 
   /** Cuts the take after `step`: later events and control changes are dropped, the state is `step`'s. */

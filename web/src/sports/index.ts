@@ -7,9 +7,10 @@ import { aerials } from './aerials';
 import { diving } from './diving';
 import { halfpipe } from './halfpipe';
 import { recordOfRun } from './record';
+import { ride } from './ride';
 import type { Sport, Verdict } from './sport';
 
-const SPORTS: Record<string, Sport<any>> = { [diving.id]: diving, [aerials.id]: aerials, [halfpipe.id]: halfpipe }; // eslint-disable-line @typescript-eslint/no-explicit-any
+const SPORTS: Record<string, Sport<any>> = { [diving.id]: diving, [aerials.id]: aerials, [halfpipe.id]: halfpipe, [ride.id]: ride }; // eslint-disable-line @typescript-eslint/no-explicit-any
 
 export const SPORT_IDS = Object.keys(SPORTS);
 

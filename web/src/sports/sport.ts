@@ -26,6 +26,22 @@ export interface GalleryReading {
   sortKey: string;
 }
 
+/** One line of a live readout (the gamepad mode's HUD): "speed" "42 km/h". */
+export interface HudItem {
+  label: string;
+  value: string;
+}
+
+/**
+ * A run's live readout, read from the take's record as the playhead moves (live or replaying):
+ * `update` is called with the playhead's step, going forward; a step behind the last one starts
+ * over. `read` gives the HUD's lines (one array, reused).
+ */
+export interface LiveReadout {
+  update(record: RunRecord, step: number): void;
+  read(): readonly HudItem[];
+}
+
 export interface Sport<V extends Verdict = Verdict> {
   id: string;
   /** The verdict on a recorded run, from its poses and contacts (and the core's sensors); null when
@@ -42,6 +58,8 @@ export interface Sport<V extends Verdict = Verdict> {
   /** What the timing optimizer minimises, read from the core's sensors as the run goes; null
    *  until it is known (the optimizer steps on until then, or the run ends without one). */
   timingCost(core: SimCore): number | null;
+  /** A live readout for the HUD (the gamepad snowboarder: speed, airtime, spin, gates, time). */
+  liveReadout?(bundle: SceneBundle): LiveReadout;
   /** `airtime audit`: a Markdown table of the physics checks the sport's presets are held to. */
   audit?: { header: string; line(core: SimCore, bundle: SceneBundle, motion: Motion, name: string): string };
 }

@@ -17,7 +17,7 @@
 // next `step`, so in steady state nothing is allocated per frame. Other frames (load, seek, ...) do
 // not answer a step.
 import type { Motion, MotionEvent } from '../model/motion';
-import type { Verdict } from '../sports/sport';
+import type { HudItem, Verdict } from '../sports/sport';
 import type { EntryMetrics } from '../sim/SimCore';
 import type { EdgeTrack } from '../analysis/edgeTracks';
 
@@ -47,7 +47,7 @@ export interface StepMsg {
   /** A spent ghost pose buffer handed back for reuse (transferred). */
   ghostBuffer?: Float32Array;
   /**
-   * Driving (a palette with channels: the gamepad snowboarder): each channel's value in [-1, 1], by
+   * Driving (a palette with channels: a gamepad ride): each channel's value in [-1, 1], by
    * the palette's channel order, from the playhead on. Inside the take this cuts it at the
    * playhead and goes on live. Absent: a replay of what the take holds.
    */
@@ -193,6 +193,8 @@ export interface FrameMsg {
   takeSteps: number;
   /** Present when the entry metrics at the playhead changed since the last frame. */
   metrics?: EntryMetrics;
+  /** The sport's live readout at the playhead (sports' liveReadout: the gamepad mode's HUD). */
+  hud?: HudItem[];
 }
 
 export interface EventsMsg {

@@ -12,12 +12,12 @@ import { edgeTracks } from '../analysis/edgeTracks';
 import { loadSceneBundle, type ModelReader } from '../model/bundle';
 import { ModelError } from '../model/check';
 import { checkMotionActions, controlTrackOf, type Motion, type MotionEvent } from '../model/motion';
-import type { Verdict } from '../sports/sport';
+import type { HudItem, LiveReadout, Verdict } from '../sports/sport';
 import type { AirtimeModule } from '../sim/abi';
 import { durationSteps } from '../sim/runMotion';
 import { SimCore, type EntryMetrics } from '../sim/SimCore';
 import { Take } from '../sim/Take';
-import { judgeTake } from '../sports';
+import { judgeTake, sportOf } from '../sports';
 import {
   MAX_STEPS_PER_REQUEST, PROTOCOL_VERSION,
   type Endpoint, type ErrorKind, type FrameCause, type FromWorker, type LoadMsg, type ToWorker,
@@ -34,6 +34,8 @@ interface Loaded {
   core: SimCore;
   take: Take;
   sceneId: string;
+  /** The sport's live readout (the HUD), when it has one. */
+  readout?: LiveReadout;
 }
 
 const copyEvents = (events: readonly MotionEvent[]): MotionEvent[] => events.map((e) => ({ t: e.t, action: e.action, x: e.x, y: e.y }));
@@ -73,6 +75,8 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
   const stride = () => (sim ? sim.take.stride : 0);
 
   const takeChanged = () => {
+    // The readout starts over with the new take (a seek back alone restarts it too).
+    if (sim?.readout) sim.readout = sportOf(sim.core.bundle)?.liveReadout?.(sim.core.bundle);
     finishedSent = false;
     blownUpSent = false;
     verdict = undefined;
@@ -132,10 +136,17 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
       {
         op: 'frame', cause, poses, ghost: g, time: playhead * core.dt, stepCount: playhead,
         finished: take.finished && playhead >= take.length, replay: playhead < take.length,
-        takeSteps: take.length, metrics: changed ? { ...m } : undefined,
+        takeSteps: take.length, metrics: changed ? { ...m } : undefined, hud: hudAt(),
       },
       transfer,
     );
+  };
+
+  /** The sport's live readout at the playhead (none for sports without one). */
+  const hudAt = (): HudItem[] | undefined => {
+    if (!sim?.readout) return undefined;
+    sim.readout.update(sim.take.record(), playhead);
+    return sim.readout.read().map((h) => ({ label: h.label, value: h.value }));
   };
 
   const judge = (): Verdict | null => {
@@ -239,7 +250,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     }
     const core = new SimCore(module, bundle);
     const take = new Take(core, durationSteps(core, motion ?? { scene: msg.sceneId, name: '', events: [] }));
-    sim = { core, take, sceneId: msg.sceneId };
+    sim = { core, take, sceneId: msg.sceneId, readout: sportOf(bundle)?.liveReadout?.(bundle) };
     pool.length = 0;
     ghostPool.length = 0;
     ghost = null;
@@ -251,7 +262,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     });
     const t0 = performance.now();
     if (bundle.palette.channels.length > 0) {
-      // Driven by sticks (the gamepad snowboarder): the take is simulated as the playhead goes,
+      // Driven by sticks (a gamepad ride): the take is simulated as the playhead goes,
       // live or replaying its recorded controls, not all at once on load.
       take.player.setControls(controlTrackOf(source, motion ?? { scene: msg.sceneId, name: '', events: [] }, bundle.palette));
       take.rewind(motion?.events ?? [], true);
@@ -278,8 +289,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         if (msg.ghostBuffer && msg.ghostBuffer.length === n0) ghostPool.push(msg.ghostBuffer);
         const n = Math.max(0, Math.min(MAX_STEPS_PER_REQUEST, Math.floor(Number(msg.steps) || 0)));
         if (msg.controls && take.core.bundle.palette.channels.length > 0 && !(playhead >= take.length && take.finished)) {
-          take.drive(msg.controls, playhead);
-          takeChanged();
+          if (take.drive(msg.controls, playhead)) takeChanged();
         }
         const target = playhead + n;
         if (target > take.length && !take.finished) {

@@ -197,13 +197,14 @@ export const UprightStabilizer = Strict({
 export const LeanStabilizer = Strict({
   kind: Type.Literal('lean'),
   body: Text(200, { description: 'The body the force acts on (the pelvis).' }),
-  ankles: Type.Tuple([Text(200), Text(200)], { description: 'The left and right feet: each one\'s joint to its parent is an ankle.' }),
+  ankles: Type.Array(Text(200), { minItems: 2, maxItems: 2, description: 'The left and right feet: each one\'s joint to its parent is an ankle.' }),
   board: Text(200, { description: 'The board: the force acts only while it touches the snow, and never along its axis.' }),
   axis: Vector3({ description: 'The board\'s long axis in its own frame (unit).' }),
   kp: Range(0, 1e5, 'N per rad of lean.'),
   kd: Range(0, 1e4, 'N per rad/s of lean rate.'),
   maxForce: Range(0.001, 1e5, 'N: the bound, so a rider far off balance still falls.'),
   vertical: Type.Optional(Type.Union([Type.Literal('world'), Type.Literal('apparent')], { description: '"world" (default, the paper\'s): the plane through the ankles is vertical; "apparent": vertical in gravity less the centre of mass\'s acceleration, what a rider in a carve or on a pipe\'s wall balances against.' })),
+  target: Type.Optional(Type.Union([Type.Literal('upright'), Type.Literal('balance')], { description: '"upright" (default, the paper\'s): the force holds the lean at 0; "balance": at the lean the balance controller\'s target asks for (toward the toes or heels), so the ankles can edge the board and the rider steer.' })),
   on: Type.Optional(Type.Boolean({ description: 'On from the start of every run (default false: off until turned on).' })),
 }, { description: 'The paper\'s stabilizing force (section 4.2): a bounded PD force on the pelvis against the lean of the ankles-to-centre-of-mass line out of the vertical plane through both ankles, while the board is on the snow; off until turned on.' });
 
@@ -233,6 +234,7 @@ export const Camera = Strict({
   offset: Vector3({ description: 'm from that body.' }),
   fov: Type.Optional(Range(10, 100, 'Vertical field of view, degrees (default 40).')),
   lag: Type.Optional(Range(0, 2, 'Seconds the camera takes to catch up with the body (about 63 %); 0, the default, follows rigidly. A little lag keeps a fast jump readable.')),
+  chase: Type.Optional(Range(0, 3, 'A chase camera: the offset is taken in the body\'s heading (its smoothed horizontal velocity; -z behind, +y up), and the camera looks this many seconds of travel ahead of the body. Absent: the offset is in the world\'s axes.')),
 });
 
 export const SceneFile = Strict({
