@@ -6,7 +6,7 @@ import { testInfo, type InspectableView } from '../web/src/app/TestInfo';
 import { TAKE } from './appHarness';
 
 const view = (): InspectableView => ({
-  segments: [{ userData: { segment: 'pelvis' } }, { userData: { segment: 'torso' } }],
+  segments: [{ userData: { segment: 'pelvis' }, position: { x: 1, y: 2, z: 3 } }, { userData: { segment: 'torso' }, position: { x: 0, y: 0, z: 0 } }],
   scene: { children: [{ name: 'segment:pelvis', userData: { segment: 'pelvis' } }, { name: 'ground', userData: {} }, { name: 'segment:torso', userData: { segment: 'torso' } }] },
   canvas: { getBoundingClientRect: () => ({ left: 100, top: 50 }) },
   framesRendered: 7,
@@ -48,6 +48,8 @@ describe('test hook', () => {
     expect(t.project('torso')).toEqual({ x: 110, y: 70, visible: true });
     expect(t.projectGhost('torso')).toEqual({ x: 113, y: 75, visible: false });
     expect(t.project('tail')).toBeNull();
+    expect(t.bodyPosition('pelvis')).toEqual([1, 2, 3]);
+    expect(t.bodyPosition('tail')).toBeNull();
     expect([t.segmentCount, t.framesRendered, t.ghostVisible, t.segmentNames(), t.sceneObjectNames]).toEqual([2, 7, true, ['pelvis', 'torso'], ['segment:pelvis', 'ground', 'segment:torso']]);
     const none = testInfo({ state: new AppState(), frames: { time: 0, received: 0 }, pool: { size: 1 }, view: null });
     expect([none.project('torso'), none.segmentCount, none.framesRendered, none.ghostVisible, none.sceneObjectNames]).toEqual([null, 0, 0, false, []]);

@@ -98,7 +98,11 @@ export class AppState {
   /** The take as a motion (saved, shared, autosaved). */
   currentMotion(): Motion {
     const motion: Motion = { scene: this.bundle?.scene.id ?? '', name: this.takeName, events: copyEvents(this.edits.list), duration: this.motionDuration };
-    if (this.controls && Object.keys(this.controls).length > 0) motion.controls = this.controls;
+    if (this.controls && Object.keys(this.controls).length > 0) {
+      motion.controls = this.controls;
+      // A new ride lasts as long as it was ridden (its recorded controls end there).
+      if (motion.duration === undefined && this.takeSteps > 0) motion.duration = Number((this.takeSteps * this.dt).toFixed(6));
+    }
     return motion;
   }
 }

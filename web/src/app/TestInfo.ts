@@ -46,11 +46,13 @@ export interface TestInfo {
   /** A body's on-screen centre in page CSS pixels (null without a 3D view). */
   project(bodyName: string): { x: number; y: number; visible: boolean } | null;
   projectGhost(bodyName: string): { x: number; y: number; visible: boolean } | null;
+  /** A body's drawn world position (null without a 3D view): what a scripted player steers by. */
+  bodyPosition(bodyName: string): [number, number, number] | null;
 }
 
 /** What the test hook reads of the 3D view (SceneView). */
 export interface InspectableView {
-  readonly segments: readonly { userData: Record<string, unknown> }[];
+  readonly segments: readonly { userData: Record<string, unknown>; position: { x: number; y: number; z: number } }[];
   readonly scene: { readonly children: readonly { name: string; userData: Record<string, unknown> }[] };
   readonly canvas: { getBoundingClientRect(): { left: number; top: number } };
   readonly framesRendered: number;
@@ -108,5 +110,9 @@ export function testInfo({ state: s, frames, pool, view: v }: TestSources): Test
     get trackSegmentsShown() { return Number(v?.scene.children.find((c) => c.name === 'tracks')?.userData.shown ?? 0); },
     project: (name: string) => proj(false, name),
     projectGhost: (name: string) => proj(true, name),
+    bodyPosition: (name: string) => {
+      const seg = v?.segments.find((g) => g.userData.segment === name);
+      return seg ? [seg.position.x, seg.position.y, seg.position.z] as [number, number, number] : null;
+    },
   });
 }

@@ -48,6 +48,8 @@ export interface PaletteDef {
   id: string;
   sport: string;
   columns: number;
+  /** The action a new, empty take starts with at t = 0, if any. */
+  startAction?: string;
   actions: ActionDef[];
   /** Continuous controls; channel i is the core's channel i. */
   channels: ChannelDef[];
@@ -134,7 +136,8 @@ export function parsePalette(file: string, text: string, character: CharacterDef
     seen.add(c.id);
   });
   const byId = new Map(actions.map((a) => [a.id, a]));
-  return { id: doc.id, sport: doc.sport, columns: doc.columns, actions, channels, action: (id) => byId.get(id) };
+  if (doc.startAction !== undefined && !byId.has(doc.startAction)) fail(`"${doc.startAction}" is not one of the palette's actions`, 'startAction');
+  return { id: doc.id, sport: doc.sport, columns: doc.columns, startAction: doc.startAction, actions, channels, action: (id) => byId.get(id) };
 }
 
 export function checkPlacements(file: string, palette: PaletteDef, placements: Record<string, { run?: unknown }>): void {

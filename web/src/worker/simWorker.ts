@@ -250,6 +250,9 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     }
     const core = new SimCore(module, bundle);
     const take = new Take(core, durationSteps(core, motion ?? { scene: msg.sceneId, name: '', events: [] }));
+    // A new, empty take starts with the palette's start action, if it has one (a ride's stance).
+    const start = bundle.palette.startAction;
+    const events: MotionEvent[] = motion?.events.length || !start ? motion?.events ?? [] : [{ t: 0, action: start, x: 0.5, y: 0.5 }];
     sim = { core, take, sceneId: msg.sceneId, readout: sportOf(bundle)?.liveReadout?.(bundle) };
     pool.length = 0;
     ghostPool.length = 0;
@@ -258,15 +261,15 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     playhead = 0;
     post({
       op: 'ready', protocol: PROTOCOL_VERSION, sceneId: msg.sceneId, bodyCount: core.bodyCount, dt: core.dt,
-      durationSteps: take.durationSteps, events: copyEvents(motion?.events ?? []),
+      durationSteps: take.durationSteps, events: copyEvents(events),
     });
     const t0 = performance.now();
     if (bundle.palette.channels.length > 0) {
       // Driven by sticks (a gamepad ride): the take is simulated as the playhead goes,
       // live or replaying its recorded controls, not all at once on load.
       take.player.setControls(controlTrackOf(source, motion ?? { scene: msg.sceneId, name: '', events: [] }, bundle.palette));
-      take.rewind(motion?.events ?? [], true);
-    } else take.simulate(motion?.events ?? []);
+      take.rewind(events, true);
+    } else take.simulate(events);
     takeChanged();
     postTake(msg.rev ?? 0, performance.now() - t0);
     sendFrame('load');

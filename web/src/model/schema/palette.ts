@@ -85,6 +85,7 @@ export const PaletteFile = Strict({
   sport: Text(200),
   description: Description,
   columns: Type.Integer({ minimum: 1, maximum: 12, description: 'Buttons per row.' }),
+  startAction: Type.Optional(Type.String({ maxLength: 64, description: 'An action a new, empty take starts with at t = 0 (x and y 0.5): the stance a driven ride sets off in.' })),
   actions: Type.Array(Action, { minItems: 1, maxItems: 32 }),
   channels: Type.Optional(Type.Array(Channel, { maxItems: 8, description: 'Continuous controls beside the buttons (at most 8, the core\'s SIM_MAX_CHANNELS).' })),
 }, {
