@@ -242,7 +242,8 @@ const STABILIZER = {
 };
 
 /** Behind (uphill, -z) and above the rider, the run going along +z. */
-const CAMERA = { follow: 'pelvis', offset: [0, 3, -8], fov: 55, lag: 0.15 };
+/** A chase camera: 8 m behind the rider along his heading, 3 m up, looking 0.8 s of travel ahead. */
+const CAMERA = { follow: 'pelvis', offset: [0, 3, -8], fov: 55, lag: 0.15, chase: 0.8 };
 
 const COMMON_DESCRIPTION = `The cross-section, the same all along: a ${FLAT} m flat riding surface between two quarter-pipes, each a quarter-circle transition of R ${TRANSITION} m (wall height less the vertical, the research notes' rule, 3.1) topped by a ${VERTICAL} m vertical, so the copings stand ${WALL} m above the flat (between the 1996 recommended pipe's 3 m and the 18 ft pipe's 5.4 m), with ${DECK} m decks beyond them and no ground beyond the decks; the section is sheared along the path, not turned square to it, so the verticals are vertical. The path starts with a ${START_DECK} m flat start deck, a rollover of R 6 m into a 6 m drop-in at 15 degrees and an arc of R 30 m onto the run, and ends with an arc of R 60 m to an 80 m flat run-out and a stop bank rising 6.3 m at up to 20 degrees. The run is drawn as several sweeps, each within the core's build buffer, meeting end to end with the same section. The rider starts on the start deck, sideways: yaw -90 puts a regular rider's nose down the run (+z), the board's base 0.05 m above the deck, the board's middle 0.8 m onto the rollover, so it moves off at once. Physics, contact materials (board base on snow with the edge model, clothing on snow), touchdown sensor and air as the 18 ft half-pipe's; the paper's lean stabilizer on from the start, against the apparent vertical and holding the lean the balance target asks for (so the lean stick edges the board: the rider steers).`;
 

@@ -143,7 +143,7 @@ describe('the ride terrains', () => {
       expect(s.touchdown).toEqual(pipe.touchdown);
       expect(s.air).toEqual({ density: 1.2, wind: [0, 0, 0] });
       expect(s.stabilizer).toEqual({ kind: 'lean', body: 'pelvis', ankles: ['foot_l', 'foot_r'], board: 'board', axis: [1, 0, 0], kp: 1500, kd: 150, maxForce: 250, vertical: 'apparent', target: 'balance', on: true });
-      expect(s.camera).toEqual({ follow: 'pelvis', offset: [0, 3, -8], fov: 55, lag: 0.15 });
+      expect(s.camera).toEqual({ follow: 'pelvis', offset: [0, 3, -8], fov: 55, lag: 0.15, chase: 0.8 });
       expect(b.palette.action('crouch')).toBeDefined();
       const core = await newCore(b);
       expect(core.bodyCount).toBe(b.character.bodies.length);
