@@ -9,7 +9,7 @@
 // a source, derived, unverified default); the paper gives no dimensions for these terrains.
 import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { detCos, detSin } from '../web/src/model/detmath';
+import { sweepLineFromSegments } from '../web/src/model/scene';
 
 const DEG = Math.PI / 180;
 
@@ -49,7 +49,7 @@ export const SECTION = {
   ] as Segment[],
 };
 
-// --- The path: how the loader draws it (web/src/model/scene.ts, sweepLineFromSegments) ---------
+// --- The path, as the loader draws it (web/src/model/scene.ts, sweepLineFromSegments) ----------
 
 /** A sweep's straights are drawn in pieces of at most 5 m, its arcs in steps of at most 3 degrees. */
 const PIECE = 5;
@@ -62,38 +62,10 @@ function pointsOf(s: Segment, slopeBefore: number): number {
   return turn === 0 ? 0 : Math.max(1, Math.ceil(turn / STEP - 1e-9));
 }
 
-/** The polyline [z, y] of a drawn path, exactly as the loader computes it (the same operations in
- *  the same order, detmath's sine and cosine), so a piece's end is the next piece's start to the bit. */
+/** The polyline [z, y] of a drawn path: the loader's own (sweepLineFromSegments), so a piece's end
+ *  is the next piece's start to the bit. */
 export function drawPath(start: [number, number], segments: Segment[]): [number, number][] {
-  let [u, v] = start;
-  const out: [number, number][] = [[u, v]];
-  let slope: number | undefined;
-  for (const sf of segments) {
-    if ('length' in sf) {
-      slope = sf.slope * DEG;
-      const vertical = Math.abs(sf.slope) === 90;
-      const du = vertical ? 0 : sf.length * detCos(slope), dv = vertical ? Math.sign(sf.slope) * sf.length : sf.length * detSin(slope);
-      const n = Math.max(1, Math.ceil(sf.length / PIECE));
-      for (let k = 1; k < n; k++) out.push([u + (du * k) / n, v + (dv * k) / n]);
-      u += du;
-      v += dv;
-      out.push([u, v]);
-    } else {
-      const to = sf.to * DEG;
-      const from = slope ?? 0;
-      slope = to;
-      if (to === from) continue;
-      const steps = Math.max(1, Math.ceil(Math.abs(to - from) / STEP - 1e-9));
-      const chord = 2 * sf.radius * detSin(Math.abs(to - from) / (2 * steps));
-      for (let k = 1; k <= steps; k++) {
-        const a = from + ((to - from) * (k - 0.5)) / steps;
-        u += chord * detCos(a);
-        v += chord * detSin(a);
-        out.push([u, v]);
-      }
-    }
-  }
-  return out;
+  return sweepLineFromSegments({ start, segments }) as [number, number][];
 }
 
 /** Section points: 1 + 1 (deck) + 1 (vertical) + 30 (arc) + 6 (the 30 m flat) + 30 + 1 + 1 = 71. */

@@ -101,17 +101,26 @@ void Simulation::applyUprightTorque() {
   stabilizerOut_[SIM_STABILIZER_ACTIVE] = 1;
 }
 
+// The whole character's centre of mass and its velocity; returns the total mass.
+double Simulation::centreOfMass(Vec3& com, Vec3& vel) const {
+  double mass = 0;
+  com = vel = Vec3{};
+  for (const Body& b : bodies_) {
+    mass += b.def.mass;
+    com = com + toVec(dBodyGetPosition(b.id)) * b.def.mass;
+    vel = vel + toVec(dBodyGetLinearVel(b.id)) * b.def.mass;
+  }
+  com = com * (1.0 / mass);
+  vel = vel * (1.0 / mass);
+  return mass;
+}
+
 // The centre of mass's acceleration, low-passed with a 50 ms time constant (a step's difference
 // of velocities alone is all contact noise): every step, so it is current at touchdown. The
 // stabilizer's own push is taken out: left in, it would tilt the vertical it pushes toward.
 void Simulation::trackComAcceleration() {
-  double mass = 0;
-  Vec3 vel;
-  for (const Body& b : bodies_) {
-    mass += b.def.mass;
-    vel = vel + toVec(dBodyGetLinearVel(b.id)) * b.def.mass;
-  }
-  vel = vel * (1.0 / mass);
+  Vec3 com, vel;
+  const double mass = centreOfMass(com, vel);
   double* v0 = ctl_.comVelocity;
   double* a = ctl_.comAcceleration;
   const double k = dt_ / (0.05 + dt_);
@@ -130,15 +139,8 @@ void Simulation::applyLeanForce() {
   double* out = stabilizerOut_;
   out[0] = out[1] = out[2] = out[SIM_STABILIZER_LEAN_ANGLE] = out[SIM_STABILIZER_ACTIVE] = 0;
   std::fill(std::begin(ctl_.stabilizerForce), std::end(ctl_.stabilizerForce), 0.0);
-  double mass = 0;
   Vec3 com, vel;
-  for (const Body& b : bodies_) {
-    mass += b.def.mass;
-    com = com + toVec(dBodyGetPosition(b.id)) * b.def.mass;
-    vel = vel + toVec(dBodyGetLinearVel(b.id)) * b.def.mass;
-  }
-  com = com * (1.0 / mass);
-  vel = vel * (1.0 / mass);
+  centreOfMass(com, vel);
   dVector3 pl, pr, vl, vr;
   const dBodyID fl = bodies_[c.footL].id, fr = bodies_[c.footR].id;
   dBodyGetRelPointPos(fl, c.ankleL.x, c.ankleL.y, c.ankleL.z, pl);
@@ -314,15 +316,8 @@ double Simulation::balanceOffset() {
   const double len = length(fwd);
   if (len < 1e-6) return 0;
   fwd = fwd * (1.0 / len);
-  double mass = 0;
   Vec3 com, vel;
-  for (const Body& b : bodies_) {
-    mass += b.def.mass;
-    com = com + toVec(dBodyGetPosition(b.id)) * b.def.mass;
-    vel = vel + toVec(dBodyGetLinearVel(b.id)) * b.def.mass;
-  }
-  com = com * (1.0 / mass);
-  vel = vel * (1.0 / mass);
+  centreOfMass(com, vel);
   const Vec3 support = (bodyPos(c.supportL) + bodyPos(c.supportR)) * 0.5;
   const double error = dot(com - support, fwd) - (drives_.empty() ? ctl_.balanceForward : ctl_.balanceForward + channelBalanceForward_);
   const double offset = c.kp * error + c.kd * dot(vel, fwd);

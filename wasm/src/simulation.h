@@ -288,6 +288,7 @@ class Simulation {
   void applyUprightTorque();
   void applyLeanForce();
   void trackComAcceleration();
+  double centreOfMass(Vec3& com, Vec3& vel) const;
   void updateGrips();
   void engageGrip(int i, bool on);
   void updateMetrics(double dt);

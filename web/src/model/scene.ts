@@ -227,7 +227,7 @@ type Drawn = { start: [number, number]; segments: ({ length: number; slope: numb
  * degrees; each straight is split into equal pieces of at most 5 m, and one at 90 or -90 degrees
  * is exactly vertical. The trigonometry is detmath's (the same bits in Node and the browser).
  */
-function sweepLineFromSegments(d: Drawn): number[][] {
+export function sweepLineFromSegments(d: Drawn): number[][] {
   let [u, v] = d.start;
   const out: number[][] = [[u, v]];
   let slope: number | undefined;

@@ -296,52 +296,7 @@ export function judgeHalfpipe(samples: RecordSample[], info: HalfpipeInfo): Half
   for (let k = takeoff; k <= last; k++) amplitude = Math.max(amplitude, height(k));
 
   // Grabs, in the air.
-  const halfL = (info.board?.length ?? R.boardLength) / 2, halfW = (info.board?.width ?? R.boardWidth) / 2;
-  const noseSign = regular ? 1 : -1;
-  const zoneDistance = (p: V3, zone: BoardZone): number => {
-    if (zone === 'toe' || zone === 'heel') {
-      const z = zone === 'toe' ? halfW : -halfW;
-      return Math.hypot(Math.max(0, Math.abs(p[0]) - R.bindings), p[1], p[2] - z);
-    }
-    const s = zone === 'nose' ? noseSign : -noseSign;
-    const x = s * p[0];
-    const dx = x < R.noseFrom ? R.noseFrom - x : x > halfL ? x - halfL : 0;
-    return Math.hypot(dx, p[1], Math.max(0, Math.abs(p[2]) - halfW));
-  };
-  const hands = [
-    { side: 'left' as const, forearm: B.forearmL, hand: (regular ? 'front' : 'rear') as 'front' | 'rear' },
-    { side: 'right' as const, forearm: B.forearmR, hand: (regular ? 'rear' : 'front') as 'front' | 'rear' },
-  ];
-  const zones: BoardZone[] = ['toe', 'heel', 'nose', 'tail'];
-  let grab: HalfpipeGrab | null = null;
-  const airEnd = touchdown ?? samples.length; // exclusive
-  for (const h of hands) {
-    let run: { zone: BoardZone; start: number; hold: number } | null = null;
-    const close = () => {
-      if (run && (!grab || run.hold > grab.holdTime + 1e-9))
-        grab = { hand: h.hand, side: h.side, zone: run.zone, name: grabName(h.hand, run.zone, direction), start: run.start, holdTime: run.hold };
-      run = null;
-    };
-    for (let k = takeoff + 1; k < airEnd; k++) {
-      const b = samples[k].bodies;
-      const fp = pos(k, h.forearm), bp = pos(k, B.board);
-      const off = rotate(b, at(h.forearm), R.hand);
-      const handWorld: V3 = [fp[0] + off[0] - bp[0], fp[1] + off[1] - bp[1], fp[2] + off[2] - bp[2]];
-      const local = rotateInverse(b, at(B.board), handWorld);
-      let zone: BoardZone | null = null, best: number = R.reach;
-      for (const z of zones) {
-        const d = zoneDistance(local, z);
-        if (d <= best) [zone, best] = [z, d];
-      }
-      const dt = (k + 1 < samples.length ? samples[k + 1].t : samples[k].t + (samples[k].t - samples[k - 1].t)) - samples[k].t;
-      if (run && run.zone !== zone) close();
-      if (zone) {
-        if (!run) run = { zone, start: samples[k].t, hold: 0 };
-        run.hold += dt;
-      }
-    }
-    close();
-  }
+  const grab = longestGrab(samples, B, info.stance, takeoff + 1, touchdown ?? samples.length, direction, info.board);
 
   // Landing.
   let landing: HalfpipeLanding | null = null, caughtEdge: 'toe' | 'heel' | null = null;
@@ -401,4 +356,65 @@ function reject(v: V3, n: V3): V3 {
 function unit(v: V3): V3 | null {
   const l = Math.hypot(v[0], v[1], v[2]);
   return l > 1e-9 ? [v[0] / l, v[1] / l, v[2] / l] : null;
+}
+
+/**
+ * The longest unbroken grab (one hand held in one zone of the board) in samples [from, to): the
+ * hand (front or rear for the stance), the zone, the grab's name for the spin's direction, when it
+ * began and how long it was held; null when no hand came within reach. The half-pipe's and the
+ * ride's judges both read grabs with it.
+ */
+export function longestGrab(
+  samples: RecordSample[], B: { board: number; forearmL: number; forearmR: number }, stance: Stance,
+  from: number, to: number, direction: Side, board?: { length: number; width: number },
+): HalfpipeGrab | null {
+  const R = HALFPIPE_RULES;
+  const regular = stance === 'regular';
+  const at = (b: number) => b * 7 + 3;
+  const halfL = (board?.length ?? R.boardLength) / 2, halfW = (board?.width ?? R.boardWidth) / 2;
+  const noseSign = regular ? 1 : -1;
+  const zoneDistance = (p: V3, zone: BoardZone): number => {
+    if (zone === 'toe' || zone === 'heel') {
+      const z = zone === 'toe' ? halfW : -halfW;
+      return Math.hypot(Math.max(0, Math.abs(p[0]) - R.bindings), p[1], p[2] - z);
+    }
+    const s = zone === 'nose' ? noseSign : -noseSign;
+    const x = s * p[0];
+    const dx = x < R.noseFrom ? R.noseFrom - x : x > halfL ? x - halfL : 0;
+    return Math.hypot(dx, p[1], Math.max(0, Math.abs(p[2]) - halfW));
+  };
+  const hands = [
+    { side: 'left' as const, forearm: B.forearmL, hand: (regular ? 'front' : 'rear') as 'front' | 'rear' },
+    { side: 'right' as const, forearm: B.forearmR, hand: (regular ? 'rear' : 'front') as 'front' | 'rear' },
+  ];
+  const zones: BoardZone[] = ['toe', 'heel', 'nose', 'tail'];
+  let grab: HalfpipeGrab | null = null;
+  for (const h of hands) {
+    let run: { zone: BoardZone; start: number; hold: number } | null = null;
+    const close = () => {
+      if (run && (!grab || run.hold > grab.holdTime + 1e-9))
+        grab = { hand: h.hand, side: h.side, zone: run.zone, name: grabName(h.hand, run.zone, direction), start: run.start, holdTime: run.hold };
+      run = null;
+    };
+    for (let k = from; k < to; k++) {
+      const b = samples[k].bodies;
+      const f = at(h.forearm) - 3, q = at(B.board) - 3;
+      const off = rotate(b, at(h.forearm), R.hand);
+      const handWorld: V3 = [b[f] + off[0] - b[q], b[f + 1] + off[1] - b[q + 1], b[f + 2] + off[2] - b[q + 2]];
+      const local = rotateInverse(b, at(B.board), handWorld);
+      let zone: BoardZone | null = null, best: number = R.reach;
+      for (const z of zones) {
+        const d = zoneDistance(local, z);
+        if (d <= best) [zone, best] = [z, d];
+      }
+      const dt = (k + 1 < samples.length ? samples[k + 1].t : samples[k].t + (samples[k].t - samples[k - 1].t)) - samples[k].t;
+      if (run && run.zone !== zone) close();
+      if (zone) {
+        if (!run) run = { zone, start: samples[k].t, hold: 0 };
+        run.hold += dt;
+      }
+    }
+    close();
+  }
+  return grab;
 }

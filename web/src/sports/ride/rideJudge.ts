@@ -20,12 +20,12 @@
 // The same RideTracker, fed one sample at a time, gives the verdict and the live readout
 // (liveReadout.ts), so the HUD and the verdict agree by construction.
 import type { SceneBundle } from '../../model/bundle';
-import { angleBetween, rotate, rotateInverse, type V3 } from '../../analysis/geometry';
+import { angleBetween, rotate, type V3 } from '../../analysis/geometry';
 import { sampleRecord, SAMPLE_STRIDE, type RecordSample, type RunRecord } from '../record';
 import type { Verdict } from '../sport';
 import {
-  grabName, HALFPIPE_RULES, halfpipeCode, halfpipeName,
-  type BoardZone, type HalfpipeGrab, type HalfpipeLanding, type Side, type Stance,
+  HALFPIPE_RULES, halfpipeCode, halfpipeName, longestGrab,
+  type HalfpipeGrab, type HalfpipeLanding, type Side, type Stance,
 } from '../halfpipe/halfpipeJudge';
 
 export interface RideBodies {
@@ -312,7 +312,7 @@ function jumpOf(samples: RecordSample[], info: RideInfo, f: RideFlight): RideJum
   const backsideTurn = regular ? -f.spinExactDeg : f.spinExactDeg;
   const direction: Side = backsideTurn >= 0 ? 'backside' : 'frontside';
   const airEnd = f.touchdown ?? samples.length;
-  const grab = longestGrab(samples, info, f.takeoff + 1, airEnd, direction);
+  const grab = longestGrab(samples, info.body, info.stance, f.takeoff + 1, airEnd, direction);
   const landing = f.touchdown === null ? null : landingOf(samples, info.body, f.touchdown);
   return {
     takeoffTime: f.takeoffTime, touchdownTime: f.touchdown === null ? null : samples[f.touchdown].t,
@@ -321,58 +321,9 @@ function jumpOf(samples: RecordSample[], info: RideInfo, f: RideFlight): RideJum
   };
 }
 
-// The two pieces below are the half-pipe judge's own (judgeHalfpipe's grab and landing readings),
-// copied because it exports only their rules and names.
+// The landing reading below is the half-pipe judge's (judgeHalfpipe's), without its caught edge;
+// the grab reading is shared (halfpipeJudge's longestGrab).
 
-/** The longest unbroken grab (one hand, one zone) in samples [from, to). */
-function longestGrab(samples: RecordSample[], info: RideInfo, from: number, to: number, direction: Side): HalfpipeGrab | null {
-  const R = HALFPIPE_RULES, B = info.body;
-  const regular = info.stance === 'regular';
-  const halfL = R.boardLength / 2, halfW = R.boardWidth / 2, noseSign = regular ? 1 : -1;
-  const zoneDistance = (p: V3, zone: BoardZone): number => {
-    if (zone === 'toe' || zone === 'heel') {
-      const z = zone === 'toe' ? halfW : -halfW;
-      return Math.hypot(Math.max(0, Math.abs(p[0]) - R.bindings), p[1], p[2] - z);
-    }
-    const x = (zone === 'nose' ? noseSign : -noseSign) * p[0];
-    const dx = x < R.noseFrom ? R.noseFrom - x : x > halfL ? x - halfL : 0;
-    return Math.hypot(dx, p[1], Math.max(0, Math.abs(p[2]) - halfW));
-  };
-  const hands = [
-    { side: 'left' as const, forearm: B.forearmL, hand: (regular ? 'front' : 'rear') as 'front' | 'rear' },
-    { side: 'right' as const, forearm: B.forearmR, hand: (regular ? 'rear' : 'front') as 'front' | 'rear' },
-  ];
-  const zones: BoardZone[] = ['toe', 'heel', 'nose', 'tail'];
-  const S = SAMPLE_STRIDE;
-  let grab: HalfpipeGrab | null = null;
-  for (const h of hands) {
-    let run: { zone: BoardZone; start: number; hold: number } | null = null;
-    const close = () => {
-      if (run && (!grab || run.hold > grab.holdTime + 1e-9))
-        grab = { hand: h.hand, side: h.side, zone: run.zone, name: grabName(h.hand, run.zone, direction), start: run.start, holdTime: run.hold };
-      run = null;
-    };
-    for (let k = from; k < to; k++) {
-      const b = samples[k].bodies;
-      const off = rotate(b, h.forearm * S + 3, R.hand);
-      const handWorld: V3 = [0, 1, 2].map((i) => b[h.forearm * S + i] + off[i] - b[B.board * S + i]) as V3;
-      const local = rotateInverse(b, B.board * S + 3, handWorld);
-      let zone: BoardZone | null = null, nearest: number = R.reach;
-      for (const z of zones) {
-        const d = zoneDistance(local, z);
-        if (d <= nearest) [zone, nearest] = [z, d];
-      }
-      const dt = (k + 1 < samples.length ? samples[k + 1].t : samples[k].t + (samples[k].t - samples[k - 1].t)) - samples[k].t;
-      if (run && run.zone !== zone) close();
-      if (zone) {
-        if (!run) run = { zone, start: samples[k].t, hold: 0 };
-        run.hold += dt;
-      }
-    }
-    close();
-  }
-  return grab;
-}
 
 /** The second after touchdown: only the board touching and the torso within 50° of the board's
  *  normal, riding away; an arm touching too, hand drag; anything else, fall. */
