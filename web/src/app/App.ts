@@ -33,6 +33,7 @@ import { handleKey, renderLegend, type Command } from './Shortcuts';
 import { SimClient } from './SimClient';
 import { testInfo, type TestInfo } from './TestInfo';
 import { TimingOptimizer, type OptimizeHost } from './TimingOptimizer';
+import { PaceMeter } from './PaceMeter';
 import { RideMode } from './RideMode';
 import { Transport } from './Transport';
 import { WorkerRouter } from './WorkerRouter';
@@ -62,6 +63,9 @@ export class App {
   private index?: ModelIndex;
   /** The gamepad ride's devices and panel, while the scene's palette has channels. */
   private ride: RideMode | null = null;
+  /** Whether playback keeps the asked pace; told once per slowdown (PaceMeter.ts). */
+  private readonly pace = new PaceMeter();
+  private paceTold = false;
   private readonly modelsBase = new URL('models/', document.baseURI).href;
   /** The frame loop's callback, made once (nothing is allocated per frame). */
   private readonly loop = (now: number) => this.tick(now);
@@ -201,6 +205,11 @@ export class App {
     this.ride?.frame(now, live);
     const steps = s.clock.tick(now, live, !this.client.inFlight);
     if (steps > 0) this.client.step(steps, this.ride?.controls);
+    this.pace.tick(now, this.frames.time, s.clock.speed, live);
+    if (this.pace.behind !== this.paceTold) {
+      this.paceTold = this.pace.behind;
+      if (this.paceTold) this.page.say(`Playing at ${Math.round(this.pace.ratio * 100)} % of the ${s.clock.speed}× asked: this machine cannot keep that pace here. Slow motion (keys 2-4) plays smoothly.`);
+    }
     const alpha = this.frames.alpha(now);
     if (this.view) {
       const showGhost = this.page.ghostOn && this.frames.hasGhost && s.ghostSteps > 0;
@@ -253,6 +262,19 @@ export class App {
     if (show) this.gallery.focusFirst();
   }
 
+  /** Back 3 s from the playhead and play: after a fall, the rider takes over from before it (the
+   *  first stick moved cuts the take there and rides on live). */
+  private checkpoint(): void {
+    const s = this.state;
+    if (!s.usable || s.modes.mode !== 'normal') return;
+    const step = Math.max(0, Math.round((this.frames.time - 3) / s.dt));
+    s.finished = false;
+    this.transport.seek(step);
+    s.playing = true;
+    this.page.say(`Checkpoint: from ${(step * s.dt).toFixed(1)} s. Take the controls to ride on from here.`);
+    this.screen.updateButtons();
+  }
+
   private showError(message: string, fatal: boolean): void {
     this.state.failed(message, fatal);
     this.screen.showError(message, fatal);
@@ -269,6 +291,7 @@ export class App {
     delete: () => this.editing.deleteSelected(),
     optimize: () => this.optimize(),
     gallery: () => this.showGallery(this.el.gallery.hidden !== false),
+    checkpoint: () => this.checkpoint(),
     escape: () => {
       if (this.state.modes.retime) this.retiming.cancel();
       else if (this.state.modes.optimizing) this.optimizer.cancel();

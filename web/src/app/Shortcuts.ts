@@ -10,7 +10,7 @@
 //     place the next event or pause (the browser would otherwise click the focused button again).
 
 export type Command =
-  | 'play' | 'reset' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape';
+  | 'play' | 'reset' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
 
 export interface KeySpec {
   /** KeyboardEvent.key, compared in lower case. */
@@ -48,6 +48,7 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { command: 'delete', keys: [{ key: 'delete' }, { key: 'backspace' }], legendKeys: 'Del', legend: 'delete event' },
   { command: null, keys: [], legendKeys: '←→', legend: 'nudge a focused marker' },
   { command: 'optimize', keys: [{ key: 'o' }], legendKeys: 'O', legend: 'optimize' },
+  { command: 'checkpoint', keys: [{ key: 'c' }], legendKeys: 'C', legend: 'checkpoint: back 3 s and play (ride on from there)' },
   { command: 'gallery', keys: [{ key: 'g' }], legendKeys: 'G', legend: 'gallery' },
   { command: 'escape', keys: [{ key: 'escape' }], legendKeys: 'Esc', legend: 'deselect / cancel', anywhere: true },
 ];
