@@ -40,7 +40,7 @@ test('a scripted gamepad rides the flags through its first gates, the HUD counts
   await openApp(page);
   await page.locator('#scene-select').selectOption('ride-flags');
   await expect(page.locator('#scene-name')).toHaveText('Ride: flags');
-  await expect(page.locator('.pbutton')).toHaveCount(3);
+  await expect(page.locator('.pbutton')).toHaveCount(5);
   await page.waitForFunction(() => window.__airtime!.ready);
   await page.locator('#btn-play').click();
   // The player, in the page (each animation frame, as a person's thumb): it steers toward the next

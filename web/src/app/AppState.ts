@@ -136,6 +136,8 @@ export interface Display {
   showTracks(tracks: EdgeTrack[]): void;
   /** The sport's live readout (the gamepad mode's HUD); empty hides it. */
   showHud(items: readonly HudItem[]): void;
+  /** The stabilizer's force as an arrow (null hides it). */
+  showStabilizer(force: readonly number[] | null): void;
   /** Removes an optimization's cost curve from the timeline. */
   clearCurve(): void;
 }

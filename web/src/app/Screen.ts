@@ -99,6 +99,10 @@ export class Screen implements Display {
     this.timeline.setTakeEnd(seconds);
   }
 
+  showStabilizer(force: readonly number[] | null): void {
+    this.view()?.setForce(force);
+  }
+
   showHud(items: readonly HudItem[]): void {
     this.page.showHud(items);
   }

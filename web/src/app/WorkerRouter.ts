@@ -75,6 +75,7 @@ export class WorkerRouter {
           d.showMetrics();
         }
         if (msg.hud) d.showHud(msg.hud);
+        d.showStabilizer(msg.stabilizer ?? null);
         if (msg.cause === 'seek') this.transport.seekArrived(msg.stepCount);
         const was = s.finished;
         s.finished = msg.finished;

@@ -43,5 +43,8 @@ export async function loadSceneBundle(read: ModelReader, sceneId: string, index?
   checkSceneAgainstCharacter(entry.file, scene, character);
   const palette = parsePalette(scene.palette, await read(scene.palette), character);
   checkPlacements(scene.palette, palette, scene.placements);
+  palette.actions.forEach((a, i) => {
+    if (a.stabilizer && !scene.stabilizer) throw new ModelError(scene.palette, `actions[${i}].stabilizer`, `turns the stabilizer on, but scene "${scene.id}" has none`);
+  });
   return { scene, character, palette };
 }

@@ -29,6 +29,8 @@ export interface ActionDef {
   balance?: { enabled: boolean; forward: number; lateral: number };
   /** Grips (by name) this action holds (true) or lets go (false); the others stay as they are. */
   grips: Record<string, boolean>;
+  /** Turns the scene's stabilizer on (true) or off (false); undefined leaves it. */
+  stabilizer?: boolean;
   x: AxisDef;
   y: AxisDef;
 }
@@ -69,6 +71,8 @@ export interface ResolvedAction {
   grips?: Float64Array;
   /** Metres along the placement's run from its position (a 'start' effect). */
   startOffset?: number;
+  /** The scene's stabilizer on or off; undefined leaves it. */
+  stabilizer?: boolean;
 }
 
 const DEG = Math.PI / 180;
@@ -114,7 +118,7 @@ export function parsePalette(file: string, text: string, character: CharacterDef
         fail(`no grip "${name}" in character "${character.name}" (grips: ${character.grips.map((g) => g.name).join(', ') || 'none'})`, ...at, 'grips', name);
       grips[name] = hold;
     }
-    return { id: a.id, label: a.label, note: a.note ?? '', placement: a.placement, duration: a.duration, pose, balance, grips, x, y };
+    return { id: a.id, label: a.label, note: a.note ?? '', placement: a.placement, duration: a.duration, pose, balance, grips, stabilizer: a.stabilizer, x, y };
   });
   const seen = new Set<string>();
   actions.forEach((a, i) => {
@@ -181,5 +185,5 @@ export function resolveAction(action: ActionDef, x: number, y: number, character
       if (g.name in action.grips) grips![i] = action.grips[g.name] ? 1 : 0;
     });
   }
-  return { placement: action.placement, duration, targets, balance, gainScale, grips, startOffset };
+  return { placement: action.placement, duration, targets, balance, gainScale, grips, startOffset, stabilizer: action.stabilizer };
 }

@@ -3,7 +3,7 @@
 // while the user orbits it. Poses are interpolated between the last two frames from the worker
 // with preallocated scratch objects: nothing is allocated per rendered frame.
 import {
-  ACESFilmicToneMapping, BackSide, BoxGeometry, BufferGeometry, CapsuleGeometry, CatmullRomCurve3, Color, DirectionalLight, DoubleSide,
+  ACESFilmicToneMapping, ArrowHelper, BackSide, BoxGeometry, BufferGeometry, CapsuleGeometry, CatmullRomCurve3, Color, DirectionalLight, DoubleSide,
   Float32BufferAttribute, Fog, FogExp2, HemisphereLight, Mesh, MeshStandardMaterial, PCFShadowMap, PerspectiveCamera,
   LineBasicMaterial, LineSegments, PlaneGeometry, Quaternion, Scene, ShaderMaterial, SphereGeometry, SRGBColorSpace, TubeGeometry, Vector3, WebGLRenderer,
   type Material,
@@ -94,6 +94,12 @@ export class SceneView {
   /** The chase camera (scene camera.chase: look-ahead seconds; 0 off): the body's last position,
    *  its smoothed velocity and heading (horizontal unit). */
   private chase = 0;
+  /** The stabilizer's force (the paper's Figure 9), drawn from its body while it acts; the body's
+   *  segment index, -1 for none. */
+  private readonly forceArrow = new ArrowHelper(new Vector3(1, 0, 0), new Vector3(), 1, '#ff6a3d', 0.18, 0.1);
+  private forceBody = -1;
+  private readonly force = new Vector3();
+  private forceShown = false;
   private readonly chaseLast = new Vector3();
   private readonly chaseVelocity = new Vector3();
   private readonly chaseHeading = new Vector3(0, 0, 1);
@@ -286,6 +292,11 @@ export class SceneView {
     this.offset.set(...scene.camera.offset);
     this.lag = scene.camera.lag;
     this.chase = scene.camera.chase ?? 0;
+    this.forceBody = scene.stabilizer?.kind === 'lean' ? character.bodies.findIndex((b) => b.name === scene.stabilizer!.body) : -1;
+    this.forceArrow.name = 'stabilizer-force';
+    this.forceArrow.visible = false;
+    this.forceShown = false;
+    if (!this.forceArrow.parent) this.scene.add(this.forceArrow);
     this.chaseVelocity.set(0, 0, 0);
     this.chaseHeading.set(0, 0, 1);
     this.camera.fov = scene.camera.fov;
@@ -429,6 +440,27 @@ export class SceneView {
     this.sun.position.set(body.x + 6, body.y + 12, body.z + 4);
   }
 
+  /**
+   * The stabilizer's force this frame (N, world), drawn as an arrow from its body at 1 m per 250 N,
+   * or null: none acts (in the air, off, or a replay, which keeps no forces).
+   */
+  setForce(force: readonly number[] | null): void {
+    const on = force !== null && this.forceBody >= 0 && Math.hypot(force[0], force[1], force[2]) > 1;
+    if (on) this.force.set(force[0], force[1], force[2]);
+    if (on || this.forceShown) this.dirty = true;
+    this.forceShown = on;
+  }
+
+  private placeForceArrow(): void {
+    const body = this.forceBody >= 0 ? this.segments[this.forceBody] : undefined;
+    this.forceArrow.visible = this.forceShown && !!body;
+    if (!this.forceArrow.visible || !body) return;
+    const length = this.force.length() / 250;
+    this.forceArrow.position.copy(body.position);
+    this.forceArrow.setDirection(this.chaseScratch.copy(this.force).divideScalar(this.force.length()));
+    this.forceArrow.setLength(Math.max(0.05, length), Math.min(0.18, 0.4 * length), Math.min(0.1, 0.25 * length));
+  }
+
   /** Puts the camera back at the scene's offset from the followed body. */
   recenter(): void {
     this.placed = false;
@@ -471,6 +503,7 @@ export class SceneView {
     this.scene.background = under ? this.waterBackground : this.airBackground;
     this.sky.visible = !under;
     this.sky.position.copy(this.camera.position);
+    this.placeForceArrow();
     this.renderer.render(this.scene, this.camera);
     this.framesRendered++;
     return true;

@@ -258,6 +258,7 @@ export class SimCore {
       this.put(action.grips);
       this.check(this.m._sim_set_grips(), 'set grips');
     }
+    if (action.stabilizer !== undefined) this.setStabilizer(action.stabilizer);
   }
 
   /** Sets continuous channel values by the palette's channel order (NaN keeps one), from the

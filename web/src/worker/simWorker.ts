@@ -136,10 +136,18 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
       {
         op: 'frame', cause, poses, ghost: g, time: playhead * core.dt, stepCount: playhead,
         finished: take.finished && playhead >= take.length, replay: playhead < take.length,
-        takeSteps: take.length, metrics: changed ? { ...m } : undefined, hud: hudAt(),
+        takeSteps: take.length, metrics: changed ? { ...m } : undefined, hud: hudAt(), stabilizer: stabilizerAt(),
       },
       transfer,
     );
+  };
+
+  /** The stabilizer's force at the live edge while it acts (for the arrow), else nothing. */
+  const stabilizerAt = (): [number, number, number] | undefined => {
+    const { core, take } = sim!;
+    if (!core.bundle.scene.stabilizer || playhead !== take.length || playhead !== core.stepCount) return undefined;
+    const r = core.stabilizer();
+    return r.active ? [r.force[0], r.force[1], r.force[2]] : undefined;
   };
 
   /** The sport's live readout at the playhead (none for sports without one). */

@@ -52,6 +52,7 @@ export const Action = Strict({
     lateral: Type.Optional(Range(-1, 1, 'm, to the side (default 0).')),
   }, { description: 'Turns the balance controller on with a target, or off. On needs the character\'s balance.' })),
   grips: Type.Optional(Type.Record(Type.String(), Type.Boolean(), { description: 'Grip name to true (hold) or false (let go); grips not named stay as they are.' })),
+  stabilizer: Type.Optional(Type.Boolean({ description: 'Turns the scene\'s stabilizer on (true) or off (false), from this step (a recorded event, so a replay does the same); absent: leaves it.' })),
   x: Axis,
   y: Axis,
 });
