@@ -156,6 +156,21 @@ describe('the lean stabilizer', () => {
     expect(ride(strong, 2750)).toBe(-1);
   });
 
+  it('is switched off and on by an action (a recorded press), and off it no longer holds the rider', async () => {
+    const core = await newCore(glideBundle());
+    crouchWithoutBalance(core);
+    core.step(250);
+    expect(core.stabilizer().active).toBe(true);
+    const keep = new Float64Array(core.dofCount).fill(NaN);
+    core.apply({ duration: 0.3, targets: keep, stabilizer: false });
+    // Off, the rider without balance falls as the first test's does.
+    const fell = ride(core, 1500, () => expect(core.stabilizer().active).toBe(false));
+    expect(fell).toBeGreaterThan(0);
+    core.apply({ duration: 0.3, targets: keep, stabilizer: true });
+    core.step(1);
+    expect(core.stabilizer().leanDeg).not.toBe(0);
+  });
+
   it('replays to the same bits from a snapshot, the apparent vertical\'s filter included', async () => {
     const straight = await newCore(glideBundle({ vertical: 'apparent' }));
     crouchWithoutBalance(straight);
