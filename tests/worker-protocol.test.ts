@@ -287,3 +287,38 @@ test('errors: unknown scene and bad actions name what is wrong; bad events are r
   expect(e3.message).toContain('time order');
   h.close();
 });
+
+test('a ride: a new take starts with the start action, the sticks drive it live, the HUD reads it, and riding again from the top keeps the longest run as the ghost to race', async () => {
+  const h = new Harness();
+  h.send({ op: 'load', sceneId: 'ride-flags', modelsBase: 'unused/' });
+  const ready = await h.next('ready');
+  expect(ready.events).toEqual([{ t: 0, action: 'crouch', x: 0.5, y: 0.5 }]);
+  const take = await h.next('take');
+  expect(take.complete).toBe(false);
+  expect(take.steps).toBe(0);
+  await h.next('frame');
+  // Two seconds of leaning on the heels, a frame (8 steps) at a time.
+  const drive = async (steps: number, lean: number) => {
+    let f: Extract<FromWorker, { op: 'frame' }> | undefined;
+    for (let k = 0; k < steps; k += 8) {
+      h.send({ op: 'step', steps: 8, controls: new Float64Array([lean, 0, 0, 0]) });
+      f = await h.next('frame');
+    }
+    return f!;
+  };
+  const first = await drive(1000, -0.5);
+  expect(first.takeSteps).toBe(1000);
+  expect(first.hud?.map((i) => i.label)).toEqual(expect.arrayContaining(['speed', 'gates', 'time']));
+  expect(first.stabilizer).toBeDefined();
+  h.send({ op: 'controls' });
+  const controls = await h.next('controls');
+  expect(controls.controls.lean).toEqual([0, -50]);
+  // Back to the top and ride again: the first run (1000 steps) is the ghost now.
+  h.send({ op: 'seek', step: 0 });
+  await h.next('frame');
+  const again = await drive(400, 0.5);
+  expect(again.ghostSteps).toBe(1000);
+  expect(again.ghost).toBeDefined();
+  expect(again.takeSteps).toBe(400);
+  h.close();
+});

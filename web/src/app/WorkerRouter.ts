@@ -75,6 +75,10 @@ export class WorkerRouter {
           d.showMetrics();
         }
         if (msg.hud) d.showHud(msg.hud);
+        if (msg.ghostSteps !== undefined && msg.ghostSteps !== s.ghostSteps) {
+          s.ghostSteps = msg.ghostSteps;
+          d.updateButtons();
+        }
         d.showStabilizer(msg.stabilizer ?? null);
         if (msg.cause === 'seek') this.transport.seekArrived(msg.stepCount);
         const was = s.finished;

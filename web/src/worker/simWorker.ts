@@ -137,6 +137,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         op: 'frame', cause, poses, ghost: g, time: playhead * core.dt, stepCount: playhead,
         finished: take.finished && playhead >= take.length, replay: playhead < take.length,
         takeSteps: take.length, metrics: changed ? { ...m } : undefined, hud: hudAt(), stabilizer: stabilizerAt(),
+        ghostSteps: g ? ghostSteps : undefined,
       },
       transfer,
     );
@@ -300,6 +301,9 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         if (msg.ghostBuffer && msg.ghostBuffer.length === n0) ghostPool.push(msg.ghostBuffer);
         const n = Math.max(0, Math.min(MAX_STEPS_PER_REQUEST, Math.floor(Number(msg.steps) || 0)));
         if (msg.controls && take.core.bundle.palette.channels.length > 0 && !(playhead >= take.length && take.finished)) {
+          // Riding again from an earlier point cuts the take: the longest run so far stays as the
+          // ghost to race (a take that went farther than the one kept).
+          if (playhead < take.length && take.length > ghostSteps) keepGhost();
           if (take.drive(msg.controls, playhead)) takeChanged();
         }
         const target = playhead + n;
@@ -338,8 +342,11 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         // A live press lands where the user saw it: at most the playhead, never later.
         const seen = Math.floor(Number(msg.step));
         const step = msg.live && Number.isFinite(seen) ? Math.max(0, Math.min(playhead, seen)) : playhead;
-        ghost = null;
-        ghostSteps = 0;
+        // A ride's button press keeps the ghost being raced; a palette edit drops it.
+        if (core.bundle.palette.channels.length === 0) {
+          ghost = null;
+          ghostSteps = 0;
+        }
         if (msg.live) {
           // Cut the take at the press and go on live from there.
           const { event, index } = take.press(msg.action, clamp01(msg.x), clamp01(msg.y), step);
