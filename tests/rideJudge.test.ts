@@ -196,24 +196,25 @@ describe('the ride HUD', () => {
     const rec = record({ seconds: 3.5, flights: [{ from: 1, to: 2, spin: -360 }], grab: { forearm: 'forearm_r', at: TOE, from: 1.2, to: 1.8 } });
     const hud = readout();
     const lines = hud.read();
-    expect(drive(hud, rec, 0, 400)).toEqual(['speed 36 km/h', 'airtime –', 'spin –', 'gates 0/0 of 3', 'time 0.8 s']);
-    // In the air 0.76 s, turned 273.6°.
-    expect(drive(hud, rec, 400, 880)).toEqual([expect.stringMatching(/^speed /), 'airtime 0.76 s', 'spin 274°', 'gates 1/0 of 3', 'time 1.8 s']);
-    expect(drive(hud, rec, 880, rec.steps)).toEqual(['speed 36 km/h', 'airtime 1.00 s', 'spin 360°', 'gates 3/0 of 3', 'time 3.5 s']);
+    expect(drive(hud, rec, 0, 400)).toEqual(['speed 36 km/h', 'airtime –', 'spin –', 'last trick –', 'gates 0/0 of 3', 'time 0.8 s']);
+    // In the air 0.76 s, turned 273.6°: no trick yet, it is still flying.
+    expect(drive(hud, rec, 400, 880)).toEqual([expect.stringMatching(/^speed /), 'airtime 0.76 s', 'spin 274°', 'last trick –', 'gates 1/0 of 3', 'time 1.8 s']);
+    // Down: named as the verdict names it, less the grab (the verdict's "backside 360 indy").
+    expect(drive(hud, rec, 880, rec.steps)).toEqual(['speed 36 km/h', 'airtime 1.00 s', 'spin 360°', 'last trick backside 360', 'gates 3/0 of 3', 'time 3.5 s']);
     expect(hud.read()).toBe(lines); // one array, reused
     hud.update(rec, 400);
-    expect(hud.read().map((h) => h.value)).toEqual(['36 km/h', '–', '–', '0/0 of 3', '0.8 s']);
+    expect(hud.read().map((h) => h.value)).toEqual(['36 km/h', '–', '–', '–', '0/0 of 3', '0.8 s']);
   });
 
   it('adds the fall, and counts the gates as the verdict does', () => {
     const run: Run = { seconds: 3.5, x: (t) => 2.5 * Math.exp(-(((t - 2) / 0.3) ** 2)), touches: [{ body: 'torso', from: 2.5, to: 3.5 }] };
     const rec = record(run);
     const hud = readout();
-    expect(drive(hud, rec, 0, 1000)).toHaveLength(5);
-    expect(drive(hud, rec, 1000, rec.steps)).toEqual(['speed 36 km/h', 'airtime –', 'spin –', 'gates 2/1 of 3', 'time 3.5 s', 'fallen 2.5 s, torso']);
+    expect(drive(hud, rec, 0, 1000)).toHaveLength(6);
+    expect(drive(hud, rec, 1000, rec.steps)).toEqual(['speed 36 km/h', 'airtime –', 'spin –', 'last trick –', 'gates 2/1 of 3', 'time 3.5 s', 'fallen 2.5 s, torso']);
     expect(judge(run)).toMatchObject({ gatesPassed: 2, gatesMissed: 1, fall: { t: 2.5, body: 'torso' } });
     hud.update(rec, 0);
-    expect(hud.read()).toHaveLength(5);
+    expect(hud.read()).toHaveLength(6);
   });
 });
 

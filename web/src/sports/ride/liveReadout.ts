@@ -4,23 +4,24 @@
 import type { SceneBundle } from '../../model/bundle';
 import { SAMPLE_DT, type RunRecord } from '../record';
 import type { HudItem, LiveReadout } from '../sport';
-import { RIDE_RULES, RideTracker, rideInfo } from './rideJudge';
+import { halfpipeName } from '../halfpipe/halfpipeJudge';
+import { RIDE_RULES, RideTracker, rideInfo, spinOf } from './rideJudge';
 
 export function rideReadout(bundle: SceneBundle): LiveReadout {
   const info = rideInfo(bundle);
   const tracker = new RideTracker(info);
   const total = info.gates?.length ?? 0;
   const item = (label: string): HudItem => ({ label, value: '' });
-  const speed = item('speed'), air = item('airtime'), spin = item('spin'), gates = item('gates'), time = item('time'), fallen = item('fallen');
+  const speed = item('speed'), air = item('airtime'), spin = item('spin'), trick = item('last trick'), gates = item('gates'), time = item('time'), fallen = item('fallen');
   const lines: HudItem[] = [];
   // What each line shows now, in its displayed unit (NaN: not yet written).
-  const shown = { speed: NaN, air: NaN, spin: NaN, gates: NaN, time: NaN };
+  const shown = { speed: NaN, air: NaN, spin: NaN, trick: NaN, gates: NaN, time: NaN };
   let lastStep = -1;
 
   const restart = () => {
     tracker.reset();
     lines.length = 0;
-    lines.push(speed, air, spin, ...(info.gates ? [gates] : []), time);
+    lines.push(speed, air, spin, trick, ...(info.gates ? [gates] : []), time);
     for (const k of Object.keys(shown) as (keyof typeof shown)[]) shown[k] = NaN;
     lastStep = -1;
   };
@@ -44,6 +45,13 @@ export function rideReadout(bundle: SceneBundle): LiveReadout {
       const airtime = current ? tracker.airTime : flight ? flight.airtime : -1;
       const spinDeg = current ? Math.abs(tracker.airSpin) * (180 / Math.PI) : flight ? Math.abs(flight.spinExactDeg) : -1;
 
+      // The last landed or fallen flight, named as the half-pipe judge names tricks (its grab is the
+      // verdict's: the HUD keeps no poses to read it from).
+      if (tracker.flights.length !== shown.trick) {
+        shown.trick = tracker.flights.length;
+        const s = flight ? spinOf(flight.spinExactDeg, info.stance) : null;
+        trick.value = s ? halfpipeName(s.direction, s.spinDeg, null) : '–';
+      }
       const kmh = Math.round(tracker.speed * 3.6);
       if (kmh !== shown.speed) {
         shown.speed = kmh;

@@ -304,13 +304,17 @@ export function judgeRide(samples: RecordSample[], info: RideInfo): RideVerdict 
   };
 }
 
+/** A flight's spin, to the nearest 180°, and its direction for the stance: the half-pipe rule
+ *  (regular: backside is clockwise from above, negative about +Y), a straight air taking its
+ *  however small turn's; none at all reads as backside. */
+export function spinOf(spinExactDeg: number, stance: Stance): { spinDeg: number; direction: Side } {
+  const spinDeg = Math.round(Math.abs(spinExactDeg) / 180) * 180;
+  const backsideTurn = stance === 'regular' ? -spinExactDeg : spinExactDeg;
+  return { spinDeg, direction: backsideTurn >= 0 ? 'backside' : 'frontside' };
+}
+
 function jumpOf(samples: RecordSample[], info: RideInfo, f: RideFlight): RideJump {
-  const regular = info.stance === 'regular';
-  const spinDeg = Math.round(Math.abs(f.spinExactDeg) / 180) * 180;
-  // The half-pipe rule (regular: backside is clockwise from above, negative about +Y), and a
-  // straight air's however small turn; none at all reads as backside.
-  const backsideTurn = regular ? -f.spinExactDeg : f.spinExactDeg;
-  const direction: Side = backsideTurn >= 0 ? 'backside' : 'frontside';
+  const { spinDeg, direction } = spinOf(f.spinExactDeg, info.stance);
   const airEnd = f.touchdown ?? samples.length;
   const grab = longestGrab(samples, info.body, info.stance, f.takeoff + 1, airEnd, direction);
   const landing = f.touchdown === null ? null : landingOf(samples, info.body, f.touchdown);
