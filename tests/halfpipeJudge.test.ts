@@ -273,6 +273,26 @@ describe('the half-pipe judge', () => {
     expect(judge({ wall: 'left', landingTouches: [{ bodies: ['pelvis'], from: 95, to: 120 }] }).landing).toBe('fall');
   });
 
+  it('calls a landing that tumbles off the wall with the board a fall, not riding away', () => {
+    const samples = hit({ wall: 'left' });
+    const v = judgeHalfpipe(samples, info('regular'))!;
+    expect(v.landing).toBe('riding away');
+    const td = samples.findIndex((x) => x.t >= v.touchdownTime! - 1e-9);
+    // 0.1 s after touchdown the board is off the snow again, touching nothing, with the whole rider
+    // (torso and board together, so square to each other) turned upside down: a tumble.
+    const flip = [1, 0, 0, 0]; // 180° about x
+    const turned = (x: (typeof samples)[number]) => {
+      const bodies = new Float32Array(x.bodies);
+      for (let b = 0; b < bodies.length / 7; b++) bodies.set(flip, b * 7 + 3);
+      return { ...x, bodies, touching: 0 };
+    };
+    const tumble = samples.map((x, k) => (k > td + 10 && k <= td + 40 ? turned(x) : x));
+    expect(judgeHalfpipe(tumble, info('regular'))!.landing).toBe('fall');
+    // Off the snow as briefly but upright (a bounce, or the next jump): still riding away.
+    const bounce = samples.map((x, k) => (k > td + 10 && k <= td + 40 ? { ...x, touching: 0 } : x));
+    expect(judgeHalfpipe(bounce, info('regular'))!.landing).toBe('riding away');
+  });
+
   it('reads upright against the board: a torso 60° off it is a fall, square to a steep wall is not', () => {
     expect(judge({ wall: 'left', torsoTilt: 60 }).landing).toBe('fall');
     expect(judge({ wall: 'left', torsoTilt: 45 }).landing).toBe('riding away');

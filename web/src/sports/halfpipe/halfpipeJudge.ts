@@ -150,6 +150,10 @@ export const HALFPIPE_RULES = {
   hand: [0, -0.17, 0] as V3,
   landingWindow: 1,
   upright: 50,
+  /** Riding away is never upside down: with the board off the snow in the window, the torso's up
+   *  axis stays within this many degrees of world up (a rider tumbling off the wall with his board
+   *  touches nothing else and stays square to his board, but is no ride; a new jump stays upright). */
+  tumble: 90,
   edgeRoll: 20,
   /** The long axis's horizontal length below which it has no yaw (within ~78° of vertical). */
   yawless: 0.2,
@@ -311,6 +315,8 @@ export function judgeHalfpipe(samples: RecordSample[], info: HalfpipeInfo): Half
     let armTouch = false, wrong = -1, k = td;
     for (; k < samples.length && samples[k].t <= samples[td].t + R.landingWindow + 1e-9; k++) {
       const others = samples[k].touching & ~(1 << B.board);
+      const offSnow = ((samples[k].touching >>> B.board) & 1) === 0;
+      if (wrong < 0 && offSnow && angleBetween(inWorld(k, B.torso, UP), UP) * DEG > R.tumble) wrong = k;
       if (arms.some((a) => (others >>> a) & 1)) armTouch = true;
       const foreign = arms.reduce((m, a) => m & ~(1 << a), others);
       if (wrong < 0 && (foreign !== 0 || tilt(k) > R.upright)) wrong = k;

@@ -340,6 +340,9 @@ function landingOf(samples: RecordSample[], B: RideBodies, td: number): Halfpipe
     const others = samples[k].touching & ~(1 << B.board);
     if (others & arms) armTouch = true;
     if ((others & ~arms) !== 0 || tilt(k) > R.upright) return 'fall';
+    // Upside down with the board off the snow: a tumble, as the half-pipe judge reads it.
+    const offSnow = ((samples[k].touching >>> B.board) & 1) === 0;
+    if (offSnow && angleBetween(rotate(samples[k].bodies, B.torso * S + 3, UP), UP) * DEG > R.tumble) return 'fall';
   }
   return armTouch ? 'hand drag' : 'riding away';
 }
