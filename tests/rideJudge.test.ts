@@ -14,21 +14,9 @@ import { judgeRun, judgeTake, sportById } from '../web/src/sports';
 import { ride } from '../web/src/sports/ride';
 import type { RideVerdict } from '../web/src/sports/ride/rideJudge';
 import { newCore, readModel } from './helpers';
+import { axisAngle, mul, plus, rot, type Q, type V3 } from './quaternions';
 
-type V3 = [number, number, number];
-type Q = [number, number, number, number];
 const RAD = Math.PI / 180;
-const axisAngle = (axis: V3, a: number): Q => [axis[0] * Math.sin(a / 2), axis[1] * Math.sin(a / 2), axis[2] * Math.sin(a / 2), Math.cos(a / 2)];
-function mul(a: Q, b: Q): Q {
-  const [ax, ay, az, aw] = a, [bx, by, bz, bw] = b;
-  return [aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz];
-}
-function rot(q: Q, v: V3): V3 {
-  const [x, y, z, w] = q;
-  const tx = 2 * (y * v[2] - z * v[1]), ty = 2 * (z * v[0] - x * v[2]), tz = 2 * (x * v[1] - y * v[0]);
-  return [v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)];
-}
-const plus = (a: V3, b: V3): V3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 
 const CHARACTER = parseCharacter('characters/snowboarder.json', readModel('characters/snowboarder.json'));
 const I = (n: string) => CHARACTER.bodyIndex(n);

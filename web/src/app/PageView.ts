@@ -74,7 +74,7 @@ export class PageView {
   };
   /** The HUD's value nodes, by line: written in place every frame, rebuilt only when the lines change. */
   private hudValues: Text[] = [];
-  private hudLabels = '';
+  private hudLabels: string[] = [];
   private shownTime = '';
 
   constructor() {
@@ -174,9 +174,10 @@ export class PageView {
   /** The sport's live readout over the view (the gamepad mode's HUD); no lines hide it. */
   showHud(items: readonly HudItem[]): void {
     const el = this.el.rideHud;
-    const labels = items.map((h) => h.label).join('|');
-    if (labels !== this.hudLabels) {
-      this.hudLabels = labels;
+    let same = items.length === this.hudLabels.length;
+    for (let i = 0; same && i < items.length; i++) same = items[i].label === this.hudLabels[i];
+    if (!same) {
+      this.hudLabels = items.map((h) => h.label);
       this.hudValues = [];
       el.replaceChildren(...items.flatMap((h) => {
         const dt = document.createElement('dt');

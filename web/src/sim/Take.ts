@@ -48,6 +48,15 @@ export class Take {
     this.frames = new Float32Array((durationSteps + 1) * core.bodyCount * FRAME_FLOATS_PER_BODY);
     this.touching = new Int32Array(durationSteps + 1);
     this.costs = new Float64Array(durationSteps + 1);
+    const take = this;
+    this.view = {
+      dt: core.dt,
+      get steps() { return take.framesValid - 1; },
+      bodyCount: core.bodyCount,
+      pose: (k: number) => take.frame(k),
+      stride: FRAME_FLOATS_PER_BODY,
+      touching: (k: number) => take.touching[k],
+    };
   }
 
   get stride(): number {
@@ -266,15 +275,11 @@ export class Take {
     return this.costs[Math.max(0, Math.min(step, this.framesValid - 1))];
   }
 
-  /** The simulated part of the take as a recorded run (what a sport's judge reads: sports/index.ts judgeTake). */
+  /** The simulated part of the take as a recorded run (what a sport's judge reads: sports/index.ts
+   *  judgeTake): one live view, made once, so the HUD can read it every frame without allocating. */
   record(): RunRecord {
-    return {
-      dt: this.core.dt,
-      steps: this.framesValid - 1,
-      bodyCount: this.core.bodyCount,
-      pose: (k) => this.frame(k),
-      stride: FRAME_FLOATS_PER_BODY,
-      touching: (k) => this.touching[k],
-    };
+    return this.view;
   }
+
+  private readonly view: RunRecord;
 }

@@ -144,18 +144,19 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
   };
 
   /** The stabilizer's force at the live edge while it acts (for the arrow), else nothing. */
+  // (The reading's own array: postMessage copies it.)
   const stabilizerAt = (): [number, number, number] | undefined => {
     const { core, take } = sim!;
     if (!core.bundle.scene.stabilizer || playhead !== take.length || playhead !== core.stepCount) return undefined;
     const r = core.stabilizer();
-    return r.active ? [r.force[0], r.force[1], r.force[2]] : undefined;
+    return r.active ? r.force : undefined;
   };
 
   /** The sport's live readout at the playhead (none for sports without one). */
   const hudAt = (): HudItem[] | undefined => {
     if (!sim?.readout) return undefined;
     sim.readout.update(sim.take.record(), playhead);
-    return sim.readout.read().map((h) => ({ label: h.label, value: h.value }));
+    return sim.readout.read() as HudItem[]; // postMessage copies it
   };
 
   const judge = (): Verdict | null => {
