@@ -158,7 +158,21 @@ describe('the ride judge', () => {
     const v = judge({ seconds: 3.5, touches: [{ body: 'pelvis', from: 0.5, to: 0.6 }, { body: 'torso', from: 2.5, to: 3.5 }], tilt: { from: 2.5, deg: 90 } });
     expect(v).toMatchObject({ code: 'ride', fall: { t: 2.5, body: 'torso' }, summary: '3/3 gates, no jumps; fell at 2.5 s' });
     expect(ride.view(v)).toMatchObject({ good: false, details: expect.arrayContaining(['fell at 2.5 s (torso on the snow)']) });
-    expect(ride.toJson(v)).toMatchObject({ code: 'ride', fall: { t: 2.5, body: 'torso' }, gatesPassed: 3, time: 3.5 });
+    expect(ride.toJson(v)).toMatchObject({ code: 'ride', fall: { t: 2.5, body: 'torso', distance: 25 }, gatesPassed: 3, time: 3.5 });
+  });
+
+  it('scores runs to race: gates first, then landed jumps, then the distance before a fall', () => {
+    const score = ride.raceScore!;
+    const clean = judge({ seconds: 3.5 });
+    const fell = judge({ seconds: 3.5, touches: [{ body: 'torso', from: 2.5, to: 3.5 }], tilt: { from: 2.5, deg: 90 } });
+    // Pelvis at 10 m/s: the fallen run counts the 25 m it rode before the fall, not its whole path.
+    expect(fell.fall!.distance).toBeCloseTo(25, 0);
+    expect(score(clean)).toBeGreaterThan(score(fell));
+    const fewerGates = { ...clean, gatesPassed: clean.gatesPassed - 1, distance: clean.distance * 10 };
+    expect(score(fell)).toBeGreaterThan(score(fewerGates));
+    const jumped = judge({ seconds: 3.5, flights: [{ from: 1, to: 1.5 }], touches: [{ body: 'torso', from: 3, to: 3.5 }], tilt: { from: 3, deg: 90 } });
+    expect(jumped.jumps[0].landing).toBe('riding away');
+    expect(score(jumped)).toBeGreaterThan(score({ ...clean, fall: null, distance: 9000 }));
   });
 
   it('reads the codes it writes for the gallery, and has no timing cost', () => {

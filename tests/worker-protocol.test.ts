@@ -288,7 +288,7 @@ test('errors: unknown scene and bad actions name what is wrong; bad events are r
   h.close();
 });
 
-test('a ride: a new take starts with the start action, the sticks drive it live, the HUD reads it, and riding again from the top keeps the longest run as the ghost to race', async () => {
+test('a ride: a new take starts with the start action, the sticks drive it live, the HUD reads it, and riding again from the top keeps the best run (not the longest) as the ghost to race', async () => {
   const h = new Harness();
   h.send({ op: 'load', sceneId: 'ride-flags', modelsBase: 'unused/' });
   const ready = await h.next('ready');
@@ -297,7 +297,7 @@ test('a ride: a new take starts with the start action, the sticks drive it live,
   expect(take.complete).toBe(false);
   expect(take.steps).toBe(0);
   await h.next('frame');
-  // Two seconds of leaning on the heels, a frame (8 steps) at a time.
+  // Two seconds of leaning a little on the heels, a frame (8 steps) at a time.
   const drive = async (steps: number, lean: number) => {
     let f: Extract<FromWorker, { op: 'frame' }> | undefined;
     for (let k = 0; k < steps; k += 8) {
@@ -306,19 +306,28 @@ test('a ride: a new take starts with the start action, the sticks drive it live,
     }
     return f!;
   };
-  const first = await drive(1000, -0.5);
+  const first = await drive(1000, -0.2);
   expect(first.takeSteps).toBe(1000);
   expect(first.hud?.map((i) => i.label)).toEqual(expect.arrayContaining(['speed', 'gates', 'time']));
   expect(first.stabilizer).toBeDefined();
   h.send({ op: 'controls' });
   const controls = await h.next('controls');
-  expect(controls.controls.lean).toEqual([0, -50]);
-  // Back to the top and ride again: the first run (1000 steps) is the ghost now.
+  expect(controls.controls.lean).toEqual([0, -20]);
+  expect(first.hud?.map((i) => i.label)).not.toContain('fallen');
+  // Back to the top and ride again: the first run (1000 steps) is the ghost now. This run leans
+  // hard over the toe edge and falls in about a second, but rides on longer (1600 steps).
   h.send({ op: 'seek', step: 0 });
   await h.next('frame');
-  const again = await drive(400, 0.5);
+  const again = await drive(1600, 1);
   expect(again.ghostSteps).toBe(1000);
   expect(again.ghost).toBeDefined();
-  expect(again.takeSteps).toBe(400);
+  expect(again.takeSteps).toBe(1600);
+  expect(again.hud?.map((i) => i.label)).toContain('fallen');
+  // From the top once more: the ghost is still the best run (farther before a fall), not the longest.
+  h.send({ op: 'seek', step: 0 });
+  await h.next('frame');
+  const third = await drive(80, 0);
+  expect(third.ghostSteps).toBe(1000);
+  expect(third.takeSteps).toBe(80);
   h.close();
 });

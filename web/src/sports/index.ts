@@ -37,6 +37,14 @@ export function judgeTake(take: Take): Verdict | null {
   return sport ? sport.judge(core.bundle, take.record(), core.bundle.scene.water ? core.entryMetrics() : undefined) : null;
 }
 
+/** How good the simulated part of a take is to race against (sport.raceScore; else its length). */
+export function raceScoreOf(take: Take): number {
+  const sport = sportOf(take.core.bundle);
+  if (!sport?.raceScore) return take.length;
+  const v = judgeTake(take);
+  return v ? sport.raceScore(v) : -Infinity;
+}
+
 /** The scene's sport's timing cost of the run on `core` so far (null while unknown, or without a sport). */
 export function timingCostOf(core: SimCore): number | null {
   return sportOf(core.bundle)?.timingCost(core) ?? null;

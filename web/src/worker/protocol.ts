@@ -195,7 +195,7 @@ export interface FrameMsg {
   metrics?: EntryMetrics;
   /** The sport's live readout at the playhead (sports' liveReadout: the gamepad mode's HUD). */
   hud?: HudItem[];
-  /** Steps in the ghost take, when there is one (a ride's longest earlier run, to race). */
+  /** Steps in the ghost take, when there is one (a ride's best earlier run, to race). */
   ghostSteps?: number;
   /** The stabilizer's force (N, world) in the step just taken, at the live edge while it acts;
    *  absent otherwise (a replay keeps no forces). */

@@ -17,7 +17,7 @@ import type { AirtimeModule } from '../sim/abi';
 import { durationSteps } from '../sim/runMotion';
 import { SimCore, type EntryMetrics } from '../sim/SimCore';
 import { Take } from '../sim/Take';
-import { judgeTake, sportOf } from '../sports';
+import { judgeTake, raceScoreOf, sportOf } from '../sports';
 import {
   MAX_STEPS_PER_REQUEST, PROTOCOL_VERSION,
   type Endpoint, type ErrorKind, type FrameCause, type FromWorker, type LoadMsg, type ToWorker,
@@ -61,6 +61,8 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
   /** The ghost: the poses of the take before the last optimization (one pose per step). */
   let ghost: Float32Array | null = null;
   let ghostSteps = 0;
+  /** The ghost's race score (sports' raceScore), when it is a ride's best run. */
+  let ghostScore = -Infinity;
   /** Pose buffers handed back by the page, reused for the next frames. */
   const pool: Float32Array[] = [];
   const ghostPool: Float32Array[] = [];
@@ -226,8 +228,9 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     checkEnd();
   };
 
-  const keepGhost = () => {
+  const keepGhost = (score = -Infinity) => {
     const { take } = sim!;
+    ghostScore = score;
     const n = stride();
     const len = take.length;
     if (!ghost || ghost.length < (len + 1) * n) ghost = new Float32Array((take.durationSteps + 1) * n);
@@ -302,9 +305,12 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         if (msg.ghostBuffer && msg.ghostBuffer.length === n0) ghostPool.push(msg.ghostBuffer);
         const n = Math.max(0, Math.min(MAX_STEPS_PER_REQUEST, Math.floor(Number(msg.steps) || 0)));
         if (msg.controls && take.core.bundle.palette.channels.length > 0 && !(playhead >= take.length && take.finished)) {
-          // Riding again from an earlier point cuts the take: the longest run so far stays as the
-          // ghost to race (a take that went farther than the one kept).
-          if (playhead < take.length && take.length > ghostSteps) keepGhost();
+          // Riding again from an earlier point cuts the take: the best run so far (the sport's
+          // race score: a ride's gates, landed jumps, distance before a fall) stays as the ghost.
+          if (playhead < take.length) {
+            const score = raceScoreOf(take);
+            if (!ghost || score > ghostScore) keepGhost(score);
+          }
           if (take.drive(msg.controls, playhead)) takeChanged();
         }
         const target = playhead + n;

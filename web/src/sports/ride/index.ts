@@ -4,7 +4,7 @@
 import type { Sport } from '../sport';
 import { halfpipeName, parseHalfpipeCode } from '../halfpipe/halfpipeJudge';
 import { rideReadout } from './liveReadout';
-import { judgeRideRecord, type RideJump, type RideVerdict } from './rideJudge';
+import { judgeRideRecord, rideRaceScore, type RideJump, type RideVerdict } from './rideJudge';
 
 const round3 = (x: number) => Number(x.toFixed(3));
 
@@ -42,6 +42,7 @@ export const ride: Sport<RideVerdict> = {
   },
   // The gamepad mode has no timing optimization.
   timingCost: () => null,
+  raceScore: rideRaceScore,
   liveReadout: rideReadout,
   toJson: (v) => ({
     code: v.code,
@@ -63,7 +64,7 @@ export const ride: Sport<RideVerdict> = {
       landing: j.landing,
     })),
     best: v.best,
-    fall: v.fall && { t: round3(v.fall.t), body: v.fall.body },
+    fall: v.fall && { t: round3(v.fall.t), body: v.fall.body, distance: round3(v.fall.distance) },
     time: round3(v.time),
     topSpeed: round3(v.topSpeed),
     distance: round3(v.distance),

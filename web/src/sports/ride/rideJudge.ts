@@ -97,7 +97,8 @@ export interface RideVerdict extends Verdict {
   jumps: RideJump[];
   /** The best jump's index (the code's), null without jumps. */
   best: number | null;
-  fall: { t: number; body: string } | null;
+  /** The first fall: its time, the body on the snow, the distance ridden until then (m). */
+  fall: { t: number; body: string; distance: number } | null;
   /** The run's time, s; top speed, m/s; distance, m. */
   time: number;
   topSpeed: number;
@@ -122,7 +123,8 @@ export class RideTracker {
   missed = 0;
   /** The flights that ended, in order. */
   readonly flights: RideFlight[] = [];
-  fall: { t: number; body: number } | null = null;
+  /** The first fall: its time, the lowest body that touched, the distance ridden until then. */
+  fall: { t: number; body: number; distance: number } | null = null;
   time = 0;
   speed = 0;
   topSpeed = 0;
@@ -220,7 +222,7 @@ export class RideTracker {
     }
 
     const others = touching & ~(1 << B.board);
-    if (!this.fall && t > RIDE_RULES.fallAfter && others !== 0) this.fall = { t, body: 31 - Math.clz32(others & -others) }; // the lowest body
+    if (!this.fall && t > RIDE_RULES.fallAfter && others !== 0) this.fall = { t, body: 31 - Math.clz32(others & -others), distance: this.distance }; // the lowest body
     last.x = x;
     last.y = y;
     last.z = z;
@@ -291,7 +293,7 @@ export function judgeRide(samples: RecordSample[], info: RideInfo): RideVerdict 
   let best: number | null = null;
   for (let k = 0; k < jumps.length; k++) if (best === null || better(rank(jumps[k]), rank(jumps[best]))) best = k;
   const top = best === null ? null : jumps[best];
-  const fall = tracker.fall && { t: tracker.fall.t, body: info.names[tracker.fall.body] ?? `body ${tracker.fall.body}` };
+  const fall = tracker.fall && { t: tracker.fall.t, body: info.names[tracker.fall.body] ?? `body ${tracker.fall.body}`, distance: tracker.fall.distance };
   const gates = info.gates ? tracker.gates.map((g) => ({ ...g })) : null;
   const summary = [
     ...(gates ? [`${tracker.passed}/${gates.length} gates`] : []),
@@ -350,4 +352,15 @@ function landingOf(samples: RecordSample[], B: RideBodies, td: number): Halfpipe
 /** An angle step brought into (-pi, pi]. */
 function wrapAngle(d: number): number {
   return d > Math.PI ? d - 2 * Math.PI : d <= -Math.PI ? d + 2 * Math.PI : d;
+}
+
+/**
+ * How good a run is to race against (higher is better): the most gates passed, then the most
+ * jumps landed (riding away or with a hand drag), then the farthest ridden before the first fall.
+ * The page keeps the best run so far as the ghost when the rider rides again from an earlier point.
+ */
+export function rideRaceScore(v: RideVerdict): number {
+  const landed = v.jumps.filter((j) => j.landing === 'riding away' || j.landing === 'hand drag').length;
+  const ridden = Math.min(v.fall ? v.fall.distance : v.distance, 9999);
+  return v.gatesPassed * 1e8 + landed * 1e4 + ridden;
 }
