@@ -86,6 +86,12 @@ test('a scripted gamepad rides the flags through its first gates, the HUD counts
   await page.locator('#btn-play').click();
   await expect.poll(() => page.evaluate(() => window.__airtime!.playing)).toBe(false);
   await page.waitForTimeout(300);
+  // The recorded sticks are drawn on the timeline, under the events: the lean the player steered with.
+  const leanLine = page.locator('.timeline-controls .control-line[data-channel="lean"]');
+  await expect(leanLine).toHaveCount(1);
+  expect(Number(await leanLine.getAttribute('data-changes'))).toBeGreaterThan(20);
+  const ys = ((await leanLine.getAttribute('points')) ?? '').split(' ').map((p) => Number(p.split(',')[1]));
+  expect(Math.max(...ys) - Math.min(...ys), 'the lean line moves').toBeGreaterThan(5);
   await page.locator('#btn-share').click();
   const link = await page.locator('#share-link').inputValue();
   expect(link).toContain('#motion=');
@@ -93,6 +99,7 @@ test('a scripted gamepad rides the flags through its first gates, the HUD counts
   const other = await context.newPage();
   await other.goto(link);
   await other.waitForFunction(() => window.__airtime?.ready === true, null, { timeout: 30_000 });
+  await expect(other.locator('.timeline-controls .control-line[data-channel="lean"]')).toHaveCount(1);
   await other.locator('#btn-play').click();
   await expect.poll(() => other.evaluate(() => window.__airtime!.finishedHash), { timeout: 120_000 }).not.toBeNull();
   const replayed = await other.evaluate(() => window.__airtime!.finishedHash);

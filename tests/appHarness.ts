@@ -51,6 +51,7 @@ export class RecordingDisplay implements Display {
   setTakeEnd(seconds: number): void { this.log('setTakeEnd'); this.takeEnd = seconds; }
   showTracks(tracks: EdgeTrack[]): void { this.log('showTracks'); this.tracks = tracks; }
   showHud(): void { this.log('showHud'); }
+  showControls(): void { this.log('showControls'); }
   showStabilizer(): void { this.log('showStabilizer'); }
   clearCurve(): void { this.log('clearCurve'); }
 }

@@ -132,6 +132,8 @@ export interface Display {
   setDuration(seconds: number, dt: number): void;
   /** How far the take is simulated. */
   setTakeEnd(seconds: number): void;
+  /** The take's recorded controls on the timeline (state.controls; none clears them). */
+  showControls(): void;
   /** The take's tracks in the snow. */
   showTracks(tracks: EdgeTrack[]): void;
   /** The sport's live readout (the gamepad mode's HUD); empty hides it. */

@@ -107,6 +107,11 @@ export class Screen implements Display {
     this.page.showHud(items);
   }
 
+  showControls(): void {
+    const s = this.state;
+    this.timeline.setControls(s.controls, s.bundle?.palette.channels ?? []);
+  }
+
   showTracks(tracks: EdgeTrack[]): void {
     this.view()?.setTracks(tracks);
   }

@@ -114,7 +114,10 @@ export class WorkerRouter {
         s.finished = true;
         s.playing = false;
         s.finalHash = msg.stateHash;
-        if (msg.controls) s.controls = msg.controls;
+        if (msg.controls) {
+          s.controls = msg.controls;
+          d.showControls();
+        }
         s.metrics = msg.metrics;
         d.showMetrics();
         if (!s.takeHash) {
@@ -155,6 +158,7 @@ export class WorkerRouter {
         break;
       case 'controls':
         s.controls = msg.controls;
+        d.showControls();
         break;
       default: {
         const never: never = msg;
@@ -172,6 +176,7 @@ export class WorkerRouter {
     s.takeCost = msg.metrics.submerged !== undefined ? msg.metrics.cost : null;
     s.verdict = msg.complete ? msg.verdict : null;
     s.controls = msg.controls ?? null;
+    this.display.showControls();
     s.ghostSteps = msg.ghostSteps;
     s.takeSteps = msg.steps;
     this.display.setTakeEnd(msg.steps * s.dt);

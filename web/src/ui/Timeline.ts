@@ -1,6 +1,9 @@
 // The timeline under the palette: a 0..duration axis with ticks, one marker per recorded event
 // (coloured per action, with a short label), a playhead at the current time, and the cost curve of
 // the last timing optimization (the paper's Figure 2: blue line segments over the sampled times).
+// A driven take (a gamepad ride) also shows its recorded sticks: one line per control channel,
+// -1 at the bottom of the lane to +1 at the top, under the markers, so events and controls share
+// one timeline.
 //
 // Pointer:
 //   - click a marker: selects its event (the palette then shows its cross-hairs);
@@ -12,7 +15,8 @@
 // Each marker carries data-action, data-t, data-x, data-y (and data-index) for tools and tests;
 // each curve point data-t and data-cost (empty for an invalid sample) and the best one data-best.
 import type { MotionEvent } from '../model/motion';
-import type { PaletteDef } from '../model/palette';
+import { CONTROL_SCALE } from '../model/controlTrack';
+import type { ChannelDef, PaletteDef } from '../model/palette';
 import { actionColor, shortLabel, svg, svgText } from './svg';
 
 const HEIGHT = 104;
@@ -52,6 +56,8 @@ export class Timeline {
   private palette?: PaletteDef;
   private axis: SVGGElement;
   private curve: SVGGElement;
+  private sticks: SVGGElement;
+  private controls: { id: string; label: string; steps: number[]; values: number[] }[] = [];
   private stems: SVGGElement;
   private markers: SVGGElement;
   private playhead: SVGGElement;
@@ -76,6 +82,7 @@ export class Timeline {
     this.simulated = svg('rect', { class: 'timeline-simulated', x: PAD_L, y: AXIS_Y - 1, height: 2, width: 0 }, this.svg);
     this.progress = svg('rect', { class: 'timeline-progress', x: PAD_L, y: AXIS_Y - 3, height: 6, width: 0, rx: 3 }, this.svg);
     this.axis = svg('g', { class: 'timeline-axis' }, this.svg);
+    this.sticks = svg('g', { class: 'timeline-controls', 'pointer-events': 'none' }, this.svg);
     this.curve = svg('g', { class: 'timeline-curve' }, this.svg);
     this.stems = svg('g', { class: 'timeline-stems', 'pointer-events': 'none' }, this.svg);
     this.markers = svg('g', { class: 'timeline-markers' }, this.svg);
@@ -140,6 +147,25 @@ export class Timeline {
     this.drawCurve();
   }
 
+  /** The take's recorded controls in the file form (controlTrack.ts: per channel id, [steps since
+   *  the previous change, value] pairs), drawn per channel of the palette; null clears them. */
+  setControls(controls: Readonly<Record<string, readonly number[]>> | null, channels: readonly ChannelDef[]): void {
+    this.controls = [];
+    for (const c of channels) {
+      const pairs = controls?.[c.id];
+      if (!pairs || pairs.length === 0) continue;
+      const steps: number[] = [], values: number[] = [];
+      let at = 0;
+      for (let i = 0; i + 1 < pairs.length; i += 2) {
+        at += pairs[i];
+        steps.push(at);
+        values.push(pairs[i + 1] / CONTROL_SCALE);
+      }
+      this.controls.push({ id: c.id, label: c.label, steps, values });
+    }
+    this.drawControls();
+  }
+
   get hasCurve(): boolean {
     return this.curvePoints !== null;
   }
@@ -181,6 +207,7 @@ export class Timeline {
     this.svg.setAttribute('viewBox', `0 0 ${this.width} ${HEIGHT}`);
     this.svg.setAttribute('width', String(this.width));
     this.drawAxis();
+    this.drawControls();
     this.drawCurve();
     this.drawMarkers();
     const end = this.takeEnd;
@@ -243,6 +270,33 @@ export class Timeline {
       if (best) c.setAttribute('data-best', 'true');
       svg('title', {}, c).textContent = p.cost === null ? `t ${p.t.toFixed(3)} s: no cost (invalid, or no entry)` : `t ${p.t.toFixed(3)} s: cost ${p.cost.toFixed(4)}`;
     }
+  }
+
+  /** Each channel's value in force at every pixel column (a held value until its next change):
+   *  a line as wide as the timeline, however many changes the run has. */
+  private drawControls(): void {
+    this.sticks.replaceChildren();
+    if (this.controls.length === 0) return;
+    const mid = (CURVE_TOP + CURVE_BOTTOM) / 2, half = (CURVE_BOTTOM - CURVE_TOP) / 2;
+    svg('line', { class: 'control-zero', x1: PAD_L, x2: this.width - PAD_R, y1: mid, y2: mid }, this.sticks);
+    const x0 = PAD_L, x1 = this.width - PAD_R;
+    const stepsPerPx = this.duration / this.dt / Math.max(1, x1 - x0);
+    this.controls.forEach((c, n) => {
+      const pts: string[] = [];
+      let k = 0, v = 0;
+      for (let x = x0; x <= x1; x++) {
+        const step = (x - x0) * stepsPerPx;
+        while (k < c.steps.length && c.steps[k] <= step) v = c.values[k++];
+        pts.push(`${x},${(mid - v * half).toFixed(1)}`);
+        if (k >= c.steps.length && step > c.steps[c.steps.length - 1]) {
+          pts.push(`${x1},${(mid - v * half).toFixed(1)}`);
+          break;
+        }
+      }
+      const line = svg('polyline', { class: `control-line channel-${n}`, points: pts.join(' '), 'data-channel': c.id, 'data-changes': c.steps.length }, this.sticks);
+      svg('title', {}, line).textContent = `${c.label}: the recorded stick, -1 (bottom) to +1 (top)`;
+      svgText(c.label, { class: `control-label channel-${n}`, x: x1 - 2, y: CURVE_TOP + 2 + n * 9, 'text-anchor': 'end', 'dominant-baseline': 'hanging' }, this.sticks);
+    });
   }
 
   private drawMarkers(): void {
