@@ -126,6 +126,8 @@ test('the keyboard moves the rider: A held leans to the heels and turns the boar
   await page.locator('#scene-select').selectOption('ride-flags');
   await expect(page.locator('#scene-name')).toHaveText('Ride: flags');
   await page.waitForFunction(() => window.__airtime!.ready);
+  // A ride's run is its recorded sticks: the timing optimizer (palette events only) is not offered.
+  await expect(page.locator('#optimize-section')).toBeHidden();
   await page.locator('#btn-play').click();
   await expect.poll(() => page.evaluate(() => window.__airtime!.time), { timeout: 20_000 }).toBeGreaterThan(6);
   const before = (await page.evaluate(() => window.__airtime!.bodyPosition('pelvis')))!;

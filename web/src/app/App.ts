@@ -148,6 +148,8 @@ export class App {
           })
           : null;
         if (!this.ride) this.screen.showHud([]);
+        // A ride's run is its recorded sticks: no timing optimization (TimingOptimizer.run says why).
+        this.el.optimizeSection.hidden = !!this.ride;
         this.view?.build(bundle);
         this.el.sceneName.textContent = bundle.scene.name;
         this.el.scenes.value = bundle.scene.id;
@@ -238,6 +240,7 @@ export class App {
       modelsBase: this.modelsBase,
       get events() { return s.events; },
       get selected() { return s.selected; },
+      get driven() { return (s.bundle?.palette.channels.length ?? 0) > 0; },
       revision: () => s.edits.revision,
       label: (e: MotionEvent) => s.label(e),
       say: (text: string) => this.page.say(text),

@@ -60,7 +60,7 @@ export class PageView {
     share: $<HTMLButtonElement>('btn-share'), sharePanel: $('share-panel'), shareLink: $<HTMLInputElement>('share-link'),
     shareCopy: $<HTMLButtonElement>('btn-share-copy'), shareStatus: $('share-status'),
     optSamples: $<HTMLInputElement>('opt-samples'), optRange: $<HTMLInputElement>('opt-range'),
-    optimize: $<HTMLButtonElement>('btn-optimize'), optProgressRow: $('opt-progress-row'),
+    optimize: $<HTMLButtonElement>('btn-optimize'), optimizeSection: $('optimize-section'), optProgressRow: $('opt-progress-row'),
     optProgress: $<HTMLProgressElement>('opt-progress'), optProgressText: $('opt-progress-text'),
     optCancel: $<HTMLButtonElement>('btn-opt-cancel'), optResult: $('opt-result'),
     ghostToggle: $<HTMLInputElement>('ghost-toggle'), ghostLegend: $('ghost-legend'),

@@ -21,6 +21,9 @@ export interface OptimizeHost {
   /** The take's events and the selected one. */
   readonly events: readonly MotionEvent[];
   readonly selected: number;
+  /** The take is driven by recorded sticks (a gamepad ride): the optimizer's sample runs replay
+   *  palette events only, so it has no timing optimization. */
+  readonly driven: boolean;
   /** The take's revision (it changes with every edit). */
   revision(): number;
   label(e: MotionEvent): string;
@@ -58,6 +61,10 @@ export class TimingOptimizer {
     if (!this.modes.can('optimize')) return;
     const i = host.selected;
     const e = host.events[i];
+    if (host.driven) {
+      host.say('A gamepad ride has no timing optimization: its run is its recorded sticks, which the sample runs do not replay.');
+      return;
+    }
     if (!e) {
       host.say('Select the event to optimize on the timeline first.');
       el.optResult.textContent = 'Select an event on the timeline, then optimize its time.';
