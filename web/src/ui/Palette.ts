@@ -19,6 +19,8 @@ const BH = 100;
 const GAP = 8;
 const LEFT_STRIP = 15; // room for the y-parameter label
 const BOTTOM_STRIP = 15; // room for the x-parameter label
+/** The narrowest a button is drawn (CSS px): a narrow panel (a phone) gets fewer columns. */
+const MIN_BUTTON_PX = 110;
 
 export type PressHandler = (action: string, x: number, y: number, shift: boolean) => void;
 
@@ -40,9 +42,12 @@ export class Palette {
   private hoverV: SVGLineElement;
   private readout: HTMLElement;
   private enabled = true;
+  private palette?: PaletteDef;
+  private columns = 0;
+  private selection: { event: MotionEvent | undefined; armed: boolean } = { event: undefined, armed: false };
 
   constructor(
-    host: HTMLElement,
+    private readonly host: HTMLElement,
     private readonly onPress: PressHandler,
     private readonly onRefused: () => void,
   ) {
@@ -52,6 +57,9 @@ export class Palette {
     this.readout.className = 'palette-readout';
     this.readout.setAttribute('aria-live', 'off');
     host.appendChild(this.readout);
+    new ResizeObserver(() => {
+      if (this.palette && this.columnsFor(this.palette) !== this.columns) this.build(this.palette);
+    }).observe(host);
 
     this.cross = svg('g', { class: 'crosshair', 'pointer-events': 'none' });
     this.crossH = svg('line', { class: 'crosshair-line' }, this.cross);
@@ -62,10 +70,20 @@ export class Palette {
     this.hoverV = svg('line', {}, this.hover);
   }
 
+  /** The palette file's columns, fewer where the panel is too narrow for them (at least 2). */
+  private columnsFor(palette: PaletteDef): number {
+    const most = Math.max(1, Math.min(palette.columns, palette.actions.length));
+    const width = this.host.clientWidth;
+    if (!width) return most;
+    return Math.max(Math.min(2, most), Math.min(most, Math.floor((width + GAP) / (MIN_BUTTON_PX + GAP))));
+  }
+
   build(palette: PaletteDef): void {
     this.svg.replaceChildren();
     this.buttons.clear();
-    const cols = Math.max(1, Math.min(palette.columns, palette.actions.length));
+    this.palette = palette;
+    const cols = this.columnsFor(palette);
+    this.columns = cols;
     const rows = Math.ceil(palette.actions.length / cols);
     const width = cols * BW + (cols - 1) * GAP;
     const height = rows * BH + (rows - 1) * GAP;
@@ -121,6 +139,8 @@ export class Palette {
       });
       this.buttons.set(action.id, { action, group: g, pad });
     });
+    // A rebuild (a new palette, or fewer columns to fit) keeps the selection's cross-hairs.
+    this.select(this.selection.event, this.selection.armed);
   }
 
   /** (x, y) in [0,1]^2 of a pointer inside a button: x = 0 left, y = 0 bottom. */
@@ -157,6 +177,7 @@ export class Palette {
 
   /** Shows the cross-hairs of an event (or hides them). */
   select(event: MotionEvent | undefined, armed = false): void {
+    this.selection = { event, armed };
     const b = event && this.buttons.get(event.action);
     for (const btn of this.buttons.values()) {
       btn.group.classList.toggle('selected', btn === b);
