@@ -36,9 +36,10 @@ test(`a preset jump from the gallery (${jump.file}) plays to the CLI's hash and 
   const item = page.locator(`.gallery-item[data-code="${jump.code}"][data-scene="${jump.scene}"]`);
   await expect(item).toContainText(cli.judge.name);
   await item.click();
-  // The verdict comes with the new take (the empty dive take's hash is on screen until then).
+  // The verdict comes when the playing take reaches the end of its run, not before.
   const verdict = page.locator('#judge-verdict');
-  await expect(verdict).toHaveAttribute('data-code', jump.code!, { timeout: 60_000 });
+  await expect(verdict).toContainText('verdict shows when the run ends');
+  await expect(verdict).toHaveAttribute('data-code', jump.code!, { timeout: 150_000 });
   expect(await waitForHash(page)).toBe(cli.stateHash);
   await expect(verdict).toContainText(cli.judge.landing);
   await expect(verdict).toContainText('s in the air');
@@ -72,7 +73,9 @@ test('a jump authored with the palette: presses at scrubbed times, judged, and t
   }
   const events = (await info(page)).events;
   expect(events.map((e) => e.action)).toEqual(['start-big', ...presses.map((p) => p[1])]);
-  // The aerials judge has spoken on the take.
+  // The aerials judge has spoken on the take, shown at the end of the run (End).
+  await expect(page.locator('#judge-verdict')).toContainText('verdict shows when the run ends');
+  await page.keyboard.press('End');
   await expect(page.locator('#judge-verdict')).toContainText('s in the air', { timeout: 30_000 });
   // The same presses as a motion file replay in the CLI to the page's state.
   const file = test.info().outputPath('authored-jump.json');

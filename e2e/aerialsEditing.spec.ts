@@ -83,6 +83,7 @@ test('retiming a jump: each Space press gives the next event the time on screen;
     expect(t).not.toBe(queue[k].t);
   }
   expect(retimed).toBe(cliOf(motion, events, testInfo.outputPath('retimed.json')));
+  await page.keyboard.press('End');
   await expect(page.locator('#judge-verdict')).toContainText('s in the air');
   expect(await page.evaluate(() => window.__airtime!.undoDepth)).toBe(1);
   await page.keyboard.press('Control+z');

@@ -41,6 +41,9 @@ test('(a) the app loads, the worker is ready and the canvas shows the 13-segment
   expect(names).toContain('torso');
   await expect(page.locator('canvas.view-canvas')).toBeVisible();
   await expect(page.locator('#view-message')).toBeHidden();
+  // An empty take has no result: no hash, and the verdict box says what to do.
+  await expect(page.locator('#state-hash')).toHaveText('');
+  await expect(page.locator('#judge-verdict')).toContainText('empty take');
 
   // Where the diver's torso appears on screen, and two points well beside it.
   const torso = await page.evaluate(() => window.__airtime!.project('torso'));

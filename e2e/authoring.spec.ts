@@ -327,6 +327,8 @@ test('the gallery lists the presets by number with names and DD; playing one sho
     await expect(page.locator('#gallery')).toBeHidden();
     await expect.poll(async () => (await info(page)).playing, { timeout: 20_000 }).toBe(true);
     const verdict = page.locator('#judge-verdict');
+    // Not before the dive is over: the verdict waits for the end of the run.
+    expect(await verdict.getAttribute('data-code')).toBe('');
     await expect(verdict).toHaveAttribute('data-code', cli.judge.code, { timeout: 30_000 });
     expect(cli.judge.code).toBe(code);
     await expect(verdict).toContainText(cli.judge.name);

@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { degreeOfDifficulty5m, type Group, type Position } from '../web/src/sports/diving/difficulty';
 import { diveCode, judgeDive, type JudgeBodies, type JudgeSample } from '../web/src/sports/diving/diveJudge';
+import { diving } from '../web/src/sports/diving';
 
 type Q = [number, number, number, number]; // x y z w
 const axisAngle = (axis: [number, number, number], a: number): Q => [axis[0] * Math.sin(a / 2), axis[1] * Math.sin(a / 2), axis[2] * Math.sin(a / 2), Math.cos(a / 2)];
@@ -70,6 +71,19 @@ describe('the dive judge', () => {
     expect(v.halfSomersaults).toBe(1);
     expect(v.entry!.headFirst).toBe(true);
     expect(v.entry!.angleDeg).toBeLessThan(0.5);
+  });
+
+  it('calls an entry more than 60 degrees from vertical flat, not head first, and not a good entry', () => {
+    // A forward rotation of 100 degrees: the body meets the water 80 degrees from vertical, head low.
+    const v = judge({ facing: 'water', somersaultDeg: 100 });
+    expect(v.entry!.headFirst).toBe(true);
+    expect(v.entry!.angleDeg).toBeCloseTo(80, 0);
+    expect(v.summary).toContain('entry flat 80° from vertical');
+    expect(diving.view(v)).toMatchObject({ good: false, details: expect.arrayContaining(['entry flat 80° from vertical']) });
+    // 45 degrees is still head first, and good.
+    const steep = judge({ facing: 'water', somersaultDeg: 135 });
+    expect(steep.summary).toContain('entry head first 45° from vertical');
+    expect(diving.view(steep).good).toBe(true);
   });
 
   it('tells the four groups apart by facing and rotation', () => {

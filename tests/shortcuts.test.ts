@@ -23,7 +23,7 @@ function fire(ev: KeyInput): [Command, number][] {
 describe('shortcuts', () => {
   it('each key fires its command, and the browser does not also act on it', () => {
     const cases: [KeyInput & { prevented: boolean }, Command, number][] = [
-      [key(' '), 'play', 0], [key('r'), 'reset', 0], [key('R', { shiftKey: true }), 'reset', 0], [key('t'), 'retime', 0],
+      [key(' '), 'play', 0], [key('r'), 'reset', 0], [key('R', { shiftKey: true }), 'reset', 0], [key('Home'), 'reset', 1], [key('End'), 'end', 0], [key('t'), 'retime', 0],
       [key('o'), 'optimize', 0], [key('g'), 'gallery', 0], [key('Delete'), 'delete', 0], [key('Backspace'), 'delete', 1],
       [key('1'), 'speed', 0], [key('3'), 'speed', 2], [key('4'), 'speed', 3],
       [key('z', { ctrlKey: true }), 'undo', 0], [key('z', { metaKey: true }), 'undo', 0],
@@ -68,6 +68,7 @@ describe('shortcuts', () => {
     expect(text).toContain('T retime (then Space per event)');
     for (const s of SHORTCUTS) expect(text.some((t) => t.includes(s.legend.replace(/[{}]/g, '')))).toBe(true);
     const kbds = legendEntries().flat().filter((p) => p.kbd).map((p) => p.text);
-    expect(kbds).toEqual(expect.arrayContaining(['Space', 'R', 'T', '1', '4', 'Ctrl', 'Shift', 'Z', 'Y', 'Del', '←', '→', 'O', 'G', 'Esc']));
+    expect(kbds).toEqual(expect.arrayContaining(['Space', 'R', 'T', '1', '4', 'Ctrl', 'Shift', 'Z', 'Y', 'Del', '←', '→', 'O', 'G', 'Esc', 'Home', 'End']));
+    expect(text).toContain('R / Home reset · End the end of the run');
   });
 });

@@ -287,6 +287,7 @@ export class App {
   private readonly commands: Record<Command, (arg: number) => void> = {
     play: () => (this.state.modes.retime ? this.retiming.next() : this.transport.togglePlay()),
     reset: () => this.transport.reset(),
+    end: () => this.transport.toEnd(),
     retime: () => this.retiming.toggle(),
     speed: (i) => this.transport.setSpeed(SPEEDS[i]),
     undo: () => this.editing.undo(),

@@ -39,6 +39,9 @@ export class AppState {
   takeHash: string | null = null;
   takeCost: number | null = null;
   verdict: Verdict | null = null;
+  /** The playhead reached the end of this take (the worker said it finished): only then is the
+   *  verdict shown, so a gallery pick or an edit does not give the result away before the run. */
+  runSeen = false;
   metrics: EntryMetrics | null = null;
   ghostSteps = 0;
   takeName = 'untitled take';

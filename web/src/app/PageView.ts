@@ -139,10 +139,12 @@ export class PageView {
     this.el.share.disabled = n === 0;
   }
 
-  /** The final hash and the judge's verdict (pending while the take is not simulated to its end). */
-  showTakeState(takeHash: string | null, verdict: Verdict | null, sport: Sport | undefined, retiming: boolean, eventCount: number): void {
+  /** The final hash and the judge's verdict (pending while the take is not simulated to its end,
+   *  held back until the playhead has reached the end of the run: `runSeen`). */
+  showTakeState(takeHash: string | null, verdict: Verdict | null, sport: Sport | undefined, retiming: boolean, eventCount: number, runSeen: boolean): void {
     const el = this.el;
-    el.stateHash.textContent = takeHash ?? '';
+    // An empty take has no result to name: no hash.
+    el.stateHash.textContent = eventCount > 0 ? takeHash ?? '' : '';
     const box = el.verdict;
     if (!sport) {
       box.hidden = true;
@@ -156,17 +158,30 @@ export class PageView {
       box.appendChild(span('verdict-note', retiming ? 'retiming…' : 'live take — the judge scores it when the run ends'));
       return;
     }
+    if (!eventCount) {
+      box.dataset.code = '';
+      box.className = 'verdict none';
+      box.appendChild(span('verdict-note', 'empty take: press the palette\'s buttons'));
+      return;
+    }
+    if (!runSeen) {
+      box.dataset.code = '';
+      box.className = 'verdict pending';
+      box.title = '';
+      box.appendChild(span('verdict-note', 'the judge\'s verdict shows when the run ends (play it, or End)'));
+      return;
+    }
     if (!verdict) {
       box.dataset.code = '';
       box.className = 'verdict none';
-      box.appendChild(span('verdict-note', eventCount ? sport.noVerdict : 'empty take: press the palette\'s buttons'));
+      box.appendChild(span('verdict-note', sport.noVerdict));
       return;
     }
     const view = sport.view(verdict);
     box.dataset.code = verdict.code;
     box.className = 'verdict' + (view.good ? ' good' : '');
-    box.append(span('verdict-code', verdict.code), span('verdict-sep', '·'), span('verdict-name', verdict.name),
-      span('verdict-sep', '·'), span('verdict-detail', view.details.join(' · ')));
+    // No separators between the parts: where the box wraps, a line never starts with a stray one.
+    box.append(span('verdict-code', verdict.code), span('verdict-name', verdict.name), span('verdict-detail', view.details.join(' · ')));
     box.title = verdict.summary;
   }
 

@@ -51,7 +51,7 @@ export class Screen implements Display {
 
   showTakeState(): void {
     const s = this.state;
-    this.page.showTakeState(s.takeHash, s.verdict, s.bundle ? sportOf(s.bundle) : undefined, !!s.modes.retime, s.events.length);
+    this.page.showTakeState(s.takeHash, s.verdict, s.bundle ? sportOf(s.bundle) : undefined, !!s.modes.retime, s.events.length, s.runSeen);
   }
 
   showMetrics(): void {

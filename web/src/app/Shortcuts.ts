@@ -10,7 +10,7 @@
 //     place the next event or pause (the browser would otherwise click the focused button again).
 
 export type Command =
-  | 'play' | 'reset' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
+  | 'play' | 'reset' | 'end' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
 
 export interface KeySpec {
   /** KeyboardEvent.key, compared in lower case. */
@@ -40,7 +40,8 @@ export interface Shortcut {
 
 export const SHORTCUTS: readonly Shortcut[] = [
   { command: 'play', keys: [{ key: ' ', code: 'Space' }], legendKeys: 'Space', legend: 'play / pause' },
-  { command: 'reset', keys: [{ key: 'r' }], legendKeys: 'R', legend: 'reset' },
+  { command: 'reset', keys: [{ key: 'r' }, { key: 'home' }], legendKeys: 'R / Home', legend: 'reset' },
+  { command: 'end', keys: [{ key: 'end' }], legendKeys: 'End', legend: 'the end of the run', joinPrevious: true },
   { command: 'retime', keys: [{ key: 't' }], legendKeys: 'T', legend: 'retime (then {Space} per event)' },
   { command: 'speed', keys: [{ key: '1' }, { key: '2' }, { key: '3' }, { key: '4' }], legendKeys: '1–4', legend: 'speed 1 · ½ · ¼ · 1/10' },
   { command: 'undo', keys: [{ key: 'z', mod: true, shift: false }], legendKeys: 'Ctrl+Z', legend: 'undo' },

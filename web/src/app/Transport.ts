@@ -47,6 +47,16 @@ export class Transport {
     this.display.updateButtons();
   }
 
+  /** The playhead to the end of the simulated take (the run's end: its verdict shows there). */
+  toEnd(): void {
+    const s = this.state;
+    if (!s.usable || s.modes.retime) return;
+    s.playing = false;
+    this.seek(s.takeSteps);
+    this.display.say(`Playhead at the end of the take, ${(s.takeSteps * s.dt).toFixed(3)} s.`);
+    this.display.updateButtons();
+  }
+
   /** Moves the playhead to `step` (after the seek in flight, if one is). */
   seek(step: number): void {
     if (this.seekInFlight) {

@@ -125,8 +125,9 @@ export class WorkerRouter {
           s.takeHash = msg.stateHash;
           s.takeCost = msg.metrics.submerged !== undefined ? msg.metrics.cost : null;
           s.verdict = msg.verdict;
-          d.showTakeState();
         }
+        s.runSeen = true;
+        d.showTakeState();
         this.retiming.end();
         d.say(msg.blownUp
           ? 'The run stopped early: the simulation became unstable.'
@@ -175,6 +176,9 @@ export class WorkerRouter {
     s.takeHash = msg.complete ? msg.stateHash : null;
     s.takeCost = msg.metrics.submerged !== undefined ? msg.metrics.cost : null;
     s.verdict = msg.complete ? msg.verdict : null;
+    // A new take's verdict waits for its run's end (the worker says 'finished' again if the
+    // playhead is already there).
+    s.runSeen = false;
     s.controls = msg.controls ?? null;
     this.display.showControls();
     s.ghostSteps = msg.ghostSteps;

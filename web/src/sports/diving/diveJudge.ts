@@ -21,9 +21,18 @@
 //   the flight. A twisting dive without a tuck or pike held 0.3 s is free, D. Any other dive did
 //   not hold a position: its verdict says so and, like a failed dive, it has no DD.
 // - Entry: head first when the head is below the feet at the water; the angle is the body axis'
-//   (mid-feet to head) angle from vertical at first touch.
+//   (mid-feet to head) angle from vertical at first touch. An entry more than FLAT_ENTRY_DEG from
+//   vertical (the body within 30° of level: a belly or back flop) is called flat, head or feet.
 import { angleBetween, dot, rotate as rotateBy, twistBetween, type V3 } from '../../analysis/geometry';
 import { degreeOfDifficulty5m, type Group, type Position } from './difficulty';
+
+/** Beyond this angle from vertical an entry is flat (the body within 30° of level), degrees. */
+export const FLAT_ENTRY_DEG = 60;
+
+/** How the diver met the water: head first, feet first, or flat. */
+export function entryKind(entry: { headFirst: boolean; angleDeg: number }): 'head first' | 'feet first' | 'flat' {
+  return entry.angleDeg > FLAT_ENTRY_DEG ? 'flat' : entry.headFirst ? 'head first' : 'feet first';
+}
 
 export interface JudgeBodies {
   pelvis: number;
@@ -204,7 +213,7 @@ export function judgeDive(input: JudgeInput): DiveVerdict | null {
   const code = diveCode(baseGroup, halfSomersaults, halfTwists, position);
   const name = diveName(baseGroup, halfSomersaults, halfTwists, position);
   const dd = position ? degreeOfDifficulty5m(baseGroup, halfSomersaults, halfTwists, position) : undefined;
-  const entryText = entry ? `, entry ${entry.headFirst ? 'head first' : 'feet first'} ${entry.angleDeg.toFixed(0)}° from vertical` : ', no entry';
+  const entryText = entry ? `, entry ${entryKind(entry)} ${entry.angleDeg.toFixed(0)}° from vertical` : ', no entry';
   return {
     code,
     name,

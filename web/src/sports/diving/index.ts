@@ -2,7 +2,7 @@
 // and the CLI's verdict JSON.
 import type { Sport } from '../sport';
 import { degreeOfDifficulty5m, parseDiveCode } from './difficulty';
-import { diveName, type DiveVerdict } from './diveJudge';
+import { diveName, entryKind, type DiveVerdict } from './diveJudge';
 import { AUDIT_HEADER, auditLine, auditMotion } from './audit';
 import { judgeRecord } from './judgeRun';
 
@@ -17,10 +17,10 @@ export const diving: Sport<DiveVerdict> = {
     // The position rule's evidence: what was held, and for how long.
     details.push(`held tuck ${v.held.tuck.toFixed(2)} s, pike ${v.held.pike.toFixed(2)} s, straight ${(v.held.straightShare * 100).toFixed(0)} % of the flight`);
     if (v.entry) {
-      details.push(`entry ${v.entry.headFirst ? 'head first' : 'feet first'} ${v.entry.angleDeg.toFixed(0)}° from vertical`);
+      details.push(`entry ${entryKind(v.entry)} ${v.entry.angleDeg.toFixed(0)}° from vertical`);
       if (v.entry.cost !== undefined) details.push(`cost ${v.entry.cost.toFixed(3)}`);
     } else details.push('no entry');
-    return { good: v.entry?.headFirst ?? false, details };
+    return { good: v.entry ? entryKind(v.entry) === 'head first' : false, details };
   },
   noVerdict: 'no dive: the diver never left the platform',
   readCode(code) {
