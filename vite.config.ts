@@ -1,5 +1,6 @@
 // The app lives in web/ (index.html, src/); model files are served from public/ as /models/...
 import { defineConfig, type Plugin } from 'vitest/config';
+import { VitePWA } from 'vite-plugin-pwa';
 import { CONTENT_SECURITY_POLICY } from './web/src/csp.ts';
 
 /** Writes the Content-Security-Policy into the built index.html (the dev server keeps Vite's inline client). */
@@ -15,7 +16,30 @@ export default defineConfig({
   root: 'web',
   publicDir: '../public',
   base: './',
-  plugins: [contentSecurityPolicy()],
+  plugins: [
+    contentSecurityPolicy(),
+    // Offline and installable (a web app manifest and a Workbox service worker): the app, the wasm,
+    // the workers and every model file are cached on the first visit, so every feature works with
+    // the network gone. registerSW.js is a file, not an inline script (the CSP allows no inline).
+    VitePWA({
+      registerType: 'autoUpdate',
+      injectRegister: 'script',
+      manifest: {
+        name: 'Airtime',
+        short_name: 'Airtime',
+        description: 'Author and play physically simulated dives, aerial ski jumps and snowboard runs in the browser.',
+        theme_color: '#0e1117',
+        background_color: '#0e1117',
+        display: 'standalone',
+        icons: [{ src: 'icon.svg', sizes: 'any', type: 'image/svg+xml', purpose: 'any' }],
+      },
+      workbox: {
+        globPatterns: ['**/*.{js,css,html,wasm,json,svg}'],
+        maximumFileSizeToCacheInBytes: 8 * 1024 * 1024,
+        cleanupOutdatedCaches: true,
+      },
+    }),
+  ],
   build: {
     outDir: '../dist',
     emptyOutDir: true,
