@@ -44,16 +44,23 @@ const FRAME = 8;
 
 /** Rides `core`'s scene with the scripted player; returns the take (its events and controls are the run). */
 export function ride(core: SimCore, o: PlayerOptions): Take {
-  const bundle = core.bundle;
   const take = new Take(core, Math.round(o.seconds / core.dt));
   let fromStep = 0;
   if (o.from) {
-    take.player.setControls(controlTrackOf('from', o.from, bundle.palette));
+    take.player.setControls(controlTrackOf('from', o.from, core.bundle.palette));
     take.rewind(o.from.events, true);
     fromStep = Math.round((o.fromT ?? 0) / core.dt / FRAME) * FRAME;
     take.advance(fromStep);
     take.cutAt(fromStep);
   } else take.rewind([{ t: 0, action: 'crouch', x: 0.5, y: 0.5 }] as MotionEvent[], true);
+  playFrom(take, o, fromStep);
+  return take;
+}
+
+/** The player on `take` from `fromStep` (the take's live edge) to its end. */
+export function playFrom(take: Take, o: PlayerOptions, fromStep: number): void {
+  const core = take.core;
+  const bundle = core.bundle;
   const P = bundle.character.bodyIndex('pelvis'), BOARD = bundle.character.bodyIndex('board');
   const state = new Float64Array(core.bodyCount * 13);
   const sticks = new Float64Array(bundle.palette.channels.length);
@@ -120,5 +127,4 @@ export function ride(core: SimCore, o: PlayerOptions): Take {
     take.advance(FRAME);
     if (take.finished) break;
   }
-  return take;
 }
