@@ -1,7 +1,7 @@
 // The key table on the real page: the legend is written from it, Space in a text field types
 // instead of playing, and Space after clicking a button still plays and pauses.
 import { expect, test } from '@playwright/test';
-import { info, openApp } from './helpers';
+import { choosePreset, info, openApp } from './helpers';
 
 test('the legend lists the shortcuts; a text field keeps Space, a clicked button does not', async ({ page }) => {
   await openApp(page);
@@ -22,4 +22,50 @@ test('the legend lists the shortcuts; a text field keeps Space, a clicked button
   await page.waitForTimeout(300);
   expect((await info(page)).playing).toBe(false);
   expect(await page.evaluate(() => window.__airtime!.mode)).toBe('normal');
+});
+
+test('transport keys: Home, arrows a frame (Shift: 10), End, J back, K pause, L on; arrows aim inside a focused palette button', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openApp(page);
+  await choosePreset(page);
+  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+  const time = async () => (await info(page)).time;
+  const dt = 0.002;
+  const frame = Math.round(1 / 60 / dt) * dt;
+  await page.locator('#viewport').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('Home');
+  await expect.poll(time).toBe(0);
+  for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowRight');
+  await expect.poll(time).toBeCloseTo(3 * frame, 6);
+  await page.keyboard.press('Shift+ArrowRight');
+  await expect.poll(time).toBeCloseTo(13 * frame, 6);
+  await page.keyboard.press('ArrowLeft');
+  await expect.poll(time).toBeCloseTo(12 * frame, 6);
+  await page.keyboard.press('End');
+  const end = (await page.evaluate(() => window.__airtime!.takeSteps)) * dt;
+  await expect.poll(time).toBeCloseTo(end, 6);
+  // J plays backward from the end, K stops it, L plays on.
+  await page.keyboard.press('j');
+  await expect.poll(time, { timeout: 20_000 }).toBeLessThan(end - 0.1);
+  await page.keyboard.press('k');
+  await expect.poll(async () => (await info(page)).playing).toBe(false);
+  const paused = await time();
+  await page.waitForTimeout(400);
+  expect(await time()).toBe(paused);
+  await page.keyboard.press('l');
+  await expect.poll(time, { timeout: 20_000 }).toBeGreaterThan(paused + 0.05);
+  await page.keyboard.press('k');
+  // A focused palette button: the arrows move its aim (0.05 a press, Shift 0.2), Enter presses there.
+  await page.locator('#btn-clear').click();
+  await expect.poll(async () => (await info(page)).events.length).toBe(0);
+  const button = page.locator('.pbutton[data-action="stand-forward"]');
+  await button.focus();
+  await page.keyboard.press('Shift+ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowDown');
+  await expect(page.locator('.palette-readout')).toHaveText(/x 0\.75\s+y 0\.45/);
+  await page.keyboard.press('Enter');
+  await expect.poll(async () => (await info(page)).events.length).toBe(1);
+  const e = (await info(page)).events[0];
+  expect([e.action, e.x, e.y]).toEqual(['stand-forward', 0.75, 0.45]);
 });

@@ -45,6 +45,50 @@ describe('transport', () => {
     expect(h.sim.sent).toEqual([]);
   });
 
+  it('arrows step frames of 1/60 s (Shift: 10), paused and clamped to the take; End goes to its end', () => {
+    const h = loaded();
+    h.worker(frame(1000, 'step'));
+    h.state.playing = true;
+    const per = Math.round(1 / 60 / DT);
+    h.transport.stepFrames(1);
+    expect(h.state.playing).toBe(false);
+    expect(h.sim.sent).toEqual([{ op: 'seek', step: 1000 + per }]);
+    // While that seek is out, the next step counts from where the playhead is going.
+    h.transport.stepFrames(-10);
+    h.worker(frame(1000 + per, 'seek'));
+    expect(h.sim.last('seek')).toEqual({ op: 'seek', step: 1000 + per - 10 * per });
+    h.worker(frame(1000 - 9 * per, 'seek'));
+    h.transport.stepFrames(-1000);
+    expect(h.sim.last('seek')).toEqual({ op: 'seek', step: 0 });
+    h.worker(frame(0, 'seek'));
+    h.transport.toEnd();
+    expect(h.sim.last('seek')).toEqual({ op: 'seek', step: 2500 });
+  });
+
+  it('J, K, L: play backward, pause, play forward; again doubles the rate up to 4x; backward play stops at t = 0', () => {
+    const h = loaded();
+    h.worker(frame(500, 'step'));
+    h.transport.shuttle(2);
+    expect([h.state.playing, h.state.reverse, h.state.clock.rate]).toEqual([true, false, 1]);
+    h.transport.shuttle(2);
+    h.transport.shuttle(2);
+    h.transport.shuttle(2);
+    expect(h.state.clock.rate).toBe(4);
+    expect(h.display.lastSaid).toBe('Playing forward at 4x.');
+    h.transport.shuttle(0);
+    expect([h.state.playing, h.state.reverse, h.state.clock.rate]).toEqual([true, true, 1]);
+    h.transport.reverseBy(100);
+    expect(h.sim.last('seek')).toEqual({ op: 'seek', step: 400 });
+    h.worker(frame(400, 'seek'));
+    h.transport.reverseBy(1000);
+    expect(h.sim.last('seek')).toEqual({ op: 'seek', step: 0 });
+    expect([h.state.playing, h.state.reverse]).toEqual([false, false]);
+    h.transport.shuttle(2);
+    h.transport.shuttle(1);
+    expect([h.state.playing, h.state.reverse, h.state.clock.rate]).toEqual([false, false, 1]);
+    expect(h.display.lastSaid).toBe('Paused.');
+  });
+
   it('a fast scrub keeps one seek in flight and then sends only the latest wanted step', () => {
     const h = loaded();
     h.transport.scrub(0.5, false);

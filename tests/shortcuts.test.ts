@@ -1,7 +1,7 @@
 // The key table: a shortcut fires its command, text fields keep their keys, and the legend is the
 // table's own reading (so it cannot list a key that does nothing).
 import { describe, expect, it } from 'vitest';
-import { commandFor, handleKey, legendEntries, SHORTCUTS, type Command, type KeyInput } from '../web/src/app/Shortcuts';
+import { commandFor, handleKey, legendEntries, RIDE_SHORTCUTS, SHORTCUTS, type Command, type KeyInput } from '../web/src/app/Shortcuts';
 
 function key(k: string, opts: Partial<KeyInput> & { tag?: string; type?: string } = {}): KeyInput & { prevented: boolean } {
   const { tag, type, ...rest } = opts;
@@ -24,6 +24,8 @@ describe('shortcuts', () => {
   it('each key fires its command, and the browser does not also act on it', () => {
     const cases: [KeyInput & { prevented: boolean }, Command, number][] = [
       [key(' '), 'play', 0], [key('r'), 'reset', 0], [key('R', { shiftKey: true }), 'reset', 0], [key('Home'), 'reset', 1], [key('End'), 'end', 0], [key('t'), 'retime', 0],
+      [key('ArrowLeft'), 'frame', 0], [key('ArrowRight'), 'frame', 1], [key('ArrowLeft', { shiftKey: true }), 'frame', 2], [key('ArrowRight', { shiftKey: true }), 'frame', 3],
+      [key('j'), 'shuttle', 0], [key('k'), 'shuttle', 1], [key('l'), 'shuttle', 2],
       [key('o'), 'optimize', 0], [key('g'), 'gallery', 0], [key('Delete'), 'delete', 0], [key('Backspace'), 'delete', 1],
       [key('1'), 'speed', 0], [key('3'), 'speed', 2], [key('4'), 'speed', 3],
       [key('z', { ctrlKey: true }), 'undo', 0], [key('z', { metaKey: true }), 'undo', 0],
@@ -58,6 +60,12 @@ describe('shortcuts', () => {
       expect(ev.prevented).toBe(false);
     }
     expect(commandFor(key('Escape', { ctrlKey: true, altKey: true }))?.command).toBe('escape');
+  });
+
+  it('on a ride the arrows and J, K, L are the ride\'s: the table leaves them alone', () => {
+    for (const k of ['ArrowLeft', 'ArrowRight', 'j', 'k', 'l']) expect(commandFor(key(k), RIDE_SHORTCUTS), k).toBeNull();
+    expect(commandFor(key(' '), RIDE_SHORTCUTS)?.command).toBe('play');
+    expect(commandFor(key('c'), RIDE_SHORTCUTS)?.command).toBe('checkpoint');
   });
 
   it('the legend lists every key the table handles, with its words', () => {

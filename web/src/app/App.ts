@@ -29,7 +29,7 @@ import { Autosave, dropFragment, errText, startMotion } from './Persistence';
 import { SPEEDS } from './PlaybackClock';
 import { RetimeCommands } from './RetimeCommands';
 import { Screen } from './Screen';
-import { handleKey, renderLegend, type Command } from './Shortcuts';
+import { handleKey, renderLegend, RIDE_SHORTCUTS, SHORTCUTS, type Command } from './Shortcuts';
 import { SimClient } from './SimClient';
 import { testInfo, type TestInfo } from './TestInfo';
 import { TimingOptimizer, type OptimizeHost } from './TimingOptimizer';
@@ -148,6 +148,7 @@ export class App {
           })
           : null;
         if (!this.ride) this.screen.showHud([]);
+        if (this.el.keys) renderLegend(this.el.keys, this.ride ? RIDE_SHORTCUTS : SHORTCUTS);
         // A ride's run is its recorded sticks: no timing optimization (TimingOptimizer.run says why).
         this.el.optimizeSection.hidden = !!this.ride;
         this.view?.build(bundle);
@@ -203,10 +204,16 @@ export class App {
   private tick(now: number): void {
     requestAnimationFrame(this.loop);
     const s = this.state;
-    const live = s.playing && s.ready && !s.finished && !s.fatal;
+    const live = s.playing && !s.reverse && s.ready && !s.finished && !s.fatal;
     this.ride?.frame(now, live);
-    const steps = s.clock.tick(now, live, !this.client.inFlight);
-    if (steps > 0) this.client.step(steps, this.ride?.controls);
+    if (s.playing && s.reverse && s.ready) {
+      // Backward play (J): the take is simulated; seek back through it at the asked pace.
+      const back = s.clock.tick(now, true, !this.transport.seeking);
+      if (back > 0) this.transport.reverseBy(back);
+    } else {
+      const steps = s.clock.tick(now, live, !this.client.inFlight);
+      if (steps > 0) this.client.step(steps, this.ride?.controls);
+    }
     this.pace.tick(now, this.frames.time, s.clock.speed, live);
     if (this.pace.behind !== this.paceTold) {
       this.paceTold = this.pace.behind;
@@ -288,6 +295,8 @@ export class App {
     play: () => (this.state.modes.retime ? this.retiming.next() : this.transport.togglePlay()),
     reset: () => this.transport.reset(),
     end: () => this.transport.toEnd(),
+    frame: (i) => this.transport.stepFrames([-1, 1, -10, 10][i]),
+    shuttle: (i) => this.transport.shuttle(i),
     retime: () => this.retiming.toggle(),
     speed: (i) => this.transport.setSpeed(SPEEDS[i]),
     undo: () => this.editing.undo(),
@@ -339,7 +348,8 @@ export class App {
       if (v === '') void this.loadScene(this.state.bundle?.scene.id ?? this.index.scenes[0].id, undefined, undefined, false, -1);
       else this.choosePreset(Number(v));
     });
-    window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg)));
+    // On a ride its sticks and buttons have the arrows and J, K, L (RIDE_SHORTCUTS).
+    window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg), this.ride ? RIDE_SHORTCUTS : SHORTCUTS));
     if (el.keys) renderLegend(el.keys);
     new MotionFiles({
       currentMotion: () => this.state.currentMotion(),

@@ -24,6 +24,10 @@ export class AppState {
   autoplay = false;
   /** The playhead is at the end of a finished take. */
   finished = false;
+  /** The playhead's step, as the worker's last frame gave it. */
+  playheadStep = 0;
+  /** Playing backward (J): the page seeks back each frame instead of stepping on. */
+  reverse = false;
   durationSteps = 0;
   takeSteps = 0;
 

@@ -15,6 +15,8 @@ export class PlaybackClock {
   private acc = 0;
   private lastTick = -1;
   private speedValue: Speed = 1;
+  /** The shuttle's multiplier on the speed (J/K/L pressed again: 2, 4). */
+  rate = 1;
 
   /** @param dt the simulation step (s) */
   constructor(public dt = 0.001) {}
@@ -42,7 +44,7 @@ export class PlaybackClock {
       this.acc = 0;
       return 0;
     }
-    const speed = this.speedValue;
+    const speed = this.speedValue * this.rate;
     this.acc = Math.min(this.acc + wallDt * speed, MAX_BACKLOG_WALL * speed + this.dt);
     if (!canRequest) return 0;
     const n = Math.floor(this.acc / this.dt + 1e-9);

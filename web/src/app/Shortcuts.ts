@@ -10,7 +10,7 @@
 //     place the next event or pause (the browser would otherwise click the focused button again).
 
 export type Command =
-  | 'play' | 'reset' | 'end' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
+  | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
 
 export interface KeySpec {
   /** KeyboardEvent.key, compared in lower case. */
@@ -47,12 +47,21 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { command: 'undo', keys: [{ key: 'z', mod: true, shift: false }], legendKeys: 'Ctrl+Z', legend: 'undo' },
   { command: 'redo', keys: [{ key: 'z', mod: true, shift: true }, { key: 'y', mod: true }], legendKeys: 'Ctrl+Shift+Z / Ctrl+Y', legend: 'redo', joinPrevious: true },
   { command: 'delete', keys: [{ key: 'delete' }, { key: 'backspace' }], legendKeys: 'Del', legend: 'delete event' },
-  { command: null, keys: [], legendKeys: '←→', legend: 'nudge a focused marker' },
+  // Frame steps (1/60 s; Shift: 10): arg 0 back, 1 on, 2 ten back, 3 ten on. A focused marker
+  // takes the arrows itself (a nudge), and a ride's sticks take them on a ride.
+  {
+    command: 'frame', keys: [{ key: 'arrowleft', shift: false }, { key: 'arrowright', shift: false }, { key: 'arrowleft', shift: true }, { key: 'arrowright', shift: true }],
+    legendKeys: '←→', legend: 'a frame back / on (Shift: 10; a focused marker: nudge it)',
+  },
+  { command: 'shuttle', keys: [{ key: 'j' }, { key: 'k' }, { key: 'l' }], legendKeys: 'J / K / L', legend: 'play back / pause / play on (again: faster)' },
   { command: 'optimize', keys: [{ key: 'o' }], legendKeys: 'O', legend: 'optimize' },
   { command: 'checkpoint', keys: [{ key: 'c' }], legendKeys: 'C', legend: 'checkpoint: back 3 s and play (ride on from there)' },
   { command: 'gallery', keys: [{ key: 'g' }], legendKeys: 'G', legend: 'gallery' },
   { command: 'escape', keys: [{ key: 'escape' }], legendKeys: 'Esc', legend: 'deselect / cancel', anywhere: true },
 ];
+
+/** A gamepad ride's table: its sticks and buttons have the arrows and J, K, L (input/rideControls.ts). */
+export const RIDE_SHORTCUTS: readonly Shortcut[] = SHORTCUTS.filter((s) => s.command !== 'frame' && s.command !== 'shuttle');
 
 /** The part of a KeyboardEvent the table reads. */
 export interface KeyInput {

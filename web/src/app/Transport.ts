@@ -12,6 +12,7 @@ export interface TransportHost {
 export class Transport {
   private seekInFlight = false;
   private seekWanted = -1;
+  private seekSent = 0;
   private wasPlayingBeforeScrub = false;
 
   constructor(
@@ -24,6 +25,8 @@ export class Transport {
   togglePlay(): void {
     const s = this.state;
     if (!s.usable) return;
+    s.reverse = false;
+    s.clock.rate = 1;
     if (s.finished) {
       this.seek(0);
       s.finished = false;
@@ -39,12 +42,73 @@ export class Transport {
     if (!s.ready) return;
     if (s.modes.retime) this.host.cancelRetime();
     s.playing = false;
+    s.reverse = false;
+    s.clock.rate = 1;
     s.finished = false;
     s.finalHash = null;
     this.seek(0);
     if (!s.fatal) this.display.hideError();
     this.display.say('Playhead at t = 0. The take is kept: Play replays it.');
     this.display.updateButtons();
+  }
+
+  /** Where the playhead is going: the latest step asked for while a seek is out, else the worker's. */
+  private get target(): number {
+    return this.seekInFlight ? (this.seekWanted >= 0 ? this.seekWanted : this.seekSent) : this.state.playheadStep;
+  }
+
+  /** ←/→: `frames` frames of 1/60 s back (negative) or on, paused; clamped to the simulated take. */
+  stepFrames(frames: number): void {
+    const s = this.state;
+    if (!s.usable || s.modes.retime) return;
+    s.playing = false;
+    s.reverse = false;
+    const per = Math.max(1, Math.round(1 / 60 / s.dt));
+    const step = Math.max(0, Math.min(s.takeSteps, this.target + frames * per));
+    this.seek(step);
+    this.display.say(`Playhead at ${(step * s.dt).toFixed(3)} s.`);
+    this.display.updateButtons();
+  }
+
+  /** J / K / L (`arg` 0, 1, 2): play backward, pause, play forward; J or L again doubles the rate, to 4x. */
+  shuttle(arg: number): void {
+    const s = this.state;
+    if (!s.usable || s.modes.retime) return;
+    if (arg === 1) {
+      s.playing = false;
+      s.reverse = false;
+      s.clock.rate = 1;
+      this.display.say('Paused.');
+      this.display.updateButtons();
+      return;
+    }
+    const back = arg === 0;
+    s.clock.rate = s.playing && s.reverse === back ? Math.min(4, s.clock.rate * 2) : 1;
+    if (!back && s.finished) {
+      this.seek(0);
+      s.finished = false;
+    }
+    s.reverse = back;
+    s.playing = true;
+    this.display.say(`Playing ${back ? 'backward' : 'forward'}${s.clock.rate > 1 ? ` at ${s.clock.rate}x` : ''}.`);
+    this.display.updateButtons();
+  }
+
+  /** A frame of backward play: `steps` back from where the playhead is going; stops at t = 0. */
+  reverseBy(steps: number): void {
+    const s = this.state;
+    const step = Math.max(0, this.target - steps);
+    this.seek(step);
+    if (step === 0) {
+      s.playing = false;
+      s.reverse = false;
+      s.clock.rate = 1;
+      this.display.updateButtons();
+    }
+  }
+
+  get seeking(): boolean {
+    return this.seekInFlight;
   }
 
   /** The playhead to the end of the simulated take (the run's end: its verdict shows there). */
@@ -64,6 +128,7 @@ export class Transport {
       return;
     }
     this.seekInFlight = true;
+    this.seekSent = step;
     this.sim.seek(step);
   }
 

@@ -69,6 +69,7 @@ export class WorkerRouter {
       case 'frame': {
         this.frames.receive(msg.poses, msg.ghost ?? null, msg.time, msg.cause !== 'step', this.now());
         s.takeSteps = msg.takeSteps;
+        s.playheadStep = msg.stepCount;
         d.setTakeEnd(msg.takeSteps * s.dt);
         if (msg.metrics) {
           s.metrics = msg.metrics;

@@ -131,11 +131,27 @@ export class Palette {
         this.hover.remove();
         this.readout.textContent = '';
       });
+      // Keyboard: the arrows move an aim inside the focused button (Shift: further), shown as the
+      // hover guide with its (x, y); Enter presses there.
+      const aim = { x: 0.5, y: 0.5 };
       g.addEventListener('keydown', (ev) => {
-        if (ev.key === 'Enter') {
+        const d = ev.shiftKey ? 0.2 : 0.05;
+        const move = { ArrowLeft: [-d, 0], ArrowRight: [d, 0], ArrowUp: [0, d], ArrowDown: [0, -d] }[ev.key];
+        if (move) {
           ev.preventDefault();
-          this.fire(action.id, 0.5, 0.5, g, ev.shiftKey);
+          ev.stopPropagation();
+          aim.x = Math.round(Math.min(1, Math.max(0, aim.x + move[0])) * 100) / 100;
+          aim.y = Math.round(Math.min(1, Math.max(0, aim.y + move[1])) * 100) / 100;
+          this.showAim(g, aim.x, aim.y);
+        } else if (ev.key === 'Enter') {
+          ev.preventDefault();
+          this.fire(action.id, aim.x, aim.y, g, ev.shiftKey);
         }
+      });
+      g.addEventListener('focus', () => this.showAim(g, aim.x, aim.y));
+      g.addEventListener('blur', () => {
+        this.hover.remove();
+        this.readout.textContent = '';
       });
       this.buttons.set(action.id, { action, group: g, pad });
     });
@@ -167,6 +183,11 @@ export class Palette {
 
   private showHover(pad: SVGRectElement, g: SVGGElement, clientX: number, clientY: number): void {
     const { x, y } = this.pressPosition(pad, clientX, clientY);
+    this.showAim(g, x, y);
+  }
+
+  /** The guide lines and the (x, y) readout at a point of button `g`. */
+  private showAim(g: SVGGElement, x: number, y: number): void {
     const px = x * BW;
     const py = (1 - y) * BH;
     setLine(this.hoverH, 2, py, BW - 2, py);
