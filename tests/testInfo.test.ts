@@ -13,6 +13,9 @@ const view = (): InspectableView => ({
   ghostVisible: true,
   project: (i) => ({ x: 10 * i, y: 20, visible: true }),
   projectGhost: (i) => ({ x: 10 * i + 3, y: 25, visible: false }),
+  view: 'front',
+  following: false,
+  camera: { position: { x: 4, y: 5, z: 6 } },
 });
 
 describe('test hook', () => {
@@ -50,6 +53,7 @@ describe('test hook', () => {
     expect(t.project('tail')).toBeNull();
     expect(t.bodyPosition('pelvis')).toEqual([1, 2, 3]);
     expect(t.bodyPosition('tail')).toBeNull();
+    expect(t.camera).toEqual({ view: 'front', following: false, position: [4, 5, 6] });
     expect([t.segmentCount, t.framesRendered, t.ghostVisible, t.segmentNames(), t.sceneObjectNames]).toEqual([2, 7, true, ['pelvis', 'torso'], ['segment:pelvis', 'ground', 'segment:torso']]);
     const none = testInfo({ state: new AppState(), frames: { time: 0, received: 0 }, pool: { size: 1 }, view: null });
     expect([none.project('torso'), none.segmentCount, none.framesRendered, none.ghostVisible, none.sceneObjectNames]).toEqual([null, 0, 0, false, []]);

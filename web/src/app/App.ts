@@ -15,7 +15,7 @@ import { loadIndex, loadSceneBundle, type ModelIndex } from '../model/bundle';
 import { parseMotion, type Motion, type MotionEvent } from '../model/motion';
 import { fetchReader } from '../model/readers';
 import { sportById } from '../sports';
-import { SceneView, WebGLUnavailableError } from '../render/SceneView';
+import { CAMERA_VIEWS, SceneView, WebGLUnavailableError, type CameraView } from '../render/SceneView';
 import { Gallery } from '../ui/Gallery';
 import { Palette } from '../ui/Palette';
 import { Timeline } from '../ui/Timeline';
@@ -290,6 +290,21 @@ export class App {
     this.screen.showError(message, fatal);
   }
 
+  /** A camera preset (SceneView.setView), shown pressed in the camera bar. */
+  private setCameraView(view: CameraView): void {
+    if (!this.view) return;
+    this.view.setView(view);
+    for (const b of this.el.cameraBar.querySelectorAll<HTMLButtonElement>('[data-view]')) b.setAttribute('aria-pressed', String(b.dataset.view === view));
+    this.page.say(`Camera: ${view}${this.view.following ? '' : ' (not following)'}.`);
+  }
+
+  private setCameraFollow(on: boolean): void {
+    if (!this.view) return;
+    this.view.setFollowing(on);
+    this.el.cameraFollow.setAttribute('aria-pressed', String(on));
+    this.page.say(on ? 'The camera follows the athlete.' : 'The camera stays where it is: orbit around that point.');
+  }
+
   /** What each shortcut of the table does (Shortcuts.ts). */
   private readonly commands: Record<Command, (arg: number) => void> = {
     play: () => (this.state.modes.retime ? this.retiming.next() : this.transport.togglePlay()),
@@ -297,6 +312,8 @@ export class App {
     end: () => this.transport.toEnd(),
     frame: (i) => this.transport.stepFrames([-1, 1, -10, 10][i]),
     shuttle: (i) => this.transport.shuttle(i),
+    view: () => this.setCameraView(CAMERA_VIEWS[(CAMERA_VIEWS.indexOf(this.view?.view ?? 'default') + 1) % CAMERA_VIEWS.length]),
+    follow: () => this.setCameraFollow(!(this.view?.following ?? true)),
     retime: () => this.retiming.toggle(),
     speed: (i) => this.transport.setSpeed(SPEEDS[i]),
     undo: () => this.editing.undo(),
@@ -348,6 +365,9 @@ export class App {
       if (v === '') void this.loadScene(this.state.bundle?.scene.id ?? this.index.scenes[0].id, undefined, undefined, false, -1);
       else this.choosePreset(Number(v));
     });
+    for (const b of el.cameraBar.querySelectorAll<HTMLButtonElement>('[data-view]')) b.addEventListener('click', () => this.setCameraView(b.dataset.view as CameraView));
+    el.cameraFollow.addEventListener('click', () => this.setCameraFollow(!(this.view?.following ?? true)));
+    el.cameraReset.addEventListener('click', () => this.view?.recenter());
     // On a ride its sticks and buttons have the arrows and J, K, L (RIDE_SHORTCUTS).
     window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg), this.ride ? RIDE_SHORTCUTS : SHORTCUTS));
     if (el.keys) renderLegend(el.keys);

@@ -10,7 +10,7 @@
 //     place the next event or pause (the browser would otherwise click the focused button again).
 
 export type Command =
-  | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
+  | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'view' | 'follow' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
 
 export interface KeySpec {
   /** KeyboardEvent.key, compared in lower case. */
@@ -56,6 +56,8 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { command: 'shuttle', keys: [{ key: 'j' }, { key: 'k' }, { key: 'l' }], legendKeys: 'J / K / L', legend: 'play back / pause / play on (again: faster)' },
   { command: 'optimize', keys: [{ key: 'o' }], legendKeys: 'O', legend: 'optimize' },
   { command: 'checkpoint', keys: [{ key: 'c' }], legendKeys: 'C', legend: 'checkpoint: back 3 s and play (ride on from there)' },
+  { command: 'view', keys: [{ key: 'v' }], legendKeys: 'V', legend: 'camera: default, side, front, top' },
+  { command: 'follow', keys: [{ key: 'f' }], legendKeys: 'F', legend: 'camera follows or stays', joinPrevious: true },
   { command: 'gallery', keys: [{ key: 'g' }], legendKeys: 'G', legend: 'gallery' },
   { command: 'escape', keys: [{ key: 'escape' }], legendKeys: 'Esc', legend: 'deselect / cancel', anywhere: true },
 ];

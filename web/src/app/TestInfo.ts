@@ -48,6 +48,8 @@ export interface TestInfo {
   projectGhost(bodyName: string): { x: number; y: number; visible: boolean } | null;
   /** A body's drawn world position (null without a 3D view): what a scripted player steers by. */
   bodyPosition(bodyName: string): [number, number, number] | null;
+  /** The camera: its preset, whether it follows, and its world position (null without a 3D view). */
+  readonly camera: { view: string; following: boolean; position: [number, number, number] } | null;
 }
 
 /** What the test hook reads of the 3D view (SceneView). */
@@ -59,6 +61,9 @@ export interface InspectableView {
   readonly ghostVisible: boolean;
   project(i: number): { x: number; y: number; visible: boolean };
   projectGhost(i: number): { x: number; y: number; visible: boolean };
+  readonly view: string;
+  readonly following: boolean;
+  readonly camera: { position: { x: number; y: number; z: number } };
 }
 
 /** The parts of the app the test hook reads. */
@@ -110,6 +115,11 @@ export function testInfo({ state: s, frames, pool, view: v }: TestSources): Test
     get trackSegmentsShown() { return Number(v?.scene.children.find((c) => c.name === 'tracks')?.userData.shown ?? 0); },
     project: (name: string) => proj(false, name),
     projectGhost: (name: string) => proj(true, name),
+    get camera() {
+      if (!v) return null;
+      const p = v.camera.position;
+      return { view: v.view, following: v.following, position: [p.x, p.y, p.z] as [number, number, number] };
+    },
     bodyPosition: (name: string) => {
       const seg = v?.segments.find((g) => g.userData.segment === name);
       return seg ? [seg.position.x, seg.position.y, seg.position.z] as [number, number, number] : null;

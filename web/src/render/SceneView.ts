@@ -43,6 +43,10 @@ export interface ScreenPoint {
   visible: boolean;
 }
 
+/** The camera presets (SceneView.setView). */
+export type CameraView = 'default' | 'side' | 'front' | 'top';
+export const CAMERA_VIEWS: readonly CameraView[] = ['default', 'side', 'front', 'top'];
+
 export class SceneView {
   readonly renderer: WebGLRenderer;
   readonly scene = new Scene();
@@ -73,6 +77,12 @@ export class SceneView {
   private lag = 0;
   private lastRender = 0;
   private offset = new Vector3(6, 1.5, 2);
+  /** The scene's own camera (its offset and chase), which `setView('default')` and a reset go back to. */
+  private readonly sceneOffset = new Vector3(6, 1.5, 2);
+  private sceneChase = 0;
+  /** The camera preset on screen, and whether the camera follows the body. */
+  view: CameraView = 'default';
+  following = true;
   private surfaceY = -Infinity;
   private airFog = new Fog(SKY_HORIZON, 80, 420);
   private waterFog = new FogExp2('#1d5f86', 0.09);
@@ -289,9 +299,10 @@ export class SceneView {
     this.ghostShown = false;
 
     this.followIndex = Math.max(0, character.bodies.findIndex((b) => b.name === scene.camera.follow));
-    this.offset.set(...scene.camera.offset);
+    this.sceneOffset.set(...scene.camera.offset);
+    this.sceneChase = scene.camera.chase ?? 0;
     this.lag = scene.camera.lag;
-    this.chase = scene.camera.chase ?? 0;
+    this.setView(this.view);
     this.forceBody = scene.stabilizer?.kind === 'lean' ? character.bodies.findIndex((b) => b.name === scene.stabilizer!.body) : -1;
     this.forceArrow.name = 'stabilizer-force';
     this.forceArrow.visible = false;
@@ -461,6 +472,31 @@ export class SceneView {
     this.forceArrow.setLength(Math.max(0.05, length), Math.min(0.18, 0.4 * length), Math.min(0.1, 0.25 * length));
   }
 
+  /**
+   * A camera preset, at the scene offset's distance from the followed body: 'default' is the scene's
+   * own camera (the judge's side view for a dive, the chase camera on a ride); 'side' looks across
+   * the direction of travel from the scene camera's side, in the world's axes; 'front' comes round a
+   * quarter turn to face the athlete; 'top' looks down from above and behind (the platform's or the
+   * in-run's view). Each puts the camera back at its place; orbiting then moves it freely.
+   */
+  setView(view: CameraView): void {
+    this.view = view;
+    const o = this.sceneOffset, d = o.length();
+    this.chase = view === 'default' ? this.sceneChase : 0;
+    if (view === 'default' || view === 'side') this.offset.copy(o);
+    else if (view === 'front') this.offset.set(-o.z, o.y, o.x); // a quarter turn about world up
+    else this.offset.set(0, 0.9 * d, -0.45 * d);
+    // A chase offset is behind the body (-z); in the world's axes 'side' stands to its side instead.
+    if (view === 'side' && this.sceneChase > 0) this.offset.set(d, 0.35 * d, 0);
+    this.recenter();
+  }
+
+  /** Following on: the camera moves with the body; off: it stays where it is (orbit around that point). */
+  setFollowing(on: boolean): void {
+    this.following = on;
+    this.markDirty();
+  }
+
   /** Puts the camera back at the scene's offset from the followed body. */
   recenter(): void {
     this.placed = false;
@@ -473,7 +509,9 @@ export class SceneView {
     const now = performance.now();
     const dt = Math.min(0.1, (now - this.lastRender) / 1000);
     this.lastRender = now;
-    if (follow && this.chase > 0) this.chaseFollow(follow.position, dt);
+    if (follow && !this.following && this.placed) {
+      // Not following: the camera and its orbit centre stay where they are.
+    } else if (follow && this.chase > 0) this.chaseFollow(follow.position, dt);
     else if (follow) {
       if (!this.placed || this.lag === 0) this.target.copy(follow.position);
       else {
