@@ -12,6 +12,7 @@
 // Everything is built with createElementNS/textContent.
 import type { MotionEvent } from '../model/motion';
 import type { ActionDef, PaletteDef } from '../model/palette';
+import { axisUnits } from './axisUnits';
 import { actionColor, svg, svgText, wrapText } from './svg';
 
 const BW = 124; // button width, SVG units (about CSS px at the panel's usual width)
@@ -96,7 +97,7 @@ export class Palette {
       const g = svg('g', {
         class: 'pbutton', transform: `translate(${col * (BW + GAP)} ${row * (BH + GAP)})`,
         'data-action': action.id, tabindex: 0, role: 'button',
-        'aria-label': `${action.label}${action.note ? ': ' + action.note : ''}. x: ${action.x.label}; y: ${action.y.label}`,
+        'aria-label': `${action.label}${action.note ? ': ' + action.note : ''}. x: ${axisUnits(action.x)}; y: ${axisUnits(action.y)}`,
       }, this.svg);
       const pad = svg('rect', { class: 'pbutton-face', width: BW, height: BH, rx: 7, 'data-action': action.id }, g);
       // Faint quarter guides inside the parameter area.
@@ -118,7 +119,7 @@ export class Palette {
         transform: `translate(10 ${(BH - BOTTOM_STRIP) / 2 + 4}) rotate(-90)`,
       }, g);
       svg('title', {}, g).textContent =
-        `${action.label}${action.note ? ' — ' + action.note : ''}\nx (left → right): ${action.x.label}\ny (bottom → top): ${action.y.label}`;
+        `${action.label}${action.note ? ' — ' + action.note : ''}\nx (left → right): ${axisUnits(action.x)}\ny (bottom → top): ${axisUnits(action.y)}`;
 
       g.addEventListener('pointerdown', (ev) => {
         if (ev.button !== 0) return;
