@@ -69,3 +69,23 @@ test('transport keys: Home, arrows a frame (Shift: 10), End, J back, K pause, L 
   const e = (await info(page)).events[0];
   expect([e.action, e.x, e.y]).toEqual(['stand-forward', 0.75, 0.45]);
 });
+
+test('help: ? opens the keys and the 30-second tour, Esc closes it and gives the focus back to its opener', async ({ page }) => {
+  await openApp(page);
+  await page.locator('#btn-help').click();
+  const help = page.locator('#help-panel');
+  await expect(help).toBeVisible();
+  await expect(help).toContainText('Airtime in 30 seconds');
+  await expect(help).toContainText('takeoff forward');
+  await expect(help.locator('#help-keys')).toContainText('J / K / L play back / pause / play on');
+  await expect(page.locator('#help-close')).toBeFocused();
+  await page.keyboard.press('Escape');
+  await expect(help).toBeHidden();
+  await expect(page.locator('#btn-help')).toBeFocused();
+  // The key, from anywhere but a text field.
+  await page.locator('#viewport').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('Shift+?');
+  await expect(help).toBeVisible();
+  await page.locator('#help-close').click();
+  await expect(help).toBeHidden();
+});

@@ -290,6 +290,22 @@ export class App {
     this.screen.showError(message, fatal);
   }
 
+  /** The help panel: the keys (the same table as the legend) and the tour; closing gives the focus back to its opener. */
+  private showHelp(show: boolean): void {
+    const el = this.el;
+    if (show === (el.helpPanel.hidden === false)) return;
+    if (show) {
+      renderLegend(el.helpKeys, this.ride ? RIDE_SHORTCUTS : SHORTCUTS);
+      this.helpOpener = document.activeElement instanceof HTMLElement ? document.activeElement : el.help;
+    }
+    el.helpPanel.hidden = !show;
+    el.help.setAttribute('aria-expanded', String(show));
+    if (show) el.helpClose.focus();
+    else (this.helpOpener ?? el.help).focus();
+  }
+
+  private helpOpener: HTMLElement | null = null;
+
   /** A camera preset (SceneView.setView), shown pressed in the camera bar. */
   private setCameraView(view: CameraView): void {
     if (!this.view) return;
@@ -314,6 +330,7 @@ export class App {
     shuttle: (i) => this.transport.shuttle(i),
     view: () => this.setCameraView(CAMERA_VIEWS[(CAMERA_VIEWS.indexOf(this.view?.view ?? 'default') + 1) % CAMERA_VIEWS.length]),
     follow: () => this.setCameraFollow(!(this.view?.following ?? true)),
+    help: () => this.showHelp(this.el.helpPanel.hidden !== false),
     retime: () => this.retiming.toggle(),
     speed: (i) => this.transport.setSpeed(SPEEDS[i]),
     undo: () => this.editing.undo(),
@@ -326,6 +343,7 @@ export class App {
       if (this.state.modes.retime) this.retiming.cancel();
       else if (this.state.modes.optimizing) this.optimizer.cancel();
       else if (!this.el.gallery.hidden) this.showGallery(false);
+      else if (!this.el.helpPanel.hidden) this.showHelp(false);
       else if (!this.el.sharePanel.hidden) this.page.showShare(false);
       else this.editing.select(-1, false);
     },
@@ -368,6 +386,8 @@ export class App {
     for (const b of el.cameraBar.querySelectorAll<HTMLButtonElement>('[data-view]')) b.addEventListener('click', () => this.setCameraView(b.dataset.view as CameraView));
     el.cameraFollow.addEventListener('click', () => this.setCameraFollow(!(this.view?.following ?? true)));
     el.cameraReset.addEventListener('click', () => this.view?.recenter());
+    el.help.addEventListener('click', () => this.showHelp(el.helpPanel.hidden !== false));
+    el.helpClose.addEventListener('click', () => this.showHelp(false));
     // On a ride its sticks and buttons have the arrows and J, K, L (RIDE_SHORTCUTS).
     window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg), this.ride ? RIDE_SHORTCUTS : SHORTCUTS));
     if (el.keys) renderLegend(el.keys);

@@ -71,6 +71,7 @@ export class PageView {
     errorDismiss: $<HTMLButtonElement>('error-dismiss'),
     keys: document.querySelector<HTMLElement>('.panel-section.keys'),
     rideHud: $('ride-hud'),
+    help: $<HTMLButtonElement>('btn-help'), helpPanel: $('help-panel'), helpClose: $<HTMLButtonElement>('help-close'), helpKeys: $('help-keys'),
     cameraBar: $('camera-bar'), cameraFollow: $<HTMLButtonElement>('cam-follow'), cameraReset: $<HTMLButtonElement>('cam-reset'),
   };
   /** The HUD's value nodes, by line: written in place every frame, rebuilt only when the lines change. */

@@ -10,7 +10,7 @@
 //     place the next event or pause (the browser would otherwise click the focused button again).
 
 export type Command =
-  | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'view' | 'follow' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
+  | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'view' | 'follow' | 'help' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
 
 export interface KeySpec {
   /** KeyboardEvent.key, compared in lower case. */
@@ -59,7 +59,8 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { command: 'view', keys: [{ key: 'v' }], legendKeys: 'V', legend: 'camera: default, side, front, top' },
   { command: 'follow', keys: [{ key: 'f' }], legendKeys: 'F', legend: 'camera follows or stays', joinPrevious: true },
   { command: 'gallery', keys: [{ key: 'g' }], legendKeys: 'G', legend: 'gallery' },
-  { command: 'escape', keys: [{ key: 'escape' }], legendKeys: 'Esc', legend: 'deselect / cancel', anywhere: true },
+  { command: 'help', keys: [{ key: '?' }], legendKeys: '?', legend: 'help: these keys and a 30-second tour' },
+  { command: 'escape', keys: [{ key: 'escape' }], legendKeys: 'Esc', legend: 'deselect / cancel / close', anywhere: true },
 ];
 
 /** A gamepad ride's table: its sticks and buttons have the arrows and J, K, L (input/rideControls.ts). */
