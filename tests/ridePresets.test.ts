@@ -1,7 +1,7 @@
 // The gamepad snowboarder's presets (the issue's item 5): a recorded run on each terrain, 30 s or
 // more of recorded controls with at least one jump, played in Node from the shipped file as the
 // gallery and `airtime sim` play it. Each is judged as the code the index gives it, lands every
-// jump and does not fall. The take, driven live over the same controls, reaches the replay's hash;
+// jump and does not fall, and the ramps run holds a grab. The take, driven live over the same controls, reaches the replay's hash;
 // and the file is what scripts/recordRide.ts records from the player's options in scripts/rides/.
 import { describe, expect, it } from 'vitest';
 import { loadIndex, loadSceneBundle } from '../web/src/model/bundle';
@@ -37,6 +37,8 @@ describe('the ride presets', () => {
       expect(v.jumps.length).toBeGreaterThanOrEqual(1);
       for (const j of v.jumps) expect(j.landing, `${j.name} at ${j.takeoffTime.toFixed(1)} s`).toMatch(/riding away|hand drag/);
       expect(v.fall).toBeNull();
+      // The ramps run grabs: a mute held for more than a quarter of a second, landed.
+      if (p.scene === 'ride-ramps') expect(v.jumps.some((j) => j.grab !== null && j.grab.holdTime >= 0.25)).toBe(true);
       // The page's take replays the same controls step by step to the same state.
       const core = new SimCore(await loadModuleNode(), bundle);
       const take = new Take(core, durationSteps(core, motion));
