@@ -473,11 +473,11 @@ export class SceneView {
   }
 
   /**
-   * A camera preset, at the scene offset's distance from the followed body: 'default' is the scene's
-   * own camera (the judge's side view for a dive, the chase camera on a ride); 'side' looks across
-   * the direction of travel from the scene camera's side, in the world's axes; 'front' comes round a
-   * quarter turn to face the athlete; 'top' looks down from above and behind (the platform's or the
-   * in-run's view). Each puts the camera back at its place; orbiting then moves it freely.
+   * A camera preset, at the scene offset's distance from the followed body: 'default' is the
+   * scene's own camera (its offset, or its chase camera); 'side' looks across the direction of
+   * travel from the scene camera's side, in the world's axes; 'front' comes round a quarter turn to
+   * face the athlete; 'top' looks down from above and behind. Each puts the camera back at its
+   * place; orbiting then moves it freely.
    */
   setView(view: CameraView): void {
     this.view = view;
