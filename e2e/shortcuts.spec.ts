@@ -49,6 +49,7 @@ test('transport keys: Home, arrows a frame (Shift: 10), End, J back, K pause, L 
   await expect.poll(time, { timeout: 20_000 }).toBeLessThan(end - 0.1);
   await page.keyboard.press('k');
   await expect.poll(async () => (await info(page)).playing).toBe(false);
+  await page.waitForTimeout(300); // the last backward seek, if one was out, lands
   const paused = await time();
   await page.waitForTimeout(400);
   expect(await time()).toBe(paused);

@@ -77,6 +77,7 @@ export class Transport {
     if (arg === 1) {
       s.playing = false;
       s.reverse = false;
+      this.seekWanted = -1; // a backward play's queued seek is dropped: the playhead stops here
       s.clock.rate = 1;
       this.display.say('Paused.');
       this.display.updateButtons();
