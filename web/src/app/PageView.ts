@@ -154,29 +154,17 @@ export class PageView {
     }
     box.hidden = false;
     box.replaceChildren();
-    if (!takeHash) {
+    box.title = '';
+    // No verdict to show yet (or none at all): a note in its place, in order of what is missing.
+    const note = !takeHash ? ['pending', retiming ? 'retiming…' : 'live take — the judge scores it when the run ends']
+      : !eventCount ? ['none', 'empty take: press the palette\'s buttons']
+      : !runSeen ? ['pending', 'the judge\'s verdict shows when the run ends (play it, or End)']
+      : !verdict ? ['none', sport.noVerdict]
+      : null;
+    if (note || !verdict) {
       box.dataset.code = '';
-      box.className = 'verdict pending';
-      box.appendChild(span('verdict-note', retiming ? 'retiming…' : 'live take — the judge scores it when the run ends'));
-      return;
-    }
-    if (!eventCount) {
-      box.dataset.code = '';
-      box.className = 'verdict none';
-      box.appendChild(span('verdict-note', 'empty take: press the palette\'s buttons'));
-      return;
-    }
-    if (!runSeen) {
-      box.dataset.code = '';
-      box.className = 'verdict pending';
-      box.title = '';
-      box.appendChild(span('verdict-note', 'the judge\'s verdict shows when the run ends (play it, or End)'));
-      return;
-    }
-    if (!verdict) {
-      box.dataset.code = '';
-      box.className = 'verdict none';
-      box.appendChild(span('verdict-note', sport.noVerdict));
+      box.className = `verdict ${note?.[0] ?? 'none'}`;
+      box.appendChild(span('verdict-note', note?.[1] ?? sport.noVerdict));
       return;
     }
     const view = sport.view(verdict);
