@@ -100,3 +100,16 @@ test('by touch a timeline marker drags to a new time and a drag elsewhere scrubs
   await expect.poll(async () => (await info(page)).time).toBeGreaterThan(1.3);
   expect((await info(page)).time).toBeLessThan(1.7);
 });
+
+test.describe('at 1280 px', () => {
+  test.use({ viewport: { width: 1280, height: 800 }, hasTouch: false, isMobile: false });
+  test('the toolbar is one row', async ({ page }) => {
+    await openApp(page);
+    const bar = (await page.locator('.toolbar').boundingBox())!;
+    const play = (await page.locator('#btn-play').boundingBox())!;
+    const help = (await page.locator('#btn-help').boundingBox())!;
+    expect(bar.height).toBeLessThan(60);
+    expect(Math.abs(help.y - play.y)).toBeLessThan(2);
+    expect(help.x + help.width).toBeLessThanOrEqual(1280);
+  });
+});
