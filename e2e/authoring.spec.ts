@@ -87,6 +87,32 @@ test('retiming: each Space press sets the next event\'s time, in order, and the 
   await expect.poll(() => takeHash(page)).toBe(h);
 });
 
+test('retiming: two Space presses within one drawn frame get two different times, and neither is dropped', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openPreset(page);
+  const before = preset().events;
+  await page.keyboard.press('3'); // quarter speed
+  await page.locator('#btn-retime').click();
+  await expect(page.locator('#retime-status')).toContainText('crouch forward');
+  await expect.poll(async () => (await info(page)).time, { timeout: 60_000 }).toBeGreaterThan(0.3);
+  // Two key presses 8 ms apart inside one task: no frame is drawn between them.
+  await page.evaluate(() => {
+    const space = () => window.dispatchEvent(new KeyboardEvent('keydown', { key: ' ', code: 'Space', bubbles: true }));
+    space();
+    const t0 = performance.now();
+    while (performance.now() - t0 < 8) { /* the same frame */ }
+    space();
+  });
+  await expect(page.locator('#retime-status')).toContainText(`(3/${before.length - 1})`, { timeout: 30_000 });
+  await expect.poll(async () => (await info(page)).events.filter((e) => e.t > 0 && e.t < 1).length, { timeout: 30_000 }).toBe(2);
+  const [a, b] = (await info(page)).events.filter((e) => e.t > 0).slice(0, 2);
+  expect([a.action, b.action]).toEqual([before[1].action, before[2].action]);
+  // 8 ms of wall time at quarter speed is 2 ms of take time: one step apart, not the same step.
+  expect(b.t).toBeGreaterThan(a.t);
+  expect(b.t - a.t).toBeLessThan(0.02);
+  await page.keyboard.press('Escape');
+});
+
 test('dragging a marker retimes its event (snapped to the step, stopped by its neighbours); undo restores the hash', async ({ page }, testInfo) => {
   const original = await openPreset(page);
   const ev = preset().events;

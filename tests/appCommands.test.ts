@@ -273,7 +273,6 @@ describe('retime commands', () => {
       h.retiming.next();
       const p = h.sim.last('setAction')!;
       expect(p).toMatchObject({ action: TAKE[k + 1].action, live: true, step: Math.round(times[k] / DT) });
-      h.retiming.next(); // a second Space before the worker answered places nothing
       expect(h.sim.count('setAction')).toBe(k + 1);
       const events = [TAKE[0], ...times.slice(0, k + 1).map((t, i) => ({ ...TAKE[i + 1], t }))];
       h.worker({ op: 'events', rev: p.rev, events, added: events.at(-1)!, index: k + 1 });
@@ -284,6 +283,29 @@ describe('retime commands', () => {
     expect(h.display.lastSaid).toBe('Retimed all 3 events. Undo (Ctrl+Z) restores the old timing.');
     h.editing.undo();
     expect(h.state.events).toEqual(TAKE);
+  });
+
+  it('Space presses made before the worker answered are not dropped: each goes out in turn with its own time', () => {
+    const h = loaded();
+    h.retiming.toggle();
+    h.playhead.t = 0.42;
+    h.retiming.next();
+    h.playhead.t = 0.426; // two more presses within a few ms, before the first answer
+    h.retiming.next();
+    h.playhead.t = 0.432;
+    h.retiming.next();
+    expect(h.sim.count('setAction')).toBe(1);
+    const p1 = h.sim.last('setAction')!;
+    const e1 = [TAKE[0], { ...TAKE[1], t: 0.42 }];
+    h.worker({ op: 'events', rev: p1.rev, events: e1, added: e1[1], index: 1 });
+    expect(h.sim.last('setAction')).toMatchObject({ action: TAKE[2].action, step: Math.round(0.426 / DT) });
+    const e2 = [...e1, { ...TAKE[2], t: 0.426 }];
+    h.worker({ op: 'events', rev: p1.rev, events: e2, added: e2[2], index: 2 });
+    expect(h.sim.last('setAction')).toMatchObject({ action: TAKE[3].action, step: Math.round(0.432 / DT) });
+    const e3 = [...e2, { ...TAKE[3], t: 0.432 }];
+    h.worker({ op: 'events', rev: p1.rev, events: e3, added: e3[3], index: 3 });
+    expect(h.state.modes.mode).toBe('normal');
+    expect(h.sim.last('setEvents')!.events.map((e) => e.t)).toEqual([0, 0.42, 0.426, 0.432]);
   });
 
   it('a replay that ends before every event was placed keeps the rest after the last placed one', () => {

@@ -30,6 +30,20 @@ describe('frame interpolation', () => {
     expect(frames.time).toBe(0.2);
   });
 
+  it('the take time at a key\'s instant: interpolated between frames, then on at the playback speed, capped', () => {
+    const { frames } = setup();
+    frames.receive(pose(1), null, 0.1, true, 1000);
+    frames.receive(pose(2), null, 0.2, false, 1020);
+    expect(frames.timeAt(1030, 1, 0.1)).toBeCloseTo(0.15, 9);
+    // The view reached the newest frame at 1040 and waits: two presses 8 ms apart still differ.
+    const a = frames.timeAt(1050, 0.25, 0.025), b = frames.timeAt(1058, 0.25, 0.025);
+    expect(a).toBeCloseTo(0.2 + 0.01 * 0.25, 9);
+    expect(b - a).toBeCloseTo(0.008 * 0.25, 9);
+    // Never more than the cap past the newest frame, and paused it stays on the frame.
+    expect(frames.timeAt(9000, 0.25, 0.025)).toBeCloseTo(0.225, 9);
+    expect(frames.timeAt(1058, 0, 0)).toBe(0.2);
+  });
+
   it('a seek is a jump: the view shows the new frame at once, not a blend with the old one', () => {
     const { frames, posed, target } = setup();
     frames.receive(pose(1), null, 0.1, true, 1000);

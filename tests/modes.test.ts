@@ -66,26 +66,43 @@ describe('a retiming run', () => {
     expect(r.startEvents).toEqual([TAKE[0]]);
     const worker: MotionEvent[] = [TAKE[0]];
     for (const [k, t] of [0.42, 1.3].entries()) {
-      const e = r.press()!;
-      expect(e.action).toBe(TAKE[k + 1].action);
-      expect(r.press()).toBeNull(); // one press in flight at a time
-      worker.push({ ...e, t });
-      r.pressed(worker);
+      const p = r.press(Math.round(t / DT))!;
+      expect(p.event.action).toBe(TAKE[k + 1].action);
+      expect(p.step).toBe(Math.round(t / DT));
+      worker.push({ ...p.event, t });
+      expect(r.pressed(worker)).toBeNull();
     }
     expect(r.complete).toBe(false);
-    const last = r.press()!;
-    expect(last.action).toBe('pike');
+    const last = r.press(810)!;
+    expect(last.event.action).toBe('pike');
     expect(r.complete).toBe(true);
-    r.pressed([...worker, { ...last, t: 1.62 }]);
+    expect(r.press(900)).toBeNull(); // nothing left to place
+    r.pressed([...worker, { ...last.event, t: 1.62 }]);
     expect(r.end()).toBe(true);
     const out = r.result();
     expect(out.events.map((e) => [e.action, e.t])).toEqual([['stand-forward', 0], ['crouch-forward', 0.42], ['takeoff-forward', 1.3], ['pike', 1.62]]);
     expect([out.done, out.rest]).toEqual([3, 0]);
   });
 
+  it('presses made while one is in flight wait in order with their own steps, and none is dropped', () => {
+    const r = run();
+    const first = r.press(200)!;
+    expect(r.press(203)).toBeNull(); // queued, not dropped
+    expect(r.press(207)).toBeNull();
+    expect(r.complete).toBe(true);
+    expect(r.end()).toBe(false); // waits for the queued ones
+    const second = r.pressed([TAKE[0], { ...first.event, t: 0.4 }])!;
+    expect([second.event.action, second.step]).toEqual([TAKE[2].action, 203]);
+    const third = r.pressed([TAKE[0], { ...first.event, t: 0.4 }, { ...second.event, t: 0.406 }])!;
+    expect([third.event.action, third.step]).toEqual([TAKE[3].action, 207]);
+    expect(r.pressed([TAKE[0], { ...first.event, t: 0.4 }, { ...second.event, t: 0.406 }, { ...third.event, t: 0.414 }])).toBeNull();
+    expect(r.end()).toBe(true);
+    expect(r.result().events.map((e) => e.t)).toEqual([0, 0.4, 0.406, 0.414]);
+  });
+
   it('when the run ends early the rest keep their order after the last placed event', () => {
     const r = run();
-    const e = r.press()!;
+    const e = r.press(850)!.event;
     r.pressed([TAKE[0], { ...e, t: 1.7 }]);
     expect(r.end()).toBe(true);
     const out = r.result();
@@ -96,9 +113,9 @@ describe('a retiming run', () => {
 
   it('an end while a press is in flight waits for it', () => {
     const r = run();
-    const e = r.press()!;
+    const e = r.press(200)!.event;
     expect(r.end()).toBe(false);
-    expect(r.press()).toBeNull();
+    expect(r.press(210)).toBeNull();
     r.pressed([TAKE[0], { ...e, t: 0.4 }]);
     expect(r.complete).toBe(true);
     expect(r.end()).toBe(true);
@@ -106,7 +123,7 @@ describe('a retiming run', () => {
 
   it('the timeline shows the placed events, then the waiting ones at their old times', () => {
     const r = run();
-    const e = r.press()!;
+    const e = r.press(800)!.event;
     r.pressed([TAKE[0], { ...e, t: 1.6 }]);
     expect(r.events.map((x) => [x.action, x.t])).toEqual([['stand-forward', 0], ['takeoff-forward', 1.5], ['crouch-forward', 1.6], ['pike', 1.8]]);
   });

@@ -26,7 +26,7 @@ import { OptimizerPool } from './OptimizerPool';
 import { option, PageView } from './PageView';
 import { MotionFiles } from './MotionFiles';
 import { Autosave, dropFragment, errText, startMotion } from './Persistence';
-import { SPEEDS } from './PlaybackClock';
+import { MAX_WALL_DT, SPEEDS } from './PlaybackClock';
 import { RetimeCommands } from './RetimeCommands';
 import { Screen } from './Screen';
 import { handleKey, renderLegend, RIDE_SHORTCUTS, SHORTCUTS, type Command } from './Shortcuts';
@@ -93,7 +93,12 @@ export class App {
       this.choosePreset(i);
     }, () => this.showGallery(false));
     const screen = this.screen = new Screen(s, this.page, this.timeline, this.palette, this.gallery, () => this.view);
-    const playhead = () => this.frames.time;
+    // The take time on screen: at a key's own instant (interpolated between the frames drawn), else the last frame's.
+    const playhead = (atMs?: number) => {
+      if (atMs === undefined) return this.frames.time;
+      const speed = s.playing && !s.reverse ? s.clock.speed * s.clock.rate : 0;
+      return this.frames.timeAt(atMs, speed, MAX_WALL_DT * speed);
+    };
     this.transport = new Transport(s, screen, this.client, { cancelRetime: () => this.retiming.cancel() });
     this.editing = new EditCommands(s, screen, this.client, this.transport, this.autosave,
       { playhead, cancelRetime: () => this.retiming.cancel(), cancelModes: () => this.retiming.cancelModes() });
@@ -322,8 +327,8 @@ export class App {
   }
 
   /** What each shortcut of the table does (Shortcuts.ts). */
-  private readonly commands: Record<Command, (arg: number) => void> = {
-    play: () => (this.state.modes.retime ? this.retiming.next() : this.transport.togglePlay()),
+  private readonly commands: Record<Command, (arg: number, atMs?: number) => void> = {
+    play: (_arg, atMs) => (this.state.modes.retime ? this.retiming.next(atMs) : this.transport.togglePlay()),
     reset: () => this.transport.reset(),
     end: () => this.transport.toEnd(),
     frame: (i) => this.transport.stepFrames([-1, 1, -10, 10][i]),
@@ -389,7 +394,7 @@ export class App {
     el.help.addEventListener('click', () => this.showHelp(el.helpPanel.hidden !== false));
     el.helpClose.addEventListener('click', () => this.showHelp(false));
     // On a ride its sticks and buttons have the arrows and J, K, L (RIDE_SHORTCUTS).
-    window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg), this.ride ? RIDE_SHORTCUTS : SHORTCUTS));
+    window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg, ev.timeStamp), this.ride ? RIDE_SHORTCUTS : SHORTCUTS));
     if (el.keys) renderLegend(el.keys);
     new MotionFiles({
       currentMotion: () => this.state.currentMotion(),

@@ -85,6 +85,20 @@ export class FrameInterpolator {
     return this.prevT + (this.currT - this.prevT) * alpha;
   }
 
+  /**
+   * The take time at wall time `atMs` (a key's instant): between the last two frames, interpolated
+   * as the view shows it; once the view has reached the newest frame and waits for the next, on at
+   * the playback `speed` (take seconds per wall second), at most `maxAhead` s of take time past it.
+   * So two key presses between drawn frames get two times, even on a slow renderer.
+   */
+  timeAt(atMs: number, speed: number, maxAhead: number): number {
+    const a = this.alpha(atMs);
+    const t = this.shownTime(a);
+    if (a < 1 || speed <= 0) return t;
+    const reached = this.currArrival + Math.max(0, this.currArrival - this.prevArrival);
+    return t + Math.min(maxAhead, Math.max(0, ((atMs - reached) / 1000) * speed));
+  }
+
   /** Poses `target` at `alpha` when something moved since the last call. */
   pose(target: PoseTarget, alpha: number, showGhost: boolean): void {
     if (!this.curr || !this.stale) return;

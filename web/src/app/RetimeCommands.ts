@@ -5,12 +5,13 @@
 // DOM-free (tests/appCommands.test.ts).
 import { type AppState, type Display, type SimPort, showEvents } from './AppState';
 import type { EditCommands } from './EditCommands';
-import { RetimeRun } from './RetimeRun';
+import { RetimeRun, type RetimePress } from './RetimeRun';
+import type { MotionEvent } from '../model/motion';
 import type { Transport } from './Transport';
 
 export interface RetimeHost {
-  /** Take time (s) of the frame on screen. */
-  playhead(): number;
+  /** Take time (s) on screen: at `atMs` (a key event's timeStamp, performance.now() time), else now. */
+  playhead(atMs?: number): number;
   /** Stops a running timing optimization (it ends when its workers stop). */
   cancelOptimize(): void;
 }
@@ -47,17 +48,35 @@ export class RetimeCommands {
     d.updateButtons();
   }
 
-  /** Space during a run: the next event happens now. */
-  next(): void {
+  /** Space during a run: the next event happens at the take time on screen at `atMs` (the key's
+   *  own instant), so two presses between drawn frames get two times. */
+  next(atMs?: number): void {
     const s = this.state;
-    const e = s.modes.retime?.press();
-    if (!e) return;
+    const run = s.modes.retime;
+    if (!run) return;
+    const p = run.press(Math.round(this.host.playhead(atMs) / s.dt));
     if (!s.playing) {
       s.playing = true;
       this.display.updateButtons();
     }
-    this.sim.press(e.action, e.x, e.y, true, s.edits.revision, Math.round(this.host.playhead() / s.dt));
+    if (p) this.send(p);
     this.display.showRetimeStatus();
+  }
+
+  /** The worker placed a press: the timeline shows it, the next queued press goes out, or the run ends. */
+  pressed(events: readonly MotionEvent[]): void {
+    const s = this.state;
+    const run = s.modes.retime;
+    if (!run) return;
+    const next = run.pressed(events);
+    showEvents(s, this.display, -1, false);
+    if (next) this.send(next);
+    if (run.complete && !next) this.end();
+    else this.display.showRetimeStatus();
+  }
+
+  private send(p: RetimePress): void {
+    this.sim.press(p.event.action, p.event.x, p.event.y, true, this.state.edits.revision, p.step);
   }
 
   /** The replay ended or every event was placed: the retimed events become one edit. */

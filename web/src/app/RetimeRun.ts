@@ -1,9 +1,17 @@
 // One retiming run (paper section 3.2): the take replays from t = 0 and each Space press gives the
-// next event, in the original order, the time of the frame on screen. The worker computes where a
-// press lands (it answers with the take's events), so one press is in flight at a time. The t = 0
-// events (start position, stance) keep their time. DOM-free (tests/modes.test.ts).
+// next event, in the original order, the take time on screen at the key's own instant. The worker
+// computes where a press lands (it answers with the take's events), so one press is in flight at a
+// time; presses made meanwhile wait in order, each with its own step, and go out one by one as
+// the answers come, so none is dropped. The t = 0 events (start position, stance) keep their time.
+// DOM-free (tests/modes.test.ts).
 import type { MotionEvent } from '../model/motion';
 import { copyEvents } from './TakeEdits';
+
+/** A Space press of a run: the event it places and the step it was made at. */
+export interface RetimePress {
+  event: MotionEvent;
+  step: number;
+}
 
 export class RetimeRun {
   /** How many events keep their time (those at step 0). */
@@ -14,6 +22,8 @@ export class RetimeRun {
   private nextIndex = 0;
   /** A press is on its way to the worker. */
   private waiting = false;
+  /** Presses made while one was in flight, in order, each with the step it was made at. */
+  private readonly backlog: RetimePress[] = [];
   /** The run ended or all events were pressed: commit once the last press came back. */
   private ending = false;
   /** The events as the worker holds them: the fixed ones, then those retimed so far. */
@@ -54,25 +64,32 @@ export class RetimeRun {
     return this.ending || this.nextIndex >= this.queue.length;
   }
 
-  /** Space: the event to press now, or null while a press is in flight or after the last one. */
-  press(): MotionEvent | null {
-    if (this.waiting || this.ending) return null;
-    const e = this.queue[this.nextIndex++];
-    this.waiting = true;
+  /** Space at `step`: the press to send now, or null (queued behind the one in flight, or none left). */
+  press(step: number): RetimePress | null {
+    if (this.ending || this.nextIndex >= this.queue.length) return null;
+    const p = { event: this.queue[this.nextIndex++], step };
     if (this.nextIndex >= this.queue.length) this.ending = true;
-    return e;
+    if (this.waiting) {
+      this.backlog.push(p);
+      return null;
+    }
+    this.waiting = true;
+    return p;
   }
 
-  /** The worker's events after a press. */
-  pressed(events: readonly MotionEvent[]): void {
-    this.waiting = false;
+  /** The worker's events after a press; the next queued press, to send now (null: none waits). */
+  pressed(events: readonly MotionEvent[]): RetimePress | null {
     this.retimed = copyEvents(events);
     this.shown = this.view();
+    const next = this.backlog.shift() ?? null;
+    this.waiting = next !== null;
+    return next;
   }
 
-  /** The worker refused the press. */
+  /** The worker refused the press: the ones queued behind it go too. */
   refused(): void {
     this.waiting = false;
+    this.backlog.length = 0;
   }
 
   /** The replay reached its end: true when the run can be committed now, false once its press is back. */

@@ -96,12 +96,8 @@ export class WorkerRouter {
         // A live press came back: the take is cut there and goes on live.
         if (msg.rev !== s.edits.revision) break;
         this.editing.clearResult();
-        const run = s.modes.retime;
-        if (run) {
-          run.pressed(msg.events);
-          showEvents(s, d, -1, false);
-          if (run.complete) this.retiming.end();
-          else d.showRetimeStatus();
+        if (s.modes.retime) {
+          this.retiming.pressed(msg.events);
           break;
         }
         s.edits.accept(msg.rev, msg.events);

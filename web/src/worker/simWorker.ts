@@ -346,8 +346,14 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
         const { core, take } = need();
         if (!core.bundle.palette.action(msg.action)) throw new ProtocolError(`"${msg.action}" is not a button of this palette`);
         if (playhead >= take.length && take.finished) throw new ProtocolError('the run is over: go back (R, or drag the playhead) to record more events');
-        // A live press lands where the user saw it: at most the playhead, never later.
+        // A live press lands where the user saw it. A press queued behind another (two Space
+        // presses between frames) may be a few steps past the playhead the first one cut the take
+        // at: the take is simulated on to it (deterministic, as playing would).
         const seen = Math.floor(Number(msg.step));
+        if (msg.live && Number.isFinite(seen) && seen > playhead && seen <= take.durationSteps) {
+          if (seen > take.length && !take.finished) take.advance(seen - take.length);
+          playhead = Math.min(seen, take.length);
+        }
         const step = msg.live && Number.isFinite(seen) ? Math.max(0, Math.min(playhead, seen)) : playhead;
         // A ride's button press keeps the ghost being raced; a palette edit drops it.
         if (core.bundle.palette.channels.length === 0) {
