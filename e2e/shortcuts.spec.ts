@@ -90,3 +90,32 @@ test('help: ? opens the keys and the 30-second tour, Esc closes it and gives the
   await page.locator('#help-close').click();
   await expect(help).toBeHidden();
 });
+
+test('the selected event\'s t, x and y as fields; Ctrl+C and Ctrl+V copy it to the playhead', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openApp(page);
+  await choosePreset(page);
+  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+  const before = (await info(page)).events;
+  await page.locator('.marker[data-index="2"]').click();
+  const t = page.locator('#event-detail input[data-field="t"]');
+  await expect(t).toHaveValue(String(before[2].t));
+  const want = Number((before[2].t + 0.05).toFixed(3));
+  await t.fill(String(want));
+  await t.press('Enter');
+  await expect.poll(async () => (await info(page)).events[2].t).toBeCloseTo(want, 6);
+  await page.locator('#event-detail input[data-field="x"]').fill('0.25');
+  await page.locator('#event-detail input[data-field="x"]').press('Enter');
+  await expect.poll(async () => (await info(page)).events[2].x).toBe(0.25);
+  // Copy it, and paste at 0.1 s: a new event of the same button and parameters there.
+  await page.locator('.marker[data-index="2"]').click();
+  await page.keyboard.press('Control+c');
+  await page.locator('#viewport').click({ position: { x: 5, y: 5 } }); // the marker's focus would take the arrows (a nudge)
+  await page.keyboard.press('Home');
+  for (let i = 0; i < 6; i++) await page.keyboard.press('ArrowRight');
+  await expect.poll(async () => (await info(page)).time).toBeGreaterThan(0.09);
+  await page.keyboard.press('Control+v');
+  await expect.poll(async () => (await info(page)).events.length).toBe(before.length + 1);
+  const pasted = (await info(page)).events.find((e) => e.t > 0.05 && e.t < 0.15)!;
+  expect([pasted.action, pasted.x]).toEqual([before[2].action, 0.25]);
+});

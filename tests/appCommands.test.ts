@@ -89,6 +89,35 @@ describe('transport', () => {
     expect(h.display.lastSaid).toBe('Paused.');
   });
 
+  it('typed fields set the selected event: t snapped and kept between its neighbours, x and y within [0, 1]', () => {
+    const h = loaded();
+    h.editing.select(2, true);
+    h.editing.setFields(2, { t: 1.2345 });
+    expect(h.sim.last('setEvents')!.events[2]).toMatchObject({ action: 'takeoff-forward', t: 1.234 });
+    h.resimulated();
+    h.editing.setFields(2, { t: 9 }); // past the next event: stops at its time
+    expect(h.sim.last('setEvents')!.events[2].t).toBe(1.8);
+    h.resimulated();
+    h.editing.setFields(2, { x: 1.7, y: -3 });
+    expect(h.sim.last('setEvents')!.events[2]).toMatchObject({ x: 1, y: 0 });
+    h.resimulated();
+    const n = h.sim.count('setEvents');
+    h.editing.setFields(0, { t: 0.3 }); // the t = 0 event keeps its time
+    expect(h.sim.count('setEvents')).toBe(n);
+    expect(h.state.edits.undoDepth).toBe(3);
+  });
+
+  it('Ctrl+C copies the selected event and Ctrl+V records it at the playhead', () => {
+    const h = loaded();
+    h.editing.paste();
+    expect(h.display.lastSaid).toContain('Nothing copied yet');
+    h.editing.select(3, true);
+    h.editing.copy();
+    h.playhead.t = 1.0;
+    h.editing.paste();
+    expect(h.sim.last('setAction')).toMatchObject({ action: 'pike', x: TAKE[3].x, y: TAKE[3].y, live: false, step: 500 });
+  });
+
   it('a fast scrub keeps one seek in flight and then sends only the latest wanted step', () => {
     const h = loaded();
     h.transport.scrub(0.5, false);

@@ -336,6 +336,8 @@ export class App {
     view: () => this.setCameraView(CAMERA_VIEWS[(CAMERA_VIEWS.indexOf(this.view?.view ?? 'default') + 1) % CAMERA_VIEWS.length]),
     follow: () => this.setCameraFollow(!(this.view?.following ?? true)),
     help: () => this.showHelp(this.el.helpPanel.hidden !== false),
+    copy: () => this.editing.copy(),
+    paste: () => this.editing.paste(),
     retime: () => this.retiming.toggle(),
     speed: (i) => this.transport.setSpeed(SPEEDS[i]),
     undo: () => this.editing.undo(),
@@ -392,6 +394,7 @@ export class App {
     el.cameraFollow.addEventListener('click', () => this.setCameraFollow(!(this.view?.following ?? true)));
     el.cameraReset.addEventListener('click', () => this.view?.recenter());
     el.help.addEventListener('click', () => this.showHelp(el.helpPanel.hidden !== false));
+    this.page.onEventField = (fields) => this.editing.setFields(this.state.selected, fields);
     el.helpClose.addEventListener('click', () => this.showHelp(false));
     // On a ride its sticks and buttons have the arrows and J, K, L (RIDE_SHORTCUTS).
     window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg, ev.timeStamp), this.ride ? RIDE_SHORTCUTS : SHORTCUTS));

@@ -123,6 +123,45 @@ export class EditCommands {
     this.display.say(`Moved ${s.label(e)} from ${e.t.toFixed(3)} s to ${t.toFixed(3)} s; resimulating.`);
   }
 
+  /** The selected event's fields typed in (t snapped to the step and kept between its neighbours,
+   *  x and y within [0, 1]): one undoable edit. */
+  setFields(i: number, fields: { t?: number; x?: number; y?: number }): void {
+    const s = this.state;
+    const e = s.events[i];
+    if (!e || s.modes.retime || !s.usable) return;
+    const lo = i > 0 ? s.events[i - 1].t : 0;
+    const hi = i + 1 < s.events.length ? s.events[i + 1].t : s.durationSteps * s.dt;
+    const clamp = (v: number | undefined, a: number, b: number, was: number) => (v === undefined || !Number.isFinite(v) ? was : Math.min(b, Math.max(a, v)));
+    // An event at t = 0 keeps it (a start position or stance is placed there).
+    const t = e.t === 0 ? 0 : Number((Math.round(clamp(fields.t, lo, hi, e.t) / s.dt) * s.dt).toFixed(6));
+    const next = { ...e, t, x: Number(clamp(fields.x, 0, 1, e.x).toFixed(4)), y: Number(clamp(fields.y, 0, 1, e.y).toFixed(4)) };
+    if (next.t === e.t && next.x === e.x && next.y === e.y) return showEvents(s, this.display, i, s.armed);
+    const events = copyEvents(s.events);
+    events[i] = next;
+    this.edit(events, `set ${s.label(e)} to t ${next.t.toFixed(3)} s, x ${next.x.toFixed(2)}, y ${next.y.toFixed(2)}`, { select: i, armed: s.armed });
+    this.display.say(`${s.label(e)}: t ${next.t.toFixed(3)} s, x ${next.x.toFixed(2)}, y ${next.y.toFixed(2)}; resimulating.`);
+  }
+
+  /** Ctrl+C: the selected event to the page's clipboard (its action and parameters). */
+  copy(): void {
+    const s = this.state;
+    const e = s.events[s.selected];
+    if (!e) return this.display.say('Select an event on the timeline to copy it.');
+    this.clipboard = { ...e };
+    this.display.say(`Copied ${s.label(e)} (x ${e.x.toFixed(2)}, y ${e.y.toFixed(2)}): Ctrl+V records it at the playhead.`);
+  }
+
+  /** Ctrl+V: the copied event recorded at the playhead, as a press of its button there. */
+  paste(): void {
+    const c = this.clipboard;
+    if (!c) return this.display.say('Nothing copied yet: select an event and press Ctrl+C.');
+    if (!this.state.bundle?.palette.action(c.action)) return this.display.say(`This scene's palette has no "${c.action}" button.`);
+    this.state.armed = false;
+    this.press(c.action, c.x, c.y, false);
+  }
+
+  private clipboard: MotionEvent | null = null;
+
   deleteSelected(): void {
     const s = this.state;
     const e = s.events[s.selected];

@@ -234,10 +234,33 @@ export class PageView {
     const strong = document.createElement('strong');
     strong.textContent = action?.label ?? e.action;
     const hint = span('hint', armed
-      ? 'Press inside its button (red cross-hairs) to change x, y · drag the marker to retime · Del deletes · Esc deselects'
+      ? 'Press inside its button (red cross-hairs) to change x, y · drag the marker to retime · Del deletes · Ctrl+C copies · Esc deselects'
       : 'Click its marker to edit it (or Shift+press in its button)');
-    d.append(strong, ` at ${e.t.toFixed(3)} s · x ${e.x.toFixed(2)} (${action?.x.label ?? 'x'}) · y ${e.y.toFixed(2)} (${action?.y.label ?? 'y'})`, hint);
+    // The event's three numbers as fields: a change is one edit (EditCommands.setFields).
+    const focused = document.activeElement instanceof HTMLInputElement ? document.activeElement.dataset.field : undefined;
+    const fields = document.createElement('span');
+    fields.className = 'event-fields';
+    const field = (name: 't' | 'x' | 'y', value: number, label: string, step: string, max: string) => {
+      const l = document.createElement('label');
+      l.className = 'event-field';
+      l.title = label;
+      const input = document.createElement('input');
+      Object.assign(input, { type: 'number', className: 'num', step, min: '0', max, value: String(value) });
+      input.dataset.field = name;
+      input.setAttribute('aria-label', `${name}: ${label}`);
+      input.addEventListener('change', () => this.onEventField?.({ [name]: Number(input.value) }));
+      l.append(name, input);
+      fields.append(l);
+      if (focused === name) queueMicrotask(() => input.focus());
+    };
+    field('t', e.t, 'time, s', 'any', '600');
+    field('x', e.x, action?.x.label ?? 'x', '0.01', '1');
+    field('y', e.y, action?.y.label ?? 'y', '0.01', '1');
+    d.append(strong, ` at ${e.t.toFixed(3)} s · x ${e.x.toFixed(2)} (${action?.x.label ?? 'x'}) · y ${e.y.toFixed(2)} (${action?.y.label ?? 'y'})`, fields, hint);
   }
+
+  /** The selected event's fields were changed (App wires it to EditCommands.setFields). */
+  onEventField?: (fields: { t?: number; x?: number; y?: number }) => void;
 
   /** The retiming status beside the timeline; `label` names an event's action. */
   showRetimeStatus(run: RetimeRun | null, label: (e: MotionEvent) => string): void {

@@ -10,7 +10,7 @@
 //     place the next event or pause (the browser would otherwise click the focused button again).
 
 export type Command =
-  | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'view' | 'follow' | 'help' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
+  | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'view' | 'follow' | 'help' | 'copy' | 'paste' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
 
 export interface KeySpec {
   /** KeyboardEvent.key, compared in lower case. */
@@ -47,6 +47,8 @@ export const SHORTCUTS: readonly Shortcut[] = [
   { command: 'undo', keys: [{ key: 'z', mod: true, shift: false }], legendKeys: 'Ctrl+Z', legend: 'undo' },
   { command: 'redo', keys: [{ key: 'z', mod: true, shift: true }, { key: 'y', mod: true }], legendKeys: 'Ctrl+Shift+Z / Ctrl+Y', legend: 'redo', joinPrevious: true },
   { command: 'delete', keys: [{ key: 'delete' }, { key: 'backspace' }], legendKeys: 'Del', legend: 'delete event' },
+  { command: 'copy', keys: [{ key: 'c', mod: true }], legendKeys: 'Ctrl+C', legend: 'copy the event' },
+  { command: 'paste', keys: [{ key: 'v', mod: true }], legendKeys: 'Ctrl+V', legend: 'paste it at the playhead', joinPrevious: true },
   // Frame steps (1/60 s; Shift: 10): arg 0 back, 1 on, 2 ten back, 3 ten on. A focused marker
   // takes the arrows itself (a nudge), and a ride's sticks take them on a ride.
   {
