@@ -119,3 +119,17 @@ test('the selected event\'s t, x and y as fields; Ctrl+C and Ctrl+V copy it to t
   const pasted = (await info(page)).events.find((e) => e.t > 0.05 && e.t < 0.15)!;
   expect([pasted.action, pasted.x]).toEqual([before[2].action, 0.25]);
 });
+
+test('the playhead is a keyboard slider: focused, the arrows move it and it reads its time out', async ({ page }) => {
+  await openApp(page);
+  await choosePreset(page);
+  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+  const playhead = page.locator('.timeline-playhead');
+  await expect(playhead).toHaveAttribute('role', 'slider');
+  await page.keyboard.press('Home');
+  await playhead.focus();
+  await page.keyboard.press('Shift+ArrowRight');
+  await expect.poll(async () => (await info(page)).time).toBeGreaterThan(0.1);
+  await expect(playhead).toHaveAttribute('aria-valuetext', /^0\.1\d\d s$/);
+  expect(Number(await playhead.getAttribute('aria-valuemax'))).toBeGreaterThan(2);
+});

@@ -86,9 +86,15 @@ export class Timeline {
     this.curve = svg('g', { class: 'timeline-curve' }, this.svg);
     this.stems = svg('g', { class: 'timeline-stems', 'pointer-events': 'none' }, this.svg);
     this.markers = svg('g', { class: 'timeline-markers' }, this.svg);
-    this.playhead = svg('g', { class: 'timeline-playhead', 'pointer-events': 'none' }, this.svg);
+    // The playhead is a keyboard slider: focused, the arrows step frames, Home and End go to the
+    // ends (the page's transport keys); it reads its time out.
+    this.playhead = svg('g', {
+      class: 'timeline-playhead', 'pointer-events': 'none', tabindex: 0, role: 'slider', 'aria-label': 'Playhead',
+      'aria-valuemin': 0, 'aria-valuemax': 5, 'aria-valuenow': 0, 'aria-valuetext': '0.000 s',
+    }, this.svg);
     svg('line', { x1: 0, x2: 0, y1: 4, y2: AXIS_Y + 6 }, this.playhead);
     svg('path', { d: 'M -5 0 L 5 0 L 0 7 Z' }, this.playhead);
+    this.playhead.addEventListener('focus', () => this.announceTime());
     this.dragLabel = svgText('', { class: 'timeline-drag-label', x: 0, y: 12, 'text-anchor': 'middle', 'pointer-events': 'none' }, this.svg);
     host.appendChild(this.svg);
     this.svg.addEventListener('pointerdown', (ev) => this.pointerDown(ev));
@@ -106,6 +112,7 @@ export class Timeline {
   setDuration(seconds: number, dt: number): void {
     this.duration = Math.max(0.1, seconds);
     this.dt = dt;
+    this.playhead.setAttribute('aria-valuemax', this.duration.toFixed(3));
     this.layout();
   }
 
@@ -176,7 +183,14 @@ export class Timeline {
     if (x === this.playheadX) return;
     this.playheadX = x;
     this.playhead.setAttribute('transform', `translate(${x.toFixed(1)} 0)`);
+    // Read out only while it has the focus (no strings built per frame otherwise).
+    if (document.activeElement === this.playhead) this.announceTime();
     this.progress.setAttribute('width', Math.max(0, x - PAD_L).toFixed(1));
+  }
+
+  private announceTime(): void {
+    this.playhead.setAttribute('aria-valuenow', this.time.toFixed(3));
+    this.playhead.setAttribute('aria-valuetext', `${this.time.toFixed(3)} s`);
   }
 
   private xOf(t: number): number {
