@@ -133,3 +133,36 @@ test('the playhead is a keyboard slider: focused, the arrows move it and it read
   await expect(playhead).toHaveAttribute('aria-valuetext', /^0\.1\d\d s$/);
   expect(Number(await playhead.getAttribute('aria-valuemax'))).toBeGreaterThan(2);
 });
+
+test('a loop range: [ and ] at the playhead, playback wraps inside it, \\ clears it', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openApp(page);
+  await choosePreset(page);
+  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+  const time = async () => (await info(page)).time;
+  await page.locator('#viewport').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('Home');
+  for (let i = 0; i < 2; i++) await page.keyboard.press('Shift+ArrowRight');
+  await expect.poll(time).toBeGreaterThan(0.3);
+  await page.keyboard.press('[');
+  for (let i = 0; i < 2; i++) await page.keyboard.press('Shift+ArrowRight');
+  await expect.poll(time).toBeGreaterThan(0.6);
+  await page.keyboard.press(']');
+  const band = page.locator('.timeline-loop');
+  await expect(band).toHaveAttribute('visibility', 'visible');
+  const from = Number(await band.getAttribute('data-from')), to = Number(await band.getAttribute('data-to'));
+  expect(to - from).toBeCloseTo(0.32, 2);
+  await page.keyboard.press('l');
+  // Over two seconds of play the playhead stays inside the loop and comes round again.
+  const seen: number[] = [];
+  for (let i = 0; i < 20; i++) {
+    seen.push(await time());
+    await page.waitForTimeout(100);
+  }
+  expect(Math.max(...seen)).toBeLessThanOrEqual(to + 0.05);
+  expect(Math.min(...seen.slice(5))).toBeGreaterThanOrEqual(from - 1e-9);
+  expect(seen.some((t, i) => i > 0 && t < seen[i - 1])).toBe(true); // it wrapped
+  await page.keyboard.press('\\');
+  await expect(band).toHaveAttribute('visibility', 'hidden');
+  await page.keyboard.press('k');
+});

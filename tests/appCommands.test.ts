@@ -118,6 +118,26 @@ describe('transport', () => {
     expect(h.sim.last('setAction')).toMatchObject({ action: 'pike', x: TAKE[3].x, y: TAKE[3].y, live: false, step: 500 });
   });
 
+  it('[ and ] set a loop at the playhead; playing past its end wraps to its start; \\ clears it', () => {
+    const h = loaded();
+    h.worker(frame(100, 'step'));
+    h.transport.setLoop('from');
+    expect(h.state.loop).toEqual({ from: 100, to: 2500 }); // the end defaults to the take's
+    h.worker(frame(400, 'step'));
+    h.transport.setLoop('to');
+    expect(h.state.loop).toEqual({ from: 100, to: 400 });
+    h.state.playing = true;
+    h.worker(frame(390, 'step'));
+    h.transport.wrapLoop();
+    expect(h.sim.count('seek')).toBe(0);
+    h.worker(frame(404, 'step'));
+    h.transport.wrapLoop();
+    expect(h.sim.last('seek')).toEqual({ op: 'seek', step: 100 });
+    h.transport.setLoop('clear');
+    expect(h.state.loop).toBeNull();
+    expect(h.display.calls.filter((c) => c === 'showLoop')).toHaveLength(3);
+  });
+
   it('a fast scrub keeps one seek in flight and then sends only the latest wanted step', () => {
     const h = loaded();
     h.transport.scrub(0.5, false);

@@ -52,6 +52,7 @@ export class RecordingDisplay implements Display {
   showTracks(tracks: EdgeTrack[]): void { this.log('showTracks'); this.tracks = tracks; }
   showHud(): void { this.log('showHud'); }
   showControls(): void { this.log('showControls'); }
+  showLoop(): void { this.log('showLoop'); }
   showStabilizer(): void { this.log('showStabilizer'); }
   clearCurve(): void { this.log('clearCurve'); }
 }

@@ -26,6 +26,7 @@ describe('shortcuts', () => {
       [key(' '), 'play', 0], [key('r'), 'reset', 0], [key('R', { shiftKey: true }), 'reset', 0], [key('Home'), 'reset', 1], [key('End'), 'end', 0], [key('t'), 'retime', 0],
       [key('ArrowLeft'), 'frame', 0], [key('ArrowRight'), 'frame', 1], [key('ArrowLeft', { shiftKey: true }), 'frame', 2], [key('ArrowRight', { shiftKey: true }), 'frame', 3],
       [key('j'), 'shuttle', 0], [key('k'), 'shuttle', 1], [key('l'), 'shuttle', 2],
+      [key('['), 'loop', 0], [key(']'), 'loop', 1], [key('\\'), 'loop', 2],
       [key('o'), 'optimize', 0], [key('g'), 'gallery', 0], [key('Delete'), 'delete', 0], [key('Backspace'), 'delete', 1],
       [key('1'), 'speed', 0], [key('3'), 'speed', 2], [key('4'), 'speed', 3],
       [key('z', { ctrlKey: true }), 'undo', 0], [key('z', { metaKey: true }), 'undo', 0],

@@ -168,6 +168,8 @@ export class App {
       return;
     }
     s.pendingTake = { name: motion?.name ?? 'untitled take', duration: motion?.duration, preset };
+    s.loop = null; // a loop belongs to the take it was set on
+    this.screen.showLoop();
     // The take on screen is going: no hash or verdict of it may stand for the one loading.
     s.takeHash = null;
     s.verdict = null;
@@ -211,12 +213,15 @@ export class App {
     const s = this.state;
     const live = s.playing && !s.reverse && s.ready && !s.finished && !s.fatal;
     this.ride?.frame(now, live);
+    this.transport.wrapLoop();
     if (s.playing && s.reverse && s.ready) {
       // Backward play (J): the take is simulated; seek back through it at the asked pace.
       const back = s.clock.tick(now, true, !this.transport.seeking);
       if (back > 0) this.transport.reverseBy(back);
     } else {
-      const steps = s.clock.tick(now, live, !this.client.inFlight);
+      let steps = s.clock.tick(now, live, !this.client.inFlight);
+      // Inside a loop a request stops at its end (then the playhead wraps).
+      if (s.loop && s.playheadStep < s.loop.to) steps = Math.min(steps, s.loop.to - s.playheadStep);
       if (steps > 0) this.client.step(steps, this.ride?.controls);
     }
     this.pace.tick(now, this.frames.time, s.clock.speed, live);
@@ -333,6 +338,7 @@ export class App {
     end: () => this.transport.toEnd(),
     frame: (i) => this.transport.stepFrames([-1, 1, -10, 10][i]),
     shuttle: (i) => this.transport.shuttle(i),
+    loop: (i) => this.transport.setLoop((['from', 'to', 'clear'] as const)[i]),
     view: () => this.setCameraView(CAMERA_VIEWS[(CAMERA_VIEWS.indexOf(this.view?.view ?? 'default') + 1) % CAMERA_VIEWS.length]),
     follow: () => this.setCameraFollow(!(this.view?.following ?? true)),
     help: () => this.showHelp(this.el.helpPanel.hidden !== false),

@@ -28,6 +28,8 @@ export class AppState {
   playheadStep = 0;
   /** Playing backward (J): the page seeks back each frame instead of stepping on. */
   reverse = false;
+  /** A loop range in steps ([ and ]): playback wraps from its end to its start. */
+  loop: { from: number; to: number } | null = null;
   durationSteps = 0;
   takeSteps = 0;
 
@@ -139,6 +141,8 @@ export interface Display {
   setDuration(seconds: number, dt: number): void;
   /** How far the take is simulated. */
   setTakeEnd(seconds: number): void;
+  /** The loop range on the timeline (state.loop). */
+  showLoop(): void;
   /** The take's recorded controls on the timeline (state.controls; none clears them). */
   showControls(): void;
   /** The take's tracks in the snow. */

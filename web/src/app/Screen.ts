@@ -107,6 +107,11 @@ export class Screen implements Display {
     this.page.showHud(items);
   }
 
+  showLoop(): void {
+    const l = this.state.loop;
+    this.timeline.setLoop(l && l.from * this.state.dt, l && l.to * this.state.dt);
+  }
+
   showControls(): void {
     const s = this.state;
     this.timeline.setControls(s.controls, s.bundle?.palette.channels ?? []);

@@ -10,7 +10,7 @@
 //     place the next event or pause (the browser would otherwise click the focused button again).
 
 export type Command =
-  | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'view' | 'follow' | 'help' | 'copy' | 'paste' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
+  | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'loop' | 'view' | 'follow' | 'help' | 'copy' | 'paste' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
 
 export interface KeySpec {
   /** KeyboardEvent.key, compared in lower case. */
@@ -56,6 +56,7 @@ export const SHORTCUTS: readonly Shortcut[] = [
     legendKeys: '←→', legend: 'a frame back / on (Shift: 10; a focused marker: nudge it)',
   },
   { command: 'shuttle', keys: [{ key: 'j' }, { key: 'k' }, { key: 'l' }], legendKeys: 'J / K / L', legend: 'play back / pause / play on (again: faster)' },
+  { command: 'loop', keys: [{ key: '[' }, { key: ']' }, { key: '\\' }], legendKeys: '[ / ] / \\', legend: 'loop start / end at the playhead / no loop' },
   { command: 'optimize', keys: [{ key: 'o' }], legendKeys: 'O', legend: 'optimize' },
   { command: 'checkpoint', keys: [{ key: 'c' }], legendKeys: 'C', legend: 'checkpoint: back 3 s and play (ride on from there)' },
   { command: 'view', keys: [{ key: 'v' }], legendKeys: 'V', legend: 'camera: default, side, front, top' },

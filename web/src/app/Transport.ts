@@ -108,6 +108,33 @@ export class Transport {
     }
   }
 
+  /** [ and ]: the loop's start or end at the playhead (the other end defaults to the take's ends); \ clears it. */
+  setLoop(end: 'from' | 'to' | 'clear'): void {
+    const s = this.state;
+    if (!s.usable) return;
+    if (end === 'clear') {
+      s.loop = null;
+      this.display.showLoop();
+      return this.display.say('Loop cleared.');
+    }
+    const at = this.target;
+    const from = end === 'from' ? at : Math.min(s.loop?.from ?? 0, at);
+    const to = end === 'to' ? at : Math.max(s.loop?.to ?? s.takeSteps, at);
+    if (to - from < 2) return this.display.say('A loop needs its end after its start.');
+    s.loop = { from, to };
+    this.display.showLoop();
+    this.display.say(`Loop from ${(from * s.dt).toFixed(3)} s to ${(to * s.dt).toFixed(3)} s (\\ clears it).`);
+  }
+
+  /** Each frame while playing: past the loop's end (or, backward, before its start) the playhead wraps. */
+  wrapLoop(): void {
+    const s = this.state;
+    const l = s.loop;
+    if (!l || !s.playing || this.seekInFlight) return;
+    if (!s.reverse && s.playheadStep >= l.to) this.seek(l.from);
+    else if (s.reverse && s.playheadStep <= l.from) this.seek(l.to);
+  }
+
   get seeking(): boolean {
     return this.seekInFlight;
   }

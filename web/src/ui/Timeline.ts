@@ -57,6 +57,8 @@ export class Timeline {
   private axis: SVGGElement;
   private curve: SVGGElement;
   private sticks: SVGGElement;
+  private loopBand: SVGRectElement;
+  private loopRange: [number, number] | null = null;
   private controls: { id: string; label: string; steps: number[]; values: number[] }[] = [];
   private stems: SVGGElement;
   private markers: SVGGElement;
@@ -82,6 +84,7 @@ export class Timeline {
     this.simulated = svg('rect', { class: 'timeline-simulated', x: PAD_L, y: AXIS_Y - 1, height: 2, width: 0 }, this.svg);
     this.progress = svg('rect', { class: 'timeline-progress', x: PAD_L, y: AXIS_Y - 3, height: 6, width: 0, rx: 3 }, this.svg);
     this.axis = svg('g', { class: 'timeline-axis' }, this.svg);
+    this.loopBand = svg('rect', { class: 'timeline-loop', x: 0, y: 2, width: 0, height: AXIS_Y - 2, 'pointer-events': 'none', visibility: 'hidden' }, this.svg);
     this.sticks = svg('g', { class: 'timeline-controls', 'pointer-events': 'none' }, this.svg);
     this.curve = svg('g', { class: 'timeline-curve' }, this.svg);
     this.stems = svg('g', { class: 'timeline-stems', 'pointer-events': 'none' }, this.svg);
@@ -154,6 +157,23 @@ export class Timeline {
     this.drawCurve();
   }
 
+  /** The loop range (s), drawn as a band; null hides it. */
+  setLoop(from: number | null, to: number | null): void {
+    this.loopRange = from === null || to === null ? null : [from, to];
+    this.drawLoop();
+  }
+
+  private drawLoop(): void {
+    const r = this.loopRange;
+    this.loopBand.setAttribute('visibility', r ? 'visible' : 'hidden');
+    if (!r) return;
+    const x0 = this.xOf(r[0]), x1 = this.xOf(r[1]);
+    this.loopBand.setAttribute('x', x0.toFixed(1));
+    this.loopBand.setAttribute('width', Math.max(1, x1 - x0).toFixed(1));
+    this.loopBand.setAttribute('data-from', r[0].toFixed(3));
+    this.loopBand.setAttribute('data-to', r[1].toFixed(3));
+  }
+
   /** The take's recorded controls in the file form (controlTrack.ts: per channel id, [steps since
    *  the previous change, value] pairs), drawn per channel of the palette; null clears them. */
   setControls(controls: Readonly<Record<string, readonly number[]>> | null, channels: readonly ChannelDef[]): void {
@@ -221,6 +241,7 @@ export class Timeline {
     this.svg.setAttribute('viewBox', `0 0 ${this.width} ${HEIGHT}`);
     this.svg.setAttribute('width', String(this.width));
     this.drawAxis();
+    this.drawLoop();
     this.drawControls();
     this.drawCurve();
     this.drawMarkers();
