@@ -166,3 +166,28 @@ test('a loop range: [ and ] at the playhead, playback wraps inside it, \\ clears
   await expect(band).toHaveAttribute('visibility', 'hidden');
   await page.keyboard.press('k');
 });
+
+test('timeline zoom: the wheel zooms the time axis about the pointer, Shift+wheel pans, a double-click fits the take', async ({ page }) => {
+  await openApp(page);
+  await choosePreset(page);
+  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+  const svg = page.locator('.timeline-svg');
+  const box = (await svg.boundingBox())!;
+  const all = await page.locator('.marker').count();
+  const view = async () => ((await svg.getAttribute('data-view')) ?? '0 5').split(' ').map(Number);
+  // Zoom in about 1 s (a fifth of the 5 s axis).
+  await page.mouse.move(box.x + 14 + 0.2 * (box.width - 28), box.y + 40);
+  for (let i = 0; i < 6; i++) await page.mouse.wheel(0, -100);
+  await expect.poll(async () => { const [a, b] = await view(); return b - a; }).toBeLessThan(1.5);
+  const [a, b] = await view();
+  expect(a).toBeLessThan(1);
+  expect(b).toBeGreaterThan(1);
+  expect(await page.locator('.marker').count()).toBeLessThan(all); // markers outside the window are not drawn
+  await page.keyboard.down('Shift');
+  await page.mouse.wheel(0, 100);
+  await page.keyboard.up('Shift');
+  await expect.poll(async () => (await view())[0]).toBeGreaterThan(a);
+  await svg.dblclick({ position: { x: 20, y: 95 } });
+  await expect.poll(view).toEqual([0, 5]);
+  await expect(page.locator('.marker')).toHaveCount(all);
+});

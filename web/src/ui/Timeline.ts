@@ -11,6 +11,8 @@
 //     its neighbours (it stops at their time), so the order of the events never changes;
 //   - press or drag anywhere else: scrubs the playhead through the simulated take.
 // Keyboard on a focused marker: Enter selects, ←/→ nudge by one step (Shift: 10 steps).
+// Zoom: the wheel over the timeline zooms the time axis about the pointer, Shift+wheel (or a
+// sideways wheel) pans, a double-click fits the whole take again.
 //
 // Each marker carries data-action, data-t, data-x, data-y (and data-index) for tools and tests;
 // each curve point data-t and data-cost (empty for an invalid sample) and the best one data-best.
@@ -50,6 +52,9 @@ export class Timeline {
   private width = 480;
   private duration = 5;
   private dt = 0.001;
+  /** The time window shown (zoom: the wheel over the timeline, Shift+wheel pans, double-click fits). */
+  private view0 = 0;
+  private view1 = 5;
   private events: MotionEvent[] = [];
   private selected = -1;
   private armed = false;
@@ -104,6 +109,13 @@ export class Timeline {
     this.svg.addEventListener('pointermove', (ev) => this.pointerMove(ev));
     this.svg.addEventListener('pointerup', (ev) => this.pointerUp(ev, false));
     this.svg.addEventListener('pointercancel', (ev) => this.pointerUp(ev, true));
+    this.svg.addEventListener('wheel', (ev) => {
+      ev.preventDefault();
+      const d = ev.deltaY || ev.deltaX;
+      if (ev.shiftKey || Math.abs(ev.deltaX) > Math.abs(ev.deltaY)) this.zoom(1, 0, (Math.sign(d) * (this.view1 - this.view0)) / 8);
+      else this.zoom(d < 0 ? 0.8 : 1.25, this.tOf(ev.clientX));
+    }, { passive: false });
+    this.svg.addEventListener('dblclick', () => this.zoom(Infinity, 0));
     new ResizeObserver(() => this.layout()).observe(host);
     this.layout();
   }
@@ -115,6 +127,8 @@ export class Timeline {
   setDuration(seconds: number, dt: number): void {
     this.duration = Math.max(0.1, seconds);
     this.dt = dt;
+    this.view0 = 0;
+    this.view1 = this.duration;
     this.playhead.setAttribute('aria-valuemax', this.duration.toFixed(3));
     this.layout();
   }
@@ -214,15 +228,36 @@ export class Timeline {
   }
 
   private xOf(t: number): number {
-    const f = Math.min(1, Math.max(0, t / this.duration));
+    const f = Math.min(1, Math.max(0, (t - this.view0) / (this.view1 - this.view0)));
     return PAD_L + f * (this.width - PAD_L - PAD_R);
+  }
+
+  /** Inside the window shown (a marker outside it is not drawn). */
+  private shown(t: number): boolean {
+    return t >= this.view0 - 1e-9 && t <= this.view1 + 1e-9;
   }
 
   private tOf(clientX: number): number {
     const r = this.svg.getBoundingClientRect();
     const x = ((clientX - r.left) / Math.max(1, r.width)) * this.width;
     const f = (x - PAD_L) / (this.width - PAD_L - PAD_R);
-    return Math.min(1, Math.max(0, f)) * this.duration;
+    return this.view0 + Math.min(1, Math.max(0, f)) * (this.view1 - this.view0);
+  }
+
+  /** Zooms by `factor` (< 1: in) about take time `at`, or pans by `pan` s; never past the take's ends
+   *  nor closer than 50 steps. */
+  zoom(factor: number, at: number, pan = 0): void {
+    const min = Math.min(this.duration, 50 * this.dt);
+    let span = Math.min(this.duration, Math.max(min, (this.view1 - this.view0) * factor));
+    if (pan !== 0) span = this.view1 - this.view0;
+    const f = (at - this.view0) / (this.view1 - this.view0 || 1);
+    let v0 = pan !== 0 ? this.view0 + pan : at - f * span;
+    v0 = Math.min(this.duration - span, Math.max(0, v0));
+    if (v0 === this.view0 && v0 + span === this.view1) return;
+    this.view0 = v0;
+    this.view1 = v0 + span;
+    this.svg.setAttribute('data-view', `${this.view0.toFixed(3)} ${this.view1.toFixed(3)}`);
+    this.layout();
   }
 
   private snap(t: number): number {
@@ -256,16 +291,17 @@ export class Timeline {
     this.axis.replaceChildren();
     svg('line', { class: 'axis-line', x1: PAD_L, x2: this.width - PAD_R, y1: AXIS_Y, y2: AXIS_Y }, this.axis);
     const span = this.width - PAD_L - PAD_R;
-    // Major ticks at a step leaving >= 48 px between labels; minor ticks at fifths or halves.
-    const steps = [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 30, 60];
-    const major = steps.find((s) => (s / this.duration) * span >= 48) ?? 60;
-    const minor = major / (major === 2 || major === 0.2 || major === 20 ? 4 : 5);
-    for (let k = 0; k * minor <= this.duration + 1e-9; k++) {
+    // Major ticks at a step leaving >= 48 px between labels; minor ticks at fifths or quarters.
+    const steps = [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 30, 60];
+    const window = this.view1 - this.view0;
+    const major = steps.find((s) => (s / window) * span >= 48) ?? 60;
+    const minor = major / (major === 2 || major === 0.2 || major === 20 || major === 0.02 ? 4 : 5);
+    for (let k = Math.ceil(this.view0 / minor - 1e-9); k * minor <= this.view1 + 1e-9; k++) {
       const t = k * minor;
       const x = this.xOf(t);
       const isMajor = Math.abs(t / major - Math.round(t / major)) < 1e-6;
       svg('line', { class: isMajor ? 'tick major' : 'tick', x1: x, x2: x, y1: AXIS_Y, y2: AXIS_Y + (isMajor ? 7 : 4) }, this.axis);
-      if (isMajor) svgText(`${Number(t.toFixed(2))}${k === 0 ? ' s' : ''}`, { class: 'tick-label', x, y: AXIS_Y + 18, 'text-anchor': 'middle' }, this.axis);
+      if (isMajor) svgText(`${Number(t.toFixed(3))}${k === Math.ceil(this.view0 / minor - 1e-9) ? ' s' : ''}`, { class: 'tick-label', x, y: AXIS_Y + 18, 'text-anchor': 'middle' }, this.axis);
     }
   }
 
@@ -288,7 +324,7 @@ export class Timeline {
       run = [];
     };
     for (const p of pts) {
-      if (p.cost === null) {
+      if (p.cost === null || !this.shown(p.t)) {
         flush();
         continue;
       }
@@ -296,6 +332,7 @@ export class Timeline {
     }
     flush();
     for (const p of pts) {
+      if (!this.shown(p.t)) continue;
       const best = this.curveBest !== undefined && p.t === this.curveBest;
       const c = svg('circle', {
         class: 'curve-point' + (p.cost === null ? ' invalid' : '') + (best ? ' best' : ''),
@@ -315,12 +352,13 @@ export class Timeline {
     const mid = (CURVE_TOP + CURVE_BOTTOM) / 2, half = (CURVE_BOTTOM - CURVE_TOP) / 2;
     svg('line', { class: 'control-zero', x1: PAD_L, x2: this.width - PAD_R, y1: mid, y2: mid }, this.sticks);
     const x0 = PAD_L, x1 = this.width - PAD_R;
-    const stepsPerPx = this.duration / this.dt / Math.max(1, x1 - x0);
+    const stepsPerPx = (this.view1 - this.view0) / this.dt / Math.max(1, x1 - x0);
+    const step0 = this.view0 / this.dt;
     this.controls.forEach((c, n) => {
       const pts: string[] = [];
       let k = 0, v = 0;
       for (let x = x0; x <= x1; x++) {
-        const step = (x - x0) * stepsPerPx;
+        const step = step0 + (x - x0) * stepsPerPx;
         while (k < c.steps.length && c.steps[k] <= step) v = c.values[k++];
         pts.push(`${x},${(mid - v * half).toFixed(1)}`);
         if (k >= c.steps.length && step > c.steps[c.steps.length - 1]) {
@@ -339,6 +377,7 @@ export class Timeline {
     this.stems.replaceChildren();
     const lastX = [-Infinity, -Infinity];
     this.events.forEach((e, i) => {
+      if (!this.shown(e.t)) return; // zoomed: outside the window
       const idx = this.palette ? this.palette.actions.findIndex((a) => a.id === e.action) : -1;
       const action = idx >= 0 ? this.palette!.actions[idx] : undefined;
       const color = actionColor(idx);
