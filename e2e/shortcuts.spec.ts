@@ -71,7 +71,7 @@ test('transport keys: Home, arrows a frame (Shift: 10), End, J back, K pause, L 
   expect([e.action, e.x, e.y]).toEqual(['stand-forward', 0.75, 0.45]);
 });
 
-test('help: ? opens the keys and the 30-second tour, Esc closes it and gives the focus back to its opener', async ({ page }) => {
+test('help: ? opens the keys and the 30-second tour, Esc closes it and gives the focus back to its opener (the gallery too); Open by keyboard', async ({ page }) => {
   await openApp(page);
   await page.locator('#btn-help').click();
   const help = page.locator('#help-panel');
@@ -89,6 +89,17 @@ test('help: ? opens the keys and the 30-second tour, Esc closes it and gives the
   await expect(help).toBeVisible();
   await page.locator('#help-close').click();
   await expect(help).toBeHidden();
+  // The gallery gives the focus back to its button too; Open is reachable by keyboard.
+  await page.locator('#btn-gallery').focus();
+  await page.keyboard.press('Enter');
+  await expect(page.locator('#gallery')).toBeVisible();
+  await page.keyboard.press('Escape');
+  await expect(page.locator('#gallery')).toBeHidden();
+  await expect(page.locator('#btn-gallery')).toBeFocused();
+  await page.locator('#btn-open').focus();
+  const chooser = page.waitForEvent('filechooser');
+  await page.keyboard.press('Enter');
+  expect((await chooser).isMultiple()).toBe(false);
 });
 
 test('the selected event\'s t, x and y as fields; Ctrl+C and Ctrl+V copy it to the playhead', async ({ page }) => {

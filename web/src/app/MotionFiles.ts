@@ -22,6 +22,8 @@ export class MotionFiles {
   ) {
     const el = page.el;
     el.exportTake.addEventListener('click', () => this.save());
+    // Open is a button (reachable by Tab and Enter) that opens the file input's dialog.
+    el.open.addEventListener('click', () => el.importTake.click());
     el.importTake.addEventListener('change', () => {
       const f = el.importTake.files?.[0];
       if (f) void this.openFile(f);

@@ -56,7 +56,7 @@ export class PageView {
     undo: $<HTMLButtonElement>('btn-undo'), redo: $<HTMLButtonElement>('btn-redo'), clear: $<HTMLButtonElement>('btn-clear'),
     del: $<HTMLButtonElement>('btn-delete'), speed: $<HTMLSelectElement>('speed'), motions: $<HTMLSelectElement>('motion-select'), scenes: $<HTMLSelectElement>('scene-select'),
     galleryBtn: $<HTMLButtonElement>('btn-gallery'), gallery: $('gallery'),
-    exportTake: $<HTMLButtonElement>('btn-export'), importTake: $<HTMLInputElement>('import-file'),
+    exportTake: $<HTMLButtonElement>('btn-export'), importTake: $<HTMLInputElement>('import-file'), open: $<HTMLButtonElement>('btn-open'),
     share: $<HTMLButtonElement>('btn-share'), sharePanel: $('share-panel'), shareLink: $<HTMLInputElement>('share-link'),
     shareCopy: $<HTMLButtonElement>('btn-share-copy'), shareStatus: $('share-status'),
     optSamples: $<HTMLInputElement>('opt-samples'), optRange: $<HTMLInputElement>('opt-range'),
@@ -125,11 +125,14 @@ export class PageView {
   }
 
   showShare(show: boolean): void {
+    // Closing a panel gives the focus back to its opener.
+    if (!show && this.el.sharePanel.contains(document.activeElement)) this.el.share.focus();
     this.el.sharePanel.hidden = !show;
     this.el.share.setAttribute('aria-expanded', String(show));
   }
 
   showGallery(show: boolean): void {
+    if (!show && this.el.gallery.contains(document.activeElement)) this.el.galleryBtn.focus();
     this.el.gallery.hidden = !show;
     this.el.galleryBtn.setAttribute('aria-expanded', String(show));
     this.el.galleryBtn.classList.toggle('active', show);
