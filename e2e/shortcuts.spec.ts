@@ -59,6 +59,8 @@ test('transport keys: Home, arrows a frame (Shift: 10), End, J back, K pause, L 
   // A focused palette button: the arrows move its aim (0.05 a press, Shift 0.2), Enter presses there.
   await page.locator('#btn-clear').click();
   await expect.poll(async () => (await info(page)).events.length).toBe(0);
+  // The palette takes presses again once the cleared take is back from the worker.
+  await expect.poll(() => page.evaluate(() => window.__airtime!.busy), { timeout: 30_000 }).toBe(false);
   const button = page.locator('.pbutton[data-action="stand-forward"]');
   await button.focus();
   await page.keyboard.press('Shift+ArrowRight');

@@ -179,6 +179,7 @@ export class EditCommands {
     if (!s.usable || s.events.length === 0) return;
     this.host.cancelModes();
     s.playing = false;
+    s.finished = false; // the playhead goes back to 0: a press right after Clear records there
     this.edit([], 'clear all events', { select: -1, armed: false });
     this.transport.seek(0);
     this.display.say('All events removed (undo brings them back). Press palette buttons while playing or paused to record a new take.');
