@@ -44,6 +44,8 @@ export default defineConfig({
     outDir: '../dist',
     emptyOutDir: true,
     target: 'es2022',
+    // Source maps beside the bundles (not precached): stack traces and profiles name the sources.
+    sourcemap: true,
     // three.js alone is ~500 kB minified; one chunk for the app is fine for a tool like this.
     chunkSizeWarningLimit: 900,
   },
