@@ -51,6 +51,13 @@ export async function choosePreset(page: Page): Promise<void> {
   await select.selectOption({ label: label! });
 }
 
+/** Opens the page and plays the preset 101B to its end (the take is simulated, the page paused). */
+export async function playPreset(page: Page): Promise<void> {
+  await openApp(page);
+  await choosePreset(page);
+  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+}
+
 export async function waitForHash(page: Page, timeout = 120_000): Promise<string> {
   await expect(page.locator('#state-hash')).toHaveText(HASH_RE, { timeout });
   return (await page.locator('#state-hash').textContent())!.trim();

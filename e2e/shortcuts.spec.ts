@@ -1,7 +1,7 @@
 // The key table on the real page: the legend is written from it, Space in a text field types
 // instead of playing, and Space after clicking a button still plays and pauses.
 import { expect, test } from '@playwright/test';
-import { choosePreset, info, openApp } from './helpers';
+import { info, openApp, playPreset } from './helpers';
 
 test('the legend lists the shortcuts; a text field keeps Space, a clicked button does not', async ({ page }) => {
   await openApp(page);
@@ -26,9 +26,7 @@ test('the legend lists the shortcuts; a text field keeps Space, a clicked button
 
 test('transport keys: Home, arrows a frame (Shift: 10), End, J back, K pause, L on; arrows aim inside a focused palette button', async ({ page }) => {
   test.setTimeout(120_000);
-  await openApp(page);
-  await choosePreset(page);
-  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+  await playPreset(page);
   const time = async () => (await info(page)).time;
   const dt = 0.002;
   const frame = Math.round(1 / 60 / dt) * dt;
@@ -106,9 +104,7 @@ test('help: ? opens the keys and the 30-second tour, Esc closes it and gives the
 
 test('the selected event\'s t, x and y as fields; Ctrl+C and Ctrl+V copy it to the playhead', async ({ page }) => {
   test.setTimeout(120_000);
-  await openApp(page);
-  await choosePreset(page);
-  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+  await playPreset(page);
   const before = (await info(page)).events;
   await page.locator('.marker[data-index="2"]').click();
   const t = page.locator('#event-detail input[data-field="t"]');
@@ -134,9 +130,7 @@ test('the selected event\'s t, x and y as fields; Ctrl+C and Ctrl+V copy it to t
 });
 
 test('the playhead is a keyboard slider: focused, the arrows move it and it reads its time out', async ({ page }) => {
-  await openApp(page);
-  await choosePreset(page);
-  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+  await playPreset(page);
   const playhead = page.locator('.timeline-playhead');
   await expect(playhead).toHaveAttribute('role', 'slider');
   await page.keyboard.press('Home');
@@ -149,9 +143,7 @@ test('the playhead is a keyboard slider: focused, the arrows move it and it read
 
 test('a loop range: [ and ] at the playhead, playback wraps inside it, \\ clears it', async ({ page }) => {
   test.setTimeout(120_000);
-  await openApp(page);
-  await choosePreset(page);
-  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+  await playPreset(page);
   const time = async () => (await info(page)).time;
   await page.locator('#viewport').click({ position: { x: 5, y: 5 } });
   await page.keyboard.press('Home');
@@ -181,9 +173,7 @@ test('a loop range: [ and ] at the playhead, playback wraps inside it, \\ clears
 });
 
 test('timeline zoom: the wheel zooms the time axis about the pointer, Shift+wheel pans, a double-click fits the take', async ({ page }) => {
-  await openApp(page);
-  await choosePreset(page);
-  await expect.poll(async () => (await info(page)).playing, { timeout: 60_000 }).toBe(false);
+  await playPreset(page);
   const svg = page.locator('.timeline-svg');
   const box = (await svg.boundingBox())!;
   const all = await page.locator('.marker').count();

@@ -29,7 +29,7 @@ import { Autosave, dropFragment, errText, startMotion } from './Persistence';
 import { MAX_WALL_DT, SPEEDS } from './PlaybackClock';
 import { RetimeCommands } from './RetimeCommands';
 import { Screen } from './Screen';
-import { handleKey, renderLegend, RIDE_SHORTCUTS, SHORTCUTS, type Command } from './Shortcuts';
+import { handleKey, renderLegend, RIDE_SHORTCUTS, SHORTCUTS, type Command, type Shortcut } from './Shortcuts';
 import { SimClient } from './SimClient';
 import { testInfo, type TestInfo } from './TestInfo';
 import { TimingOptimizer, type OptimizeHost } from './TimingOptimizer';
@@ -153,7 +153,7 @@ export class App {
           })
           : null;
         if (!this.ride) this.screen.showHud([]);
-        if (this.el.keys) renderLegend(this.el.keys, this.ride ? RIDE_SHORTCUTS : SHORTCUTS);
+        if (this.el.keys) renderLegend(this.el.keys, this.shortcuts);
         // A ride's run is its recorded sticks: no timing optimization (TimingOptimizer.run says why).
         this.el.optimizeSection.hidden = !!this.ride;
         this.view?.build(bundle);
@@ -300,12 +300,17 @@ export class App {
     this.screen.showError(message, fatal);
   }
 
+  /** The key table in force: on a ride its sticks and buttons have the arrows and J, K, L. */
+  private get shortcuts(): readonly Shortcut[] {
+    return this.ride ? RIDE_SHORTCUTS : SHORTCUTS;
+  }
+
   /** The help panel: the keys (the same table as the legend) and the tour; closing gives the focus back to its opener. */
   private showHelp(show: boolean): void {
     const el = this.el;
     if (show === (el.helpPanel.hidden === false)) return;
     if (show) {
-      renderLegend(el.helpKeys, this.ride ? RIDE_SHORTCUTS : SHORTCUTS);
+      renderLegend(el.helpKeys, this.shortcuts);
       this.helpOpener = document.activeElement instanceof HTMLElement ? document.activeElement : el.help;
     }
     el.helpPanel.hidden = !show;
@@ -402,8 +407,7 @@ export class App {
     el.help.addEventListener('click', () => this.showHelp(el.helpPanel.hidden !== false));
     this.page.onEventField = (fields) => this.editing.setFields(this.state.selected, fields);
     el.helpClose.addEventListener('click', () => this.showHelp(false));
-    // On a ride its sticks and buttons have the arrows and J, K, L (RIDE_SHORTCUTS).
-    window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg, ev.timeStamp), this.ride ? RIDE_SHORTCUTS : SHORTCUTS));
+    window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg, ev.timeStamp), this.shortcuts));
     if (el.keys) renderLegend(el.keys);
     new MotionFiles({
       currentMotion: () => this.state.currentMotion(),

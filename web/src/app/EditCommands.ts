@@ -4,7 +4,7 @@
 // playing cuts the take at the playhead and goes on live; a press while paused inserts the event at
 // the playhead (the worker computes both: the events come back in a 'take' or 'events' message).
 // DOM-free (tests/appCommands.test.ts).
-import type { MotionEvent } from '../model/motion';
+import { clampEventTime, type MotionEvent } from '../model/motion';
 import { type AppState, type Display, type SaveScheduler, type SimPort, showEvents } from './AppState';
 import { copyEvents } from './TakeEdits';
 import type { Transport } from './Transport';
@@ -129,12 +129,11 @@ export class EditCommands {
     const s = this.state;
     const e = s.events[i];
     if (!e || s.modes.retime || !s.usable) return;
-    const lo = i > 0 ? s.events[i - 1].t : 0;
-    const hi = i + 1 < s.events.length ? s.events[i + 1].t : s.durationSteps * s.dt;
-    const clamp = (v: number | undefined, a: number, b: number, was: number) => (v === undefined || !Number.isFinite(v) ? was : Math.min(b, Math.max(a, v)));
+    const given = (v: number | undefined): v is number => v !== undefined && Number.isFinite(v);
+    const unit = (v: number | undefined, was: number) => (given(v) ? Number(Math.min(1, Math.max(0, v)).toFixed(4)) : was);
     // An event at t = 0 keeps it (a start position or stance is placed there).
-    const t = e.t === 0 ? 0 : Number((Math.round(clamp(fields.t, lo, hi, e.t) / s.dt) * s.dt).toFixed(6));
-    const next = { ...e, t, x: Number(clamp(fields.x, 0, 1, e.x).toFixed(4)), y: Number(clamp(fields.y, 0, 1, e.y).toFixed(4)) };
+    const t = e.t === 0 || !given(fields.t) ? e.t : clampEventTime(s.events, i, fields.t, s.dt, s.durationSteps * s.dt);
+    const next = { ...e, t, x: unit(fields.x, e.x), y: unit(fields.y, e.y) };
     if (next.t === e.t && next.x === e.x && next.y === e.y) return showEvents(s, this.display, i, s.armed);
     const events = copyEvents(s.events);
     events[i] = next;

@@ -22,6 +22,14 @@ export class Transport {
     private readonly host: TransportHost,
   ) {}
 
+  /** Stops playing, forward or backward, at the normal rate. */
+  private halt(): void {
+    const s = this.state;
+    s.playing = false;
+    s.reverse = false;
+    s.clock.rate = 1;
+  }
+
   togglePlay(): void {
     const s = this.state;
     if (!s.usable) return;
@@ -41,9 +49,7 @@ export class Transport {
     const s = this.state;
     if (!s.ready) return;
     if (s.modes.retime) this.host.cancelRetime();
-    s.playing = false;
-    s.reverse = false;
-    s.clock.rate = 1;
+    this.halt();
     s.finished = false;
     s.finalHash = null;
     this.seek(0);
@@ -61,8 +67,7 @@ export class Transport {
   stepFrames(frames: number): void {
     const s = this.state;
     if (!s.usable || s.modes.retime) return;
-    s.playing = false;
-    s.reverse = false;
+    this.halt();
     const per = Math.max(1, Math.round(1 / 60 / s.dt));
     const step = Math.max(0, Math.min(s.takeSteps, this.target + frames * per));
     this.seek(step);
@@ -75,10 +80,8 @@ export class Transport {
     const s = this.state;
     if (!s.usable || s.modes.retime) return;
     if (arg === 1) {
-      s.playing = false;
-      s.reverse = false;
+      this.halt();
       this.seekWanted = -1; // a backward play's queued seek is dropped: the playhead stops here
-      s.clock.rate = 1;
       this.display.say('Paused.');
       this.display.updateButtons();
       return;
@@ -101,9 +104,7 @@ export class Transport {
     const step = Math.max(0, this.target - steps);
     this.seek(step);
     if (step === 0) {
-      s.playing = false;
-      s.reverse = false;
-      s.clock.rate = 1;
+      this.halt();
       this.display.updateButtons();
     }
   }
@@ -143,7 +144,7 @@ export class Transport {
   toEnd(): void {
     const s = this.state;
     if (!s.usable || s.modes.retime) return;
-    s.playing = false;
+    this.halt();
     this.seek(s.takeSteps);
     this.display.say(`Playhead at the end of the take, ${(s.takeSteps * s.dt).toFixed(3)} s.`);
     this.display.updateButtons();

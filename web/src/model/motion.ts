@@ -50,6 +50,14 @@ export function controlTrackOf(source: string, motion: Motion, palette: PaletteD
   return motion.controls ? ControlTrack.fromJson(source, motion.controls, palette.channels.map((c) => c.id)) : new ControlTrack();
 }
 
+/** A new time for event `i`: snapped to the step `dt` and kept between its neighbours' times (0 and
+ *  `end` at the ends), so the order of the events never changes. */
+export function clampEventTime(events: readonly MotionEvent[], i: number, t: number, dt: number, end: number): number {
+  const lo = i > 0 ? events[i - 1].t : 0;
+  const hi = i + 1 < events.length ? events[i + 1].t : end;
+  return Math.min(hi, Math.max(lo, Number((Math.round(t / dt) * dt).toFixed(6))));
+}
+
 export function serializeMotion(motion: Motion): string {
   const out: Record<string, unknown> = { format: MOTION_FORMAT, version: MOTION_VERSION, scene: motion.scene, name: motion.name };
   if (motion.duration !== undefined) out.duration = motion.duration;

@@ -16,8 +16,8 @@
 //
 // Each marker carries data-action, data-t, data-x, data-y (and data-index) for tools and tests;
 // each curve point data-t and data-cost (empty for an invalid sample) and the best one data-best.
-import type { MotionEvent } from '../model/motion';
-import { CONTROL_SCALE } from '../model/controlTrack';
+import { clampEventTime, type MotionEvent } from '../model/motion';
+import { CONTROL_SCALE, ControlTrack } from '../model/controlTrack';
 import type { ChannelDef, PaletteDef } from '../model/palette';
 import { actionColor, shortLabel, svg, svgText } from './svg';
 
@@ -190,20 +190,16 @@ export class Timeline {
 
   /** The take's recorded controls in the file form (controlTrack.ts: per channel id, [steps since
    *  the previous change, value] pairs), drawn per channel of the palette; null clears them. */
-  setControls(controls: Readonly<Record<string, readonly number[]>> | null, channels: readonly ChannelDef[]): void {
-    this.controls = [];
-    for (const c of channels) {
-      const pairs = controls?.[c.id];
-      if (!pairs || pairs.length === 0) continue;
-      const steps: number[] = [], values: number[] = [];
-      let at = 0;
-      for (let i = 0; i + 1 < pairs.length; i += 2) {
-        at += pairs[i];
-        steps.push(at);
-        values.push(pairs[i + 1] / CONTROL_SCALE);
-      }
-      this.controls.push({ id: c.id, label: c.label, steps, values });
+  setControls(controls: Readonly<Record<string, number[]>> | null, channels: readonly ChannelDef[]): void {
+    this.controls = channels.map((c) => ({ id: c.id, label: c.label, steps: [] as number[], values: [] as number[] }));
+    // The worker checked the track; ControlTrack reads the file form once, merged by step.
+    const track = controls ? ControlTrack.fromJson('take', controls, channels.map((c) => c.id)) : null;
+    for (let i = 0; track && i < track.length; i++) {
+      const c = this.controls[track.channel(i)];
+      c.steps.push(track.step(i));
+      c.values.push(track.value(i) / CONTROL_SCALE);
     }
+    this.controls = this.controls.filter((c) => c.steps.length > 0);
     this.drawControls();
   }
 
@@ -260,15 +256,9 @@ export class Timeline {
     this.layout();
   }
 
-  private snap(t: number): number {
-    return Number((Math.round(t / this.dt) * this.dt).toFixed(6));
-  }
-
   /** Clamps a new time of event i between its neighbours' times (the order is kept). */
   clampTime(i: number, t: number): number {
-    const lo = i > 0 ? this.events[i - 1].t : 0;
-    const hi = i + 1 < this.events.length ? this.events[i + 1].t : this.duration;
-    return Math.min(hi, Math.max(lo, this.snap(t)));
+    return clampEventTime(this.events, i, t, this.dt, this.duration);
   }
 
   private layout(): void {
@@ -296,12 +286,13 @@ export class Timeline {
     const window = this.view1 - this.view0;
     const major = steps.find((s) => (s / window) * span >= 48) ?? 60;
     const minor = major / (major === 2 || major === 0.2 || major === 20 || major === 0.02 ? 4 : 5);
-    for (let k = Math.ceil(this.view0 / minor - 1e-9); k * minor <= this.view1 + 1e-9; k++) {
+    const k0 = Math.ceil(this.view0 / minor - 1e-9);
+    for (let k = k0; k * minor <= this.view1 + 1e-9; k++) {
       const t = k * minor;
       const x = this.xOf(t);
       const isMajor = Math.abs(t / major - Math.round(t / major)) < 1e-6;
       svg('line', { class: isMajor ? 'tick major' : 'tick', x1: x, x2: x, y1: AXIS_Y, y2: AXIS_Y + (isMajor ? 7 : 4) }, this.axis);
-      if (isMajor) svgText(`${Number(t.toFixed(3))}${k === Math.ceil(this.view0 / minor - 1e-9) ? ' s' : ''}`, { class: 'tick-label', x, y: AXIS_Y + 18, 'text-anchor': 'middle' }, this.axis);
+      if (isMajor) svgText(`${Number(t.toFixed(3))}${k === k0 ? ' s' : ''}`, { class: 'tick-label', x, y: AXIS_Y + 18, 'text-anchor': 'middle' }, this.axis);
     }
   }
 
