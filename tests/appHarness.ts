@@ -49,7 +49,7 @@ export class RecordingDisplay implements Display {
   showMotionChoice(choice: string): void { this.log('showMotionChoice'); this.motionChoice = choice; }
   setDuration(seconds: number): void { this.log('setDuration'); this.duration = seconds; }
   setTakeEnd(seconds: number): void { this.log('setTakeEnd'); this.takeEnd = seconds; }
-  showTracks(tracks: EdgeTrack[]): void { this.log('showTracks'); this.tracks = tracks; }
+  showMarks(tracks: EdgeTrack[]): void { this.log('showMarks'); this.tracks = tracks; }
   showHud(): void { this.log('showHud'); }
   showControls(): void { this.log('showControls'); }
   showLoop(): void { this.log('showLoop'); }
@@ -116,7 +116,7 @@ export function harness(bundle?: SceneBundle): Harness {
     ready: (events = TAKE, durationSteps = 2500) => router.route({ op: 'ready', protocol: 1, sceneId: 'platform-5m', bodyCount: 13, dt: DT, durationSteps, events }),
     resimulated: (stateHash = 'feedfacefeedface') => {
       const m = sim.last('setEvents')!;
-      router.route({ op: 'take', rev: m.rev, events: m.events, steps: 2500, stateHash, blownUp: false, metrics: { cost: 0.5, submerged: 2.1 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: m.ghost ? 2500 : 0, tracks: [], complete: true });
+      router.route({ op: 'take', rev: m.rev, events: m.events, steps: 2500, stateHash, blownUp: false, metrics: { cost: 0.5, submerged: 2.1 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: m.ghost ? 2500 : 0, tracks: [], splash: null, complete: true });
     },
   };
   return h;

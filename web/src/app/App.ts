@@ -235,7 +235,7 @@ export class App {
       this.view.setGhostVisible(showGhost);
       // Only re-posed (and so redrawn) when something moved; an idle paused view costs nothing.
       this.frames.pose(this.view, alpha, showGhost);
-      this.view.showTracksUntil(this.frames.shownTime(alpha));
+      this.view.showMarksAt(this.frames.shownTime(alpha));
       this.view.render();
     }
     this.timeline.setTime(this.frames.shownTime(alpha));

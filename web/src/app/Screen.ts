@@ -2,6 +2,7 @@
 // elements (PageView), the timeline, the palette and the gallery. Holds no state of its own.
 import type { HudItem } from '../sports/sport';
 import type { EdgeTrack } from '../analysis/edgeTracks';
+import type { Splash } from '../analysis/waterSplash';
 import type { SceneView } from '../render/SceneView';
 import { sportOf } from '../sports';
 import type { Gallery } from '../ui/Gallery';
@@ -117,8 +118,9 @@ export class Screen implements Display {
     this.timeline.setControls(s.controls, s.bundle?.palette.channels ?? []);
   }
 
-  showTracks(tracks: EdgeTrack[]): void {
+  showMarks(tracks: EdgeTrack[], splash: Splash | null): void {
     this.view()?.setTracks(tracks);
+    this.view()?.setSplash(splash);
   }
 
   clearCurve(): void {

@@ -41,6 +41,8 @@ export interface TestInfo {
   /** The names of the 3D scene's top-level objects (segments, terrain, copings...). */
   readonly sceneObjectNames: string[];
   /** Line segments of the take's edge tracks, and how many are drawn (those laid down by the playhead). */
+  /** The take's splash on the water: whether it is drawn now, its drops in the air, its time (null: none). */
+  readonly splash: { shown: boolean; drops: number; time: number | null };
   readonly trackSegments: number;
   readonly trackSegmentsShown: number;
   /** A body's on-screen centre in page CSS pixels (null without a 3D view). */
@@ -55,7 +57,7 @@ export interface TestInfo {
 /** What the test hook reads of the 3D view (SceneView). */
 export interface InspectableView {
   readonly segments: readonly { userData: Record<string, unknown>; position: { x: number; y: number; z: number } }[];
-  readonly scene: { readonly children: readonly { name: string; userData: Record<string, unknown> }[] };
+  readonly scene: { readonly children: readonly { name: string; visible?: boolean; userData: Record<string, unknown> }[] };
   readonly canvas: { getBoundingClientRect(): { left: number; top: number } };
   readonly framesRendered: number;
   readonly ghostVisible: boolean;
@@ -111,6 +113,10 @@ export function testInfo({ state: s, frames, pool, view: v }: TestSources): Test
     get busy() { return s.takeHash === null && s.modes.retime === null; },
     segmentNames: () => v?.segments.map((seg) => String(seg.userData.segment)) ?? [],
     get sceneObjectNames() { return v ? v.scene.children.map((c) => c.name) : []; },
+    get splash() {
+      const o = v?.scene.children.find((c) => c.name === 'splash');
+      return { shown: o?.visible === true, drops: Number(o?.visible ? o.userData.drops ?? 0 : 0), time: typeof o?.userData.time === 'number' ? o.userData.time : null };
+    },
     get trackSegments() { return Number(v?.scene.children.find((c) => c.name === 'tracks')?.userData.segments ?? 0); },
     get trackSegmentsShown() { return Number(v?.scene.children.find((c) => c.name === 'tracks')?.userData.shown ?? 0); },
     project: (name: string) => proj(false, name),

@@ -209,6 +209,7 @@ function bodyDef(b: BodyFile): BodyDef {
     drag: { normal: b.drag?.normal ?? 1.1, axial: b.drag?.axial ?? 0.2 },
     material: b.material,
     sidecut: b.sidecut,
+    look: b.look,
     quaternion: b.rotation ? axisAngleQuaternion(b.rotation.axis, b.rotation.degrees * DEG) : [0, 0, 0, 1],
   };
 }

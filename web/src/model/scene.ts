@@ -93,6 +93,8 @@ export interface WaterDef {
   /** Horizontal unit vector from the shore toward open water: a judge's "facing the water". */
   outward: [number, number, number];
   color: string;
+  /** Where the surface is drawn (world x and z ranges); undefined: to the horizon. */
+  extent?: { x: [number, number]; z: [number, number] };
 }
 
 export interface SceneDef {
@@ -422,7 +424,12 @@ export function parseScene(file: string, text: string): SceneDef {
       upperBody: [...wf.upperBody],
       outward,
       color: wf.color ?? '#2f7fb8',
+      extent: wf.extent,
     };
+    for (const axis of ['x', 'z'] as const) {
+      const r = wf.extent?.[axis];
+      if (r && !(r[0] < r[1])) fail(`lo must be below hi, got [${r[0]}, ${r[1]}]`, 'water', 'extent', axis);
+    }
   }
   const tf = doc.touchdown;
   const touchdown = tf && {

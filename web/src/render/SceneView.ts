@@ -1,26 +1,25 @@
-// The 3D view: the character's segments built from the character file's shapes, the scene's
+// The 3D view: the character drawn over its rigid links (render/Figure.ts), the scene's
 // statics, scenery and water, sky and sun, and a camera that follows one body at the scene's offset
 // while the user orbits it. Poses are interpolated between the last two frames from the worker
 // with preallocated scratch objects: nothing is allocated per rendered frame.
 import {
-  ACESFilmicToneMapping, ArrowHelper, BackSide, BoxGeometry, BufferGeometry, CapsuleGeometry, CatmullRomCurve3, Color, DirectionalLight, DoubleSide,
+  ACESFilmicToneMapping, ArrowHelper, BackSide, Bone, BoxGeometry, BufferGeometry, CatmullRomCurve3, Color, DirectionalLight, DoubleSide,
   Float32BufferAttribute, Fog, FogExp2, HemisphereLight, Mesh, MeshStandardMaterial, PCFShadowMap, PerspectiveCamera,
-  LineBasicMaterial, LineSegments, PlaneGeometry, Quaternion, Scene, ShaderMaterial, SphereGeometry, SRGBColorSpace, TubeGeometry, Vector3, WebGLRenderer,
+  LineBasicMaterial, LineSegments, PlaneGeometry, Scene, ShaderMaterial, SphereGeometry, SRGBColorSpace, TubeGeometry, Vector3, WebGLRenderer,
   type Material,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { SceneBundle } from '../model/bundle';
-import type { BodyDef } from '../model/character';
 import type { HeightGrid } from '../model/scene';
 import type { EdgeTrack } from '../analysis/edgeTracks';
-import { FRAME_FLOATS_PER_BODY } from '../sim/abi';
+import { Figure } from './Figure';
+import { WaterSplash } from './WaterSplash';
+import type { Splash } from '../analysis/waterSplash';
 
 export class WebGLUnavailableError extends Error {
   override name = 'WebGLUnavailableError';
 }
 
-const SKIN = '#e2b08c';
-const SUIT = '#d6453d';
 const SKY_TOP = '#5f9fd6';
 const SKY_HORIZON = '#dbe8f2';
 /** A pipe's coping (the lip of each wall). */
@@ -31,10 +30,7 @@ const TRACK = '#7d93ad';
 const TRACK_LIFT = 0.012;
 
 /** Segments dressed in the swimsuit colour; the rest is skin. */
-const SUIT_BODIES = /pelvis|torso|trunk|chest|abdomen|hips/i;
 /** Equipment (a ski, a board: a body with a sidecut, or made of a "... base") in its own colour. */
-const EQUIPMENT = '#263a5e';
-const isEquipment = (b: { sidecut?: number; material?: string }) => b.sidecut !== undefined || /\bbase\b/.test(b.material ?? '');
 
 export interface ScreenPoint {
   x: number;
@@ -52,10 +48,10 @@ export class SceneView {
   readonly scene = new Scene();
   readonly camera = new PerspectiveCamera(40, 1, 0.05, 2000);
   readonly controls: OrbitControls;
-  /** One mesh per character body, in body order. */
-  segments: Mesh[] = [];
+  /** The drawn character; its bones are the bodies, in body order. */
+  private figure: Figure | null = null;
   /** The ghost: the take before the last optimization, translucent, beside the character. */
-  ghostSegments: Mesh[] = [];
+  private ghost: Figure | null = null;
   private ghostMaterial = new MeshStandardMaterial({
     color: '#9fd0ff', roughness: 0.4, metalness: 0, transparent: true, opacity: 0.38, depthWrite: false,
     emissive: new Color('#2a5f8f'), emissiveIntensity: 0.35,
@@ -96,8 +92,6 @@ export class SceneView {
   // Scratch objects for interpolation and following.
   private readonly p0 = new Vector3();
   private readonly p1 = new Vector3();
-  private readonly q0 = new Quaternion();
-  private readonly q1 = new Quaternion();
   private readonly target = new Vector3();
   private readonly delta = new Vector3();
   private readonly projected = new Vector3();
@@ -106,6 +100,7 @@ export class SceneView {
   private chase = 0;
   /** The stabilizer's force (the paper's Figure 9), drawn from its body while it acts; the body's
    *  segment index, -1 for none. */
+  private readonly splash = new WaterSplash();
   private readonly forceArrow = new ArrowHelper(new Vector3(1, 0, 0), new Vector3(), 1, '#ff6a3d', 0.18, 0.1);
   private forceBody = -1;
   private readonly force = new Vector3();
@@ -159,7 +154,7 @@ export class SceneView {
     this.scene.add(this.sun, this.sun.target, this.hemi);
 
     this.sky = makeSky();
-    this.scene.add(this.sky);
+    this.scene.add(this.sky, this.splash.object);
     this.scene.fog = this.airFog;
     this.scene.background = this.airBackground;
 
@@ -194,16 +189,14 @@ export class SceneView {
         (o.material as Material).dispose();
       }
     }
-    for (const m of this.segments) {
-      this.scene.remove(m);
-      m.geometry.dispose();
-    }
-    for (const m of this.ghostSegments) {
-      this.scene.remove(m);
-      m.geometry.dispose();
+    for (const f of [this.figure, this.ghost]) {
+      if (!f) continue;
+      this.scene.remove(...f.objects);
+      f.dispose();
     }
     this.world = [];
     this.setTracks([]);
+    this.setSplash(null);
     const { scene, character } = bundle;
 
     for (const s of scene.statics) {
@@ -256,15 +249,17 @@ export class SceneView {
     if (scene.water) {
       const w = scene.water;
       this.surfaceY = w.surfaceY;
+      // A pool's rectangle, or out to the horizon.
+      const [x0, x1] = w.extent?.x ?? [-400, 400], [z0, z1] = w.extent?.z ?? [-400, 400];
       const surface = new Mesh(
-        new PlaneGeometry(800, 800),
+        new PlaneGeometry(x1 - x0, z1 - z0),
         new MeshStandardMaterial({
           color: w.color, roughness: 0.12, metalness: 0.05, transparent: true, opacity: 0.62, side: DoubleSide,
           depthWrite: false, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
         }),
       );
       surface.rotation.x = -Math.PI / 2;
-      surface.position.y = w.surfaceY;
+      surface.position.set((x0 + x1) / 2, w.surfaceY, (z0 + z1) / 2);
       surface.name = 'water';
       surface.renderOrder = 2;
       this.add(surface);
@@ -272,30 +267,12 @@ export class SceneView {
       this.waterBackground.set(w.color).multiplyScalar(0.45);
     }
 
-    const skin = new MeshStandardMaterial({ color: SKIN, roughness: 0.55, metalness: 0 });
-    const suit = new MeshStandardMaterial({ color: SUIT, roughness: 0.45, metalness: 0.02 });
-    const gear = new MeshStandardMaterial({ color: EQUIPMENT, roughness: 0.35, metalness: 0.1 });
-    this.segments = character.bodies.map((b) => {
-      const mesh = new Mesh(segmentGeometry(b), isEquipment(b) ? gear : SUIT_BODIES.test(b.name) ? suit : skin);
-      mesh.name = `segment:${b.name}`;
-      mesh.userData.segment = b.name;
-      mesh.castShadow = true;
-      mesh.receiveShadow = true;
-      mesh.position.set(...b.com);
-      mesh.quaternion.set(...b.quaternion);
-      this.scene.add(mesh);
-      return mesh;
-    });
-
-    this.ghostSegments = character.bodies.map((b) => {
-      const mesh = new Mesh(segmentGeometry(b), this.ghostMaterial);
-      mesh.name = `ghost:${b.name}`;
-      mesh.userData.ghost = b.name;
-      mesh.renderOrder = 3;
-      mesh.visible = false;
-      this.scene.add(mesh);
-      return mesh;
-    });
+    this.figure = new Figure(character, 'segment');
+    this.scene.add(...this.figure.objects);
+    this.ghost = new Figure(character, 'ghost', this.ghostMaterial);
+    this.ghost.skin.renderOrder = 3;
+    this.ghost.visible = false;
+    this.scene.add(...this.ghost.objects);
     this.ghostShown = false;
 
     this.followIndex = Math.max(0, character.bodies.findIndex((b) => b.name === scene.camera.follow));
@@ -343,8 +320,15 @@ export class SceneView {
     this.markDirty();
   }
 
-  /** Draws the tracks laid down by simulated time t (a binary search; nothing allocated). */
-  showTracksUntil(t: number): void {
+  /** The take's entry into the water, drawn as a splash from its time on (null: none). */
+  setSplash(splash: Splash | null): void {
+    this.splash.set(splash);
+    this.markDirty();
+  }
+
+  /** Draws the take's marks as they are at simulated time t: the tracks laid down by then, the splash. */
+  showMarksAt(t: number): void {
+    if (this.splash.showAt(t)) this.markDirty();
     const times = this.trackTimes;
     let lo = 0, hi = times.length;
     while (lo < hi) {
@@ -364,44 +348,27 @@ export class SceneView {
     this.scene.add(mesh);
   }
 
-  /** Poses the segments between two frames: alpha 0 shows `prev`, 1 shows `curr`. */
+  /** One object per character body, in body order: the figure's bones, posed from the frames. */
+  get segments(): readonly Bone[] {
+    return this.figure?.bones ?? [];
+  }
+
+  /** Poses the character between two frames: alpha 0 shows `prev`, 1 shows `curr`. */
   setPoses(prev: Float32Array, curr: Float32Array, alpha: number): void {
-    const n = Math.min(this.segments.length, Math.floor(curr.length / FRAME_FLOATS_PER_BODY));
-    const a = alpha < 0 ? 0 : alpha > 1 ? 1 : alpha;
-    for (let i = 0; i < n; i++) {
-      const o = i * FRAME_FLOATS_PER_BODY;
-      const m = this.segments[i];
-      this.p0.fromArray(prev, o);
-      this.p1.fromArray(curr, o);
-      m.position.lerpVectors(this.p0, this.p1, a);
-      this.q0.fromArray(prev, o + 3);
-      this.q1.fromArray(curr, o + 3);
-      m.quaternion.slerpQuaternions(this.q0, this.q1, a);
-    }
+    this.figure?.pose(prev, curr, alpha);
     this.dirty = true;
   }
 
   /** Poses the ghost like setPoses, shifted by ghostOffset. */
   setGhostPoses(prev: Float32Array, curr: Float32Array, alpha: number): void {
-    const n = Math.min(this.ghostSegments.length, Math.floor(curr.length / FRAME_FLOATS_PER_BODY));
-    const a = alpha < 0 ? 0 : alpha > 1 ? 1 : alpha;
-    for (let i = 0; i < n; i++) {
-      const o = i * FRAME_FLOATS_PER_BODY;
-      const m = this.ghostSegments[i];
-      this.p0.fromArray(prev, o);
-      this.p1.fromArray(curr, o);
-      m.position.lerpVectors(this.p0, this.p1, a).add(this.ghostOffset);
-      this.q0.fromArray(prev, o + 3);
-      this.q1.fromArray(curr, o + 3);
-      m.quaternion.slerpQuaternions(this.q0, this.q1, a);
-    }
+    this.ghost?.pose(prev, curr, alpha, this.ghostOffset);
     this.dirty = true;
   }
 
   setGhostVisible(visible: boolean): void {
     if (visible === this.ghostShown) return;
     this.ghostShown = visible;
-    for (const m of this.ghostSegments) m.visible = visible;
+    if (this.ghost) this.ghost.visible = visible;
     this.dirty = true;
   }
 
@@ -411,8 +378,8 @@ export class SceneView {
 
   /** Where a ghost body's centre appears (see project). */
   projectGhost(bodyIndex: number): ScreenPoint {
-    const m = this.ghostSegments[bodyIndex];
-    if (!m || !m.visible) return { x: NaN, y: NaN, visible: false };
+    const m = this.ghost?.bones[bodyIndex];
+    if (!m || !this.ghostShown) return { x: NaN, y: NaN, visible: false };
     const v = this.projected.copy(m.position).project(this.camera);
     const rect = this.canvas.getBoundingClientRect();
     return { x: ((v.x + 1) / 2) * rect.width, y: ((1 - v.y) / 2) * rect.height, visible: v.z > -1 && v.z < 1 && Math.abs(v.x) <= 1 && Math.abs(v.y) <= 1 };
@@ -565,13 +532,6 @@ export class SceneView {
     this.controls.dispose();
     this.renderer.dispose();
   }
-}
-
-function segmentGeometry(b: BodyDef): BufferGeometry {
-  const s = b.shape;
-  if (s.type === 'capsule') return new CapsuleGeometry(s.radius, s.length, 6, 18);
-  if (s.type === 'box') return new BoxGeometry(...s.size);
-  return new SphereGeometry(s.radius, 28, 18);
 }
 
 function makeSky(): Mesh {

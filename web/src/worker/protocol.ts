@@ -20,6 +20,7 @@ import type { Motion, MotionEvent } from '../model/motion';
 import type { HudItem, Verdict } from '../sports/sport';
 import type { EntryMetrics } from '../sim/SimCore';
 import type { EdgeTrack } from '../analysis/edgeTracks';
+import type { Splash } from '../analysis/waterSplash';
 
 export const PROTOCOL_VERSION = 2;
 
@@ -168,6 +169,8 @@ export interface TakeMsg {
   ghostSteps: number;
   /** The tracks edged bodies (a board) left in the snow (analysis/edgeTracks.ts). */
   tracks: EdgeTrack[];
+  /** Where and how the take entered the water (analysis/waterSplash.ts); null: it did not. */
+  splash: Splash | null;
   /** The take's control track in the file form (model/controlTrack.ts); absent without channels. */
   controls?: Record<string, number[]>;
   /** The take runs to its end (false for a driven take, simulated as the playhead goes). */

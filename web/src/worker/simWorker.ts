@@ -9,6 +9,7 @@
 // Invariant: the core is at the take's last simulated step (core.stepCount === take.length); the
 // playhead is at or before it. Poses before the end come from the take's recorded frames.
 import { edgeTracks } from '../analysis/edgeTracks';
+import { waterSplash } from '../analysis/waterSplash';
 import { loadSceneBundle, type ModelReader } from '../model/bundle';
 import { ModelError } from '../model/check';
 import { checkMotionActions, controlTrackOf, type Motion, type MotionEvent } from '../model/motion';
@@ -213,6 +214,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
       op: 'take', rev, events: copyEvents(take.eventList), steps: take.length, stateHash: r.stateHash,
       blownUp: r.blownUp, error: r.error, metrics: core.entryMetrics(), verdict: judge(),
       resumedFrom: r.resumedFrom, wallMs, ghostSteps: ghost ? ghostSteps : 0, tracks: edgeTracks(core.bundle, take.record()),
+      splash: waterSplash(core.bundle, take.record()),
       controls: controlsJson(), complete: take.finished,
     });
   };

@@ -2,7 +2,7 @@
 // between them in the zero pose, equipment (a ski) welded on with fixed joints, the balance
 // controller, self-collision and grips. Angles are degrees, everything else SI.
 import { Type, type Static } from '@sinclair/typebox';
-import { Description, header, NamePair, Positive, Range, Strict, Text, Vector2, Vector3 } from './common';
+import { Color, Description, header, NamePair, Positive, Range, Strict, Text, Vector2, Vector3 } from './common';
 
 export const CHARACTER_FORMAT = 'airtime-character';
 
@@ -15,6 +15,17 @@ export const Shape = Type.Union([
   Strict({ type: Type.Literal('box'), size: Vector3({ description: 'Full side lengths (m) along X, Y, Z.' }, Positive()) }),
   Strict({ type: Type.Literal('sphere'), radius: Positive('m') }),
 ], { description: 'The collision shape, centred on the centre of mass.' });
+
+export const Look = Strict({
+  part: Type.Optional(Type.Union(['trunk', 'hips', 'head', 'limb', 'hand', 'foot', 'equipment'].map((p) => Type.Literal(p))
+    , { description: 'The drawn form over the shape: "trunk" broad at the shoulders, "hips" rounded, "head" with a neck down to its joint and a nose to its front (+Z), "limb" tapering from its parent joint to the next, "hand" a limb with a hand at its far end, "foot" heel to toe with a flat sole, "equipment" drawn rigid, as its shape (default: "limb").' })),
+  color: Color('What covers it: skin, a suit, a sleeve.'),
+  panel: Type.Optional(Strict({
+    color: Color('The panel\'s colour.'),
+    toward: Vector3({ description: 'A unit direction in the body frame (x lateral, y along, z forward).' }),
+    from: Range(-1, 1, 'The panel covers the surface whose outward direction has a cosine above this with `toward`.'),
+  }, { description: 'A patch in a second colour: hair on the back of a head, a stripe down one side of a suit, so that left and right differ and a twist reads.' })),
+}, { description: 'How the body is drawn. Nothing here changes the physics.' });
 
 export const Body = Strict({
   name: Text(200, { description: 'Unique among the bodies; joints, grips and scenes refer to it.' }),
@@ -29,6 +40,7 @@ export const Body = Strict({
   }, { description: 'Water and air drag coefficients.' })),
   material: Type.Optional(Text(40, { description: 'What it is made of, for the scene\'s contact materials ("ski base", "clothing"); at most 8 per character.' })),
   sidecut: Type.Optional(Positive('m: the radius of a board\'s or ski\'s edge arc; on edge, with a contact material\'s edge model, it carves a turn of radius sidecut × cos(edge angle).')),
+  look: Type.Optional(Look),
   rotation: Type.Optional(Strict({
     axis: Vector3({ description: 'A unit axis (zero-pose frame).' }),
     degrees: Range(-180, 180, 'The angle about it, by the right-hand rule.'),
@@ -114,5 +126,6 @@ export const CharacterFile = Strict({
 
 export type CharacterFile = Static<typeof CharacterFile>;
 export type BodyFile = Static<typeof Body>;
+export type LookFile = Static<typeof Look>;
 export type JointFile = Static<typeof Joint>;
 export type DofFile = Static<typeof Dof>;

@@ -166,6 +166,10 @@ export const Water = Strict({
   upperBody: Type.Array(Text(200), { minItems: 1, description: 'Bodies that must all be under water to close the entry cost\'s window.' }),
   outward: Vector3({ description: 'Horizontal unit vector from the shore toward open water.' }),
   color: Type.Optional(Color('Drawn colour (default "#2f7fb8").')),
+  extent: Type.Optional(Strict({
+    x: Vector2({ description: '[lo, hi] m, lo < hi.' }),
+    z: Vector2({ description: '[lo, hi] m, lo < hi.' }),
+  }, { description: 'Where the surface is drawn: a pool\'s rectangle (default: out to the horizon). Only the eye sees it; the water\'s forces have no edges.' })),
 }, { description: 'Buoyancy and drag below surfaceY; the entry cost integrates bodyAxis\'s angle from head-down vertical.' });
 
 export const Air = Strict({
