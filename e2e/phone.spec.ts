@@ -60,10 +60,16 @@ test('at 390x844 with touch nothing clips sideways, every control is reachable a
   // The palette's buttons are wide enough to aim at (fewer columns than the desktop's four).
   const cols = Number(await page.locator('.palette-svg').getAttribute('data-columns'));
   expect(cols).toBeLessThan(4);
-  const face = (await page.locator('.pbutton[data-action="stand-forward"] .pbutton-face').boundingBox())!;
-  expect(face.width).toBeGreaterThanOrEqual(100);
+  // Every text on the page is 12 px or more (Lighthouse's legible-text audit), the palette's too.
+  const small = await page.evaluate(() => [...document.querySelectorAll('body *')]
+    .filter((e) => [...e.childNodes].some((n) => n.nodeType === Node.TEXT_NODE && n.textContent!.trim()) && (e as HTMLElement).offsetParent !== null || e instanceof SVGTextElement)
+    .filter((e) => e.getClientRects().length > 0 && parseFloat(getComputedStyle(e).fontSize) < 12)
+    .map((e) => `${e.tagName}.${e.getAttribute('class')}: ${getComputedStyle(e).fontSize} "${e.textContent!.trim().slice(0, 20)}"`));
+  expect(small).toEqual([]);
   // Taps: a palette press records an event; Play plays.
   await page.locator('.pbutton[data-action="stand-forward"]').scrollIntoViewIfNeeded();
+  const face = (await page.locator('.pbutton[data-action="stand-forward"] .pbutton-face').boundingBox())!;
+  expect(face.width).toBeGreaterThanOrEqual(100);
   await page.touchscreen.tap(face.x + face.width * 0.5, face.y + face.height * 0.5);
   await expect.poll(async () => (await info(page)).events.length).toBe(1);
   await page.locator('#btn-play').scrollIntoViewIfNeeded();

@@ -22,7 +22,8 @@ describe('test hook', () => {
   it('reads the state as it is now', () => {
     const state = new AppState();
     const frames = { time: 0, received: 0 };
-    const t = testInfo({ state, frames, pool: { size: 2 }, view: view() });
+    const v = view();
+    const t = testInfo({ state, frames, pool: { size: 2 }, view: () => v });
     expect([t.ready, t.playing, t.takeHash, t.busy, t.mode]).toEqual([false, false, null, true, 'normal']);
     state.ready = true;
     state.playing = true;
@@ -37,7 +38,7 @@ describe('test hook', () => {
   it('is read-only: changing what it returns changes nothing in the app', () => {
     const state = new AppState();
     state.edits.load(TAKE);
-    const t = testInfo({ state, frames: { time: 0, received: 0 }, pool: { size: 1 }, view: null });
+    const t = testInfo({ state, frames: { time: 0, received: 0 }, pool: { size: 1 }, view: () => null });
     t.events[1].t = 9;
     t.events.pop();
     expect(state.events).toEqual(TAKE);
@@ -47,7 +48,8 @@ describe('test hook', () => {
   });
 
   it('projects a body to page coordinates, the ghost\'s too; unknown bodies or no view give null', () => {
-    const t = testInfo({ state: new AppState(), frames: { time: 0, received: 0 }, pool: { size: 1 }, view: view() });
+    const shown = view();
+    const t = testInfo({ state: new AppState(), frames: { time: 0, received: 0 }, pool: { size: 1 }, view: () => shown });
     expect(t.project('torso')).toEqual({ x: 110, y: 70, visible: true });
     expect(t.projectGhost('torso')).toEqual({ x: 113, y: 75, visible: false });
     expect(t.project('tail')).toBeNull();
@@ -55,7 +57,7 @@ describe('test hook', () => {
     expect(t.bodyPosition('tail')).toBeNull();
     expect(t.camera).toEqual({ view: 'front', following: false, position: [4, 5, 6] });
     expect([t.segmentCount, t.framesRendered, t.ghostVisible, t.segmentNames(), t.sceneObjectNames]).toEqual([2, 7, true, ['pelvis', 'torso'], ['segment:pelvis', 'ground', 'segment:torso']]);
-    const none = testInfo({ state: new AppState(), frames: { time: 0, received: 0 }, pool: { size: 1 }, view: null });
+    const none = testInfo({ state: new AppState(), frames: { time: 0, received: 0 }, pool: { size: 1 }, view: () => null });
     expect([none.project('torso'), none.segmentCount, none.framesRendered, none.ghostVisible, none.sceneObjectNames]).toEqual([null, 0, 0, false, []]);
   });
 });

@@ -15,7 +15,8 @@ import { loadIndex, loadSceneBundle, type ModelIndex } from '../model/bundle';
 import { parseMotion, type Motion, type MotionEvent } from '../model/motion';
 import { fetchReader } from '../model/readers';
 import { sportById } from '../sports';
-import { CAMERA_VIEWS, SceneView, WebGLUnavailableError, type CameraView } from '../render/SceneView';
+import { CAMERA_VIEWS, WebGLUnavailableError, type CameraView } from '../render/cameraViews';
+import type { SceneView } from '../render/SceneView';
 import { Gallery } from '../ui/Gallery';
 import { Palette } from '../ui/Palette';
 import { Timeline } from '../ui/Timeline';
@@ -78,14 +79,6 @@ export class App {
       onWorkerError: (msg) => this.showError(`The simulation worker failed: ${msg}`, true),
     });
     this.frames = new FrameInterpolator(this.client);
-    try {
-      this.view = new SceneView(el.viewport, (lost) => {
-        this.page.viewMessage(lost ? 'The 3D view lost its WebGL context. It will come back when the browser restores it; the simulation keeps running.' : null);
-      });
-    } catch (err) {
-      const why = err instanceof WebGLUnavailableError ? err.message : String(err);
-      this.page.viewMessage(`3D view unavailable: WebGL could not start (${why}). The simulation, palette and timeline still work.`);
-    }
     this.palette = new Palette(el.palette, (a, x, y, shift) => this.editing.press(a, x, y, shift), () => this.page.say('Wait for the simulation to be ready.'));
     this.timeline = new Timeline(el.timeline, { select: (i) => this.editing.select(i, true), move: (i, t) => this.editing.move(i, t), scrub: (t, done) => this.transport.scrub(t, done) });
     this.gallery = new Gallery(el.gallery, (i) => {
@@ -113,12 +106,15 @@ export class App {
 
   async start(): Promise<void> {
     this.page.say('Loading models…');
+    // three.js and the view are a chunk of their own: fetched and started while the models load.
+    const viewReady = this.startView();
     try {
       this.index = await loadIndex(fetchReader(this.modelsBase));
     } catch (err) {
       this.showError(`Could not load the model index: ${errText(err)}`, false);
       return;
     }
+    await viewReady;
     this.el.scenes.replaceChildren(...this.index.scenes.map((s) => option(s.id, `${s.name} (${s.sport})`)));
     this.el.motions.replaceChildren(option('', 'New take (empty)'),
       ...this.index.motions.map((mo, i) => option(String(i), mo.code ? `${mo.code} — ${mo.name}` : mo.name)));
@@ -131,6 +127,20 @@ export class App {
     if (open.fromLink) dropFragment();
     this.state.restoredNote = open.note ?? null;
     await this.loadScene(open.motion?.scene ?? this.index.scenes[0].id, open.motion, open.source, false, -1);
+  }
+
+  /** Loads the 3D view's chunk and starts it; without WebGL, says so and leaves the view out. */
+  private async startView(): Promise<void> {
+    try {
+      const { SceneView } = await import('../render/SceneView');
+      await nextTask(); // the chunk's evaluation and WebGL's start are separate tasks
+      this.view = new SceneView(this.el.viewport, (lost) => {
+        this.page.viewMessage(lost ? 'The 3D view lost its WebGL context. It will come back when the browser restores it; the simulation keeps running.' : null);
+      });
+    } catch (err) {
+      const why = err instanceof WebGLUnavailableError ? err.message : errText(err);
+      this.page.viewMessage(`3D view unavailable: WebGL could not start (${why}). The simulation, palette and timeline still work.`);
+    }
   }
 
   private async loadScene(sceneId: string, motion?: Motion, source?: string, autoplay = false, preset = -1): Promise<void> {
@@ -156,6 +166,7 @@ export class App {
         if (this.el.keys) renderLegend(this.el.keys, this.shortcuts);
         // A ride's run is its recorded sticks: no timing optimization (TimingOptimizer.run says why).
         this.el.optimizeSection.hidden = !!this.ride;
+        await nextTask(); // the palette is drawn before the scene's meshes are built
         this.view?.build(bundle);
         this.el.sceneName.textContent = bundle.scene.name;
         this.el.scenes.value = bundle.scene.id;
@@ -420,6 +431,11 @@ export class App {
   }
 
   testInfo(): TestInfo {
-    return testInfo({ state: this.state, frames: this.frames, pool: this.pool, view: this.view });
+    return testInfo({ state: this.state, frames: this.frames, pool: this.pool, view: () => this.view });
   }
+}
+
+/** Lets the browser paint and handle input before going on (one long start-up task made several). */
+function nextTask(): Promise<void> {
+  return new Promise((resolve) => setTimeout(resolve, 0));
 }

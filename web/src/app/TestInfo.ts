@@ -73,12 +73,14 @@ export interface TestSources {
   state: AppState;
   frames: { readonly time: number; readonly received: number };
   pool: { readonly size: number };
-  view: InspectableView | null;
+  /** The 3D view once it has started (null before, or without WebGL). */
+  view: () => InspectableView | null;
 }
 
 /** The read-only hook (window.__airtime): live getters over the app's state, copies of lists. */
-export function testInfo({ state: s, frames, pool, view: v }: TestSources): TestInfo {
+export function testInfo({ state: s, frames, pool, view }: TestSources): TestInfo {
   const proj = (ghost: boolean, name: string) => {
+    const v = view();
     const i = v ? v.segments.findIndex((seg) => seg.userData.segment === name) : -1;
     if (!v || i < 0) return null;
     const p = ghost ? v.projectGhost(i) : v.project(i);
@@ -94,9 +96,9 @@ export function testInfo({ state: s, frames, pool, view: v }: TestSources): Test
     get takeCost() { return s.takeCost; },
     get verdictCode() { return s.verdict?.code ?? null; },
     get takeSteps() { return s.takeSteps; },
-    get framesRendered() { return v?.framesRendered ?? 0; },
+    get framesRendered() { return view()?.framesRendered ?? 0; },
     get framesReceived() { return frames.received; },
-    get segmentCount() { return v ? v.scene.children.filter((c) => c.userData.segment !== undefined).length : 0; },
+    get segmentCount() { const v = view(); return v ? v.scene.children.filter((c) => c.userData.segment !== undefined).length : 0; },
     get playing() { return s.playing; },
     get speed() { return s.clock.speed; },
     get metrics() { return s.metrics ? { ...s.metrics } : null; },
@@ -107,27 +109,28 @@ export function testInfo({ state: s, frames, pool, view: v }: TestSources): Test
     get optimizing() { return s.modes.optimizing; },
     get mode() { return s.modes.mode; },
     get ghostSteps() { return s.ghostSteps; },
-    get ghostVisible() { return v?.ghostVisible ?? false; },
+    get ghostVisible() { return view()?.ghostVisible ?? false; },
     get selected() { return s.selected; },
     get poolSize() { return pool.size; },
     get busy() { return s.takeHash === null && s.modes.retime === null; },
-    segmentNames: () => v?.segments.map((seg) => String(seg.userData.segment)) ?? [],
-    get sceneObjectNames() { return v ? v.scene.children.map((c) => c.name) : []; },
+    segmentNames: () => view()?.segments.map((seg) => String(seg.userData.segment)) ?? [],
+    get sceneObjectNames() { const v = view(); return v ? v.scene.children.map((c) => c.name) : []; },
     get splash() {
-      const o = v?.scene.children.find((c) => c.name === 'splash');
+      const o = view()?.scene.children.find((c) => c.name === 'splash');
       return { shown: o?.visible === true, drops: Number(o?.visible ? o.userData.drops ?? 0 : 0), time: typeof o?.userData.time === 'number' ? o.userData.time : null };
     },
-    get trackSegments() { return Number(v?.scene.children.find((c) => c.name === 'tracks')?.userData.segments ?? 0); },
-    get trackSegmentsShown() { return Number(v?.scene.children.find((c) => c.name === 'tracks')?.userData.shown ?? 0); },
+    get trackSegments() { return Number(view()?.scene.children.find((c) => c.name === 'tracks')?.userData.segments ?? 0); },
+    get trackSegmentsShown() { return Number(view()?.scene.children.find((c) => c.name === 'tracks')?.userData.shown ?? 0); },
     project: (name: string) => proj(false, name),
     projectGhost: (name: string) => proj(true, name),
     get camera() {
+      const v = view();
       if (!v) return null;
       const p = v.camera.position;
       return { view: v.view, following: v.following, position: [p.x, p.y, p.z] as [number, number, number] };
     },
     bodyPosition: (name: string) => {
-      const seg = v?.segments.find((g) => g.userData.segment === name);
+      const seg = view()?.segments.find((g) => g.userData.segment === name);
       return seg ? [seg.position.x, seg.position.y, seg.position.z] as [number, number, number] : null;
     },
   });

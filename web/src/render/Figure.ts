@@ -6,7 +6,7 @@
 // stays rigid. Nothing here touches the physics: the bones are where the frames put the bodies.
 import {
   Bone, BoxGeometry, BufferGeometry, CapsuleGeometry, Color, Float32BufferAttribute, LatheGeometry, Matrix4, Mesh, MeshStandardMaterial,
-  Quaternion, Skeleton, SkinnedMesh, SphereGeometry, Uint16BufferAttribute, Vector2, Vector3, type Material, type Object3D,
+  Quaternion, Skeleton, SkinnedMesh, SphereGeometry, Uint16BufferAttribute, Uint32BufferAttribute, Vector2, Vector3, type Material, type Object3D,
 } from 'three';
 import type { BodyDef, CharacterDef } from '../model/character';
 import type { LookFile } from '../model/schema/character';
@@ -35,7 +35,6 @@ export function figureGeometry(character: CharacterDef): BufferGeometry {
   const bodies = character.bodies;
   const bind = bodies.map((b) => new Matrix4().compose(new Vector3(...b.com), new Quaternion(...b.quaternion), new Vector3(1, 1, 1)));
   const skinned = bodies.map((b) => partOf(b) !== 'equipment');
-  const positions: number[] = [], normals: number[] = [], colors: number[] = [], skinIndex: number[] = [], skinWeight: number[] = [], index: number[] = [];
   // The joints that blend: both bodies drawn in the skin.
   const blends = character.joints.flatMap((j) => {
     const a = character.bodyIndex(j.parent), c = character.bodyIndex(j.child);
@@ -43,57 +42,73 @@ export function figureGeometry(character: CharacterDef): BufferGeometry {
     const reach = Math.min(thickness(bodies[a]), thickness(bodies[c]));
     return [{ a, c, anchor: new Vector3(...j.anchor), axial: Math.min(0.06, Math.max(0.03, 0.8 * reach)), lateral: 2.5 * reach }];
   });
-  const p = new Vector3(), n = new Vector3(), toward = new Vector3(), dir = new Vector3(), rel = new Vector3();
+  const parts = bodies.map((b, i) => (skinned[i] ? localPart(b, character, bind[i]).geometry : null));
+  const vertexCount = parts.reduce((n, g) => n + (g?.getAttribute('position').count ?? 0), 0);
+  const indexCount = parts.reduce((n, g) => n + (g ? (g.getIndex()?.count ?? g.getAttribute('position').count) : 0), 0);
+  const positions = new Float32Array(3 * vertexCount), normals = new Float32Array(3 * vertexCount), colors = new Float32Array(3 * vertexCount);
+  const skinIndex = new Uint16Array(INFLUENCES * vertexCount), skinWeight = new Float32Array(INFLUENCES * vertexCount);
+  const index = new Uint32Array(indexCount);
+  const p = new Vector3(), n = new Vector3(), toward = new Vector3(), rel = new Vector3();
   const color = new Color(), panelColor = new Color();
-  bodies.forEach((b, bi) => {
-    if (!skinned[bi]) return;
-    const { geometry } = localPart(b, character, bind[bi]);
+  // Scratch for one vertex's influences (its own body first), at most one per joint it meets.
+  const bone = new Int32Array(blends.length + 1), weight = new Float64Array(blends.length + 1);
+  let base = 0, at = 0;
+  parts.forEach((geometry, bi) => {
+    if (!geometry) return;
     const pos = geometry.getAttribute('position'), nor = geometry.getAttribute('normal');
-    const base = positions.length / 3;
+    const b = bodies[bi];
     color.set(b.look?.color ?? DEFAULT_COLOR);
     const panel = b.look?.panel;
     if (panel) {
       panelColor.set(panel.color);
       toward.set(...panel.toward).normalize();
     }
-    const mine = blends.filter((j) => j.a === bi || j.c === bi);
+    const com = new Vector3(...b.com);
+    const mine = blends.filter((j) => j.a === bi || j.c === bi).map((j) => ({ ...j, other: j.a === bi ? j.c : j.a, into: com.clone().sub(j.anchor).normalize() }));
     for (let v = 0; v < pos.count; v++) {
+      const o = base + v;
       n.fromBufferAttribute(nor, v);
       const c = panel && n.dot(toward) > panel.from ? panelColor : color;
-      colors.push(c.r, c.g, c.b);
+      colors[3 * o] = c.r; colors[3 * o + 1] = c.g; colors[3 * o + 2] = c.b;
       p.fromBufferAttribute(pos, v).applyMatrix4(bind[bi]);
-      positions.push(p.x, p.y, p.z);
+      positions[3 * o] = p.x; positions[3 * o + 1] = p.y; positions[3 * o + 2] = p.z;
       n.transformDirection(bind[bi]);
-      normals.push(n.x, n.y, n.z);
+      normals[3 * o] = n.x; normals[3 * o + 1] = n.y; normals[3 * o + 2] = n.z;
       // Linear blend near each joint the body meets: half and half at the anchor, falling to none a
       // blend length into the body, and to none away from the joint's axis line.
-      const influence: [number, number][] = [];
+      let count = 1, others = 0;
       for (const j of mine) {
-        const other = j.a === bi ? j.c : j.a;
-        dir.set(...bodies[bi].com).sub(j.anchor).normalize();
         rel.subVectors(p, j.anchor);
-        const s = rel.dot(dir);
-        const lateral = rel.addScaledVector(dir, -s).length();
+        const s = rel.dot(j.into);
+        const lateral = rel.addScaledVector(j.into, -s).length();
         const w = 0.5 * (1 - smoothstep(-j.axial, j.axial, s)) * (1 - smoothstep(0.5 * j.lateral, j.lateral, lateral));
-        if (w > 1e-4) influence.push([other, w]);
+        if (w <= 1e-4) continue;
+        bone[count] = j.other;
+        weight[count++] = w;
+        others += w;
       }
-      influence.sort((x, y) => y[1] - x[1]);
-      influence.length = Math.min(influence.length, INFLUENCES - 1);
-      let others = influence.reduce((sum, [, w]) => sum + w, 0);
-      if (others > 1 - OWN_SHARE) {
-        const k = (1 - OWN_SHARE) / others;
-        for (const e of influence) e[1] *= k;
-        others = 1 - OWN_SHARE;
+      // The strongest INFLUENCES - 1 others (an insertion sort of a handful), then the body's own share.
+      for (let i = 2; i < count; i++)
+        for (let k = i; k > 1 && weight[k] > weight[k - 1]; k--) {
+          const w = weight[k]; weight[k] = weight[k - 1]; weight[k - 1] = w;
+          const q = bone[k]; bone[k] = bone[k - 1]; bone[k - 1] = q;
+        }
+      if (count > INFLUENCES) {
+        for (let k = INFLUENCES; k < count; k++) others -= weight[k];
+        count = INFLUENCES;
       }
-      const row: [number, number][] = [[bi, 1 - others], ...influence];
-      for (let k = 0; k < INFLUENCES; k++) {
-        skinIndex.push(row[k]?.[0] ?? 0);
-        skinWeight.push(row[k]?.[1] ?? 0);
+      const scale = others > 1 - OWN_SHARE ? (1 - OWN_SHARE) / others : 1;
+      bone[0] = bi;
+      weight[0] = 1 - others * scale;
+      for (let i = 0; i < INFLUENCES; i++) {
+        skinIndex[INFLUENCES * o + i] = i < count ? bone[i] : 0;
+        skinWeight[INFLUENCES * o + i] = i >= count ? 0 : i === 0 ? weight[0] : weight[i] * scale;
       }
     }
     const idx = geometry.getIndex();
-    if (idx) for (let i = 0; i < idx.count; i++) index.push(base + idx.getX(i));
-    else for (let i = 0; i < pos.count; i++) index.push(base + i);
+    if (idx) for (let i = 0; i < idx.count; i++) index[at++] = base + idx.getX(i);
+    else for (let i = 0; i < pos.count; i++) index[at++] = base + i;
+    base += pos.count;
     geometry.dispose();
   });
   const g = new BufferGeometry();
@@ -102,7 +117,7 @@ export function figureGeometry(character: CharacterDef): BufferGeometry {
   g.setAttribute('color', new Float32BufferAttribute(colors, 3));
   g.setAttribute('skinIndex', new Uint16BufferAttribute(skinIndex, 4));
   g.setAttribute('skinWeight', new Float32BufferAttribute(skinWeight, 4));
-  g.setIndex(index);
+  g.setIndex(new Uint32BufferAttribute(index, 1));
   return g;
 }
 
@@ -261,7 +276,8 @@ function merge(parts: BufferGeometry[]): BufferGeometry {
 /**
  * A drawn character: a bone per body (named `<tag>:<body>`, with `userData[tag]` the body's name) that
  * pose() places from the frames, the skinned surface over them, and equipment as rigid meshes carried
- * by their bones. `material` overrides the file's colours (the ghost).
+ * by their bones. `material` overrides the file's colours (the ghost); `geometry` is another figure's
+ * of the same character, shared (it stays that figure's to dispose).
  */
 export class Figure {
   readonly bones: Bone[];
@@ -272,7 +288,7 @@ export class Figure {
   private readonly q0 = new Quaternion();
   private readonly q1 = new Quaternion();
 
-  constructor(character: CharacterDef, tag: 'segment' | 'ghost', material?: Material) {
+  constructor(character: CharacterDef, tag: 'segment' | 'ghost', { material, geometry }: { material?: Material; geometry?: BufferGeometry } = {}) {
     this.bones = character.bodies.map((b) => {
       const bone = new Bone();
       bone.name = `${tag}:${b.name}`;
@@ -283,7 +299,8 @@ export class Figure {
       return bone;
     });
     const skinMaterial = material ?? new MeshStandardMaterial({ vertexColors: true, roughness: 0.5, metalness: 0 });
-    this.skin = new SkinnedMesh(figureGeometry(character), skinMaterial);
+    this.skin = new SkinnedMesh(geometry ?? figureGeometry(character), skinMaterial);
+    this.ownsGeometry = !geometry;
     this.skin.name = `${tag}:figure`;
     // The bind pose is the zero pose in world coordinates: the mesh sits at the origin.
     this.skin.bind(new Skeleton(this.bones), new Matrix4());
@@ -303,6 +320,7 @@ export class Figure {
   }
 
   private readonly ownsMaterial: boolean;
+  private readonly ownsGeometry: boolean;
 
   /** Everything to add to (or remove from) the scene: the bones, then the skin. */
   get objects(): Object3D[] {
@@ -332,7 +350,7 @@ export class Figure {
   }
 
   dispose(): void {
-    this.skin.geometry.dispose();
+    if (this.ownsGeometry) this.skin.geometry.dispose();
     this.skin.skeleton.dispose();
     if (this.ownsMaterial) (this.skin.material as Material).dispose();
     for (const m of this.rigid) {

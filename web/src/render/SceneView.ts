@@ -12,13 +12,11 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { SceneBundle } from '../model/bundle';
 import type { HeightGrid } from '../model/scene';
 import type { EdgeTrack } from '../analysis/edgeTracks';
+import { WebGLUnavailableError, type CameraView } from './cameraViews';
 import { Figure } from './Figure';
 import { WaterSplash } from './WaterSplash';
 import type { Splash } from '../analysis/waterSplash';
 
-export class WebGLUnavailableError extends Error {
-  override name = 'WebGLUnavailableError';
-}
 
 const SKY_TOP = '#5f9fd6';
 const SKY_HORIZON = '#dbe8f2';
@@ -28,6 +26,8 @@ const COPING = '#1d3f8f';
 const TRACK = '#7d93ad';
 /** Tracks sit this far above the surface, out of its depth fight. */
 const TRACK_LIFT = 0.012;
+/** The longest the first draw of a scene waits for its shaders to compile in the background. */
+const COMPILE_WAIT_MS = 4000;
 
 /** Segments dressed in the swimsuit colour; the rest is skin. */
 /** Equipment (a ski, a board: a body with a sidecut, or made of a "... base") in its own colour. */
@@ -40,8 +40,6 @@ export interface ScreenPoint {
 }
 
 /** The camera presets (SceneView.setView). */
-export type CameraView = 'default' | 'side' | 'front' | 'top';
-export const CAMERA_VIEWS: readonly CameraView[] = ['default', 'side', 'front', 'top'];
 
 export class SceneView {
   readonly renderer: WebGLRenderer;
@@ -101,6 +99,11 @@ export class SceneView {
   /** The stabilizer's force (the paper's Figure 9), drawn from its body while it acts; the body's
    *  segment index, -1 for none. */
   private readonly splash = new WaterSplash();
+  /** Scenes built so far, and whether the last one's shaders are still compiling (build). */
+  private builds = 0;
+  private compiling = true; // nothing to draw before the first build
+  /** Whether the scene built last has had poses yet. */
+  private posed = false;
   private readonly forceArrow = new ArrowHelper(new Vector3(1, 0, 0), new Vector3(), 1, '#ff6a3d', 0.18, 0.1);
   private forceBody = -1;
   private readonly force = new Vector3();
@@ -189,7 +192,7 @@ export class SceneView {
         (o.material as Material).dispose();
       }
     }
-    for (const f of [this.figure, this.ghost]) {
+    for (const f of [this.ghost, this.figure]) {
       if (!f) continue;
       this.scene.remove(...f.objects);
       f.dispose();
@@ -269,7 +272,7 @@ export class SceneView {
 
     this.figure = new Figure(character, 'segment');
     this.scene.add(...this.figure.objects);
-    this.ghost = new Figure(character, 'ghost', this.ghostMaterial);
+    this.ghost = new Figure(character, 'ghost', { material: this.ghostMaterial, geometry: this.figure.skin.geometry });
     this.ghost.skin.renderOrder = 3;
     this.ghost.visible = false;
     this.scene.add(...this.ghost.objects);
@@ -290,7 +293,19 @@ export class SceneView {
     this.camera.fov = scene.camera.fov;
     this.camera.updateProjectionMatrix();
     this.placed = false;
+    this.posed = false;
     this.markDirty();
+    const build = ++this.builds;
+    this.compiling = true;
+    // Compile the scene's shaders in the background where the browser can (KHR_parallel_shader_compile),
+    // and draw once they are ready, or after COMPILE_WAIT_MS whatever happens. Without the extension
+    // (software GL) the first draw waits for them; splitting that wait into a task per shader was
+    // measured and made Lighthouse's blocking time longer (each piece still far over 50 ms).
+    void Promise.race([this.renderer.compileAsync(this.scene, this.camera), new Promise((r) => setTimeout(r, COMPILE_WAIT_MS))]).then(() => {
+      if (build !== this.builds) return;
+      this.compiling = false;
+      this.markDirty();
+    });
   }
 
   /** The take's tracks, drawn as segments just above the snow (up to the playhead: showTracksUntil). */
@@ -356,6 +371,10 @@ export class SceneView {
   /** Poses the character between two frames: alpha 0 shows `prev`, 1 shows `curr`. */
   setPoses(prev: Float32Array, curr: Float32Array, alpha: number): void {
     this.figure?.pose(prev, curr, alpha);
+    // The first poses of a scene put the camera in place at once: it does not glide there from the
+    // zero pose (drawing every frame on the way).
+    if (!this.posed) this.placed = false;
+    this.posed = true;
     this.dirty = true;
   }
 
@@ -501,7 +520,7 @@ export class SceneView {
       this.sun.position.set(this.target.x + 6, this.target.y + 12, this.target.z + 4);
     }
     if (this.controls.update()) this.dirty = true;
-    if (!this.dirty) return false;
+    if (!this.dirty || this.compiling) return false;
     this.dirty = false;
     const under = this.camera.position.y < this.surfaceY;
     this.scene.fog = under ? this.waterFog : this.airFog;

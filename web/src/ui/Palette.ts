@@ -15,13 +15,28 @@ import type { ActionDef, PaletteDef } from '../model/palette';
 import { axisUnits } from './axisUnits';
 import { actionColor, svg, svgText, wrapText } from './svg';
 
-const BW = 124; // button width, SVG units (about CSS px at the panel's usual width)
-const BH = 100;
 const GAP = 8;
-const LEFT_STRIP = 15; // room for the y-parameter label
-const BOTTOM_STRIP = 15; // room for the x-parameter label
 /** The narrowest a button is drawn (CSS px): a narrow panel (a phone) gets fewer columns. */
 const MIN_BUTTON_PX = 110;
+/** A panel narrower than this (CSS px: a phone) draws two columns of roomy buttons. */
+const ROOMY_BELOW_PX = 460;
+
+/**
+ * A button's drawing, in SVG units (about CSS px at the panel's usual width): its size, the strips
+ * for the axis labels, and per text its font size (px), characters per line and line height.
+ */
+interface Layout {
+  bw: number;
+  bh: number;
+  left: number;
+  bottom: number;
+  label: { size: number; chars: number; line: number };
+  note: { size: number; chars: number; line: number };
+  axis: { size: number; xChars: number; yChars: number };
+}
+const COMPACT: Layout = { bw: 124, bh: 100, left: 15, bottom: 15, label: { size: 11.5, chars: 14, line: 14 }, note: { size: 9.5, chars: 21, line: 11 }, axis: { size: 8.5, xChars: 24, yChars: 20 } };
+/** Two columns on a phone, every text 12 px or more (as Lighthouse's legible-text audit asks). */
+const ROOMY: Layout = { bw: 176, bh: 132, left: 18, bottom: 18, label: { size: 13, chars: 18, line: 16 }, note: { size: 12, chars: 22, line: 14 }, axis: { size: 12, xChars: 23, yChars: 19 } };
 
 export type PressHandler = (action: string, x: number, y: number, shift: boolean) => void;
 
@@ -45,6 +60,7 @@ export class Palette {
   private enabled = true;
   private palette?: PaletteDef;
   private columns = 0;
+  private layout: Layout = COMPACT;
   private selection: { event: MotionEvent | undefined; armed: boolean } = { event: undefined, armed: false };
 
   constructor(
@@ -59,7 +75,7 @@ export class Palette {
     this.readout.setAttribute('aria-live', 'off');
     host.appendChild(this.readout);
     new ResizeObserver(() => {
-      if (this.palette && this.columnsFor(this.palette) !== this.columns) this.build(this.palette);
+      if (this.palette && (this.columnsFor(this.palette) !== this.columns || this.layoutFor() !== this.layout)) this.build(this.palette);
     }).observe(host);
 
     this.cross = svg('g', { class: 'crosshair', 'pointer-events': 'none' });
@@ -71,11 +87,17 @@ export class Palette {
     this.hoverV = svg('line', {}, this.hover);
   }
 
+  private layoutFor(): Layout {
+    const width = this.host.clientWidth;
+    return width && width < ROOMY_BELOW_PX ? ROOMY : COMPACT;
+  }
+
   /** The palette file's columns, fewer where the panel is too narrow for them (at least 2). */
   private columnsFor(palette: PaletteDef): number {
     const most = Math.max(1, Math.min(palette.columns, palette.actions.length));
     const width = this.host.clientWidth;
     if (!width) return most;
+    if (width < ROOMY_BELOW_PX) return Math.min(2, most);
     return Math.max(Math.min(2, most), Math.min(most, Math.floor((width + GAP) / (MIN_BUTTON_PX + GAP))));
   }
 
@@ -85,6 +107,8 @@ export class Palette {
     this.palette = palette;
     const cols = this.columnsFor(palette);
     this.columns = cols;
+    const L = this.layout = this.layoutFor();
+    const { bw: BW, bh: BH, left: LEFT_STRIP, bottom: BOTTOM_STRIP } = L;
     const rows = Math.ceil(palette.actions.length / cols);
     const width = cols * BW + (cols - 1) * GAP;
     const height = rows * BH + (rows - 1) * GAP;
@@ -107,16 +131,17 @@ export class Palette {
       }
       // The action's colour (its markers on the timeline have it too) as a stripe on the top edge.
       svg('rect', { class: 'pbutton-swatch', x: 8, y: 0, width: BW - 16, height: 2.5, rx: 1.25, fill: actionColor(i) }, g);
-      const label = wrapText(action.label, 14, 2);
-      label.forEach((line, k) => svgText(line, { class: 'pbutton-label', x: LEFT_STRIP + 4, y: 19 + k * 14 }, g));
-      const noteTop = 19 + label.length * 14 + 1;
-      wrapText(action.note, 21, 3).forEach((line, k) =>
-        svgText(line, { class: 'pbutton-note', x: LEFT_STRIP + 4, y: noteTop + k * 11 }, g));
+      const top = 5 + L.label.line;
+      const label = wrapText(action.label, L.label.chars, 2);
+      label.forEach((line, k) => svgText(line, { class: 'pbutton-label', 'font-size': L.label.size, x: LEFT_STRIP + 4, y: top + k * L.label.line }, g));
+      const noteTop = top + label.length * L.label.line + 1;
+      wrapText(action.note, L.note.chars, 3).forEach((line, k) =>
+        svgText(line, { class: 'pbutton-note', 'font-size': L.note.size, x: LEFT_STRIP + 4, y: noteTop + k * L.note.line }, g));
       // x-parameter along the bottom edge, y-parameter up the left edge.
-      svgText(axisText(action.x, 24), { class: 'pbutton-axis', x: LEFT_STRIP + (BW - LEFT_STRIP) / 2, y: BH - 5, 'text-anchor': 'middle' }, g);
-      svgText(axisText(action.y, 20), {
-        class: 'pbutton-axis', x: 0, y: 0, 'text-anchor': 'middle',
-        transform: `translate(10 ${(BH - BOTTOM_STRIP) / 2 + 4}) rotate(-90)`,
+      svgText(axisText(action.x, L.axis.xChars), { class: 'pbutton-axis', 'font-size': L.axis.size, x: LEFT_STRIP + (BW - LEFT_STRIP) / 2, y: BH - 5, 'text-anchor': 'middle' }, g);
+      svgText(axisText(action.y, L.axis.yChars), {
+        class: 'pbutton-axis', 'font-size': L.axis.size, x: 0, y: 0, 'text-anchor': 'middle',
+        transform: `translate(${LEFT_STRIP - 5} ${(BH - BOTTOM_STRIP) / 2 + 4}) rotate(-90)`,
       }, g);
       svg('title', {}, g).textContent =
         `${action.label}${action.note ? ' — ' + action.note : ''}\nx (left → right): ${axisUnits(action.x)}\ny (bottom → top): ${axisUnits(action.y)}`;
@@ -177,7 +202,7 @@ export class Palette {
   }
 
   private ripple(g: SVGGElement, x: number, y: number): void {
-    const c = svg('circle', { class: 'press-ripple', cx: x * BW, cy: (1 - y) * BH, r: 3 }, g);
+    const c = svg('circle', { class: 'press-ripple', cx: x * this.layout.bw, cy: (1 - y) * this.layout.bh, r: 3 }, g);
     c.addEventListener('animationend', () => c.remove());
     setTimeout(() => c.remove(), 800);
   }
@@ -189,6 +214,7 @@ export class Palette {
 
   /** The guide lines and the (x, y) readout at a point of button `g`. */
   private showAim(g: SVGGElement, x: number, y: number): void {
+    const { bw: BW, bh: BH } = this.layout;
     const px = x * BW;
     const py = (1 - y) * BH;
     setLine(this.hoverH, 2, py, BW - 2, py);
@@ -210,6 +236,7 @@ export class Palette {
       this.cross.remove();
       return;
     }
+    const { bw: BW, bh: BH } = this.layout;
     const px = event.x * BW;
     const py = (1 - event.y) * BH;
     setLine(this.crossH, 1, py, BW - 1, py);
