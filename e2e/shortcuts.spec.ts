@@ -1,5 +1,6 @@
 // The key table on the real page: the legend is written from it, Space in a text field types
-// instead of playing, and Space after clicking a button still plays and pauses.
+// instead of playing, Space after clicking a button still plays and pauses, and a button reached
+// with Tab keeps Space.
 import { expect, test } from '@playwright/test';
 import { info, openApp, playPreset } from './helpers';
 
@@ -22,6 +23,18 @@ test('the legend lists the shortcuts; a text field keeps Space, a clicked button
   await page.waitForTimeout(300);
   expect((await info(page)).playing).toBe(false);
   expect(await page.evaluate(() => window.__airtime!.mode)).toBe('normal');
+});
+
+test('a button reached with Tab keeps Space and Enter: they press it, and do not play', async ({ page }) => {
+  await openApp(page);
+  await page.locator('#viewport').click({ position: { x: 5, y: 5 } });
+  // Tab through the toolbar to the Gallery button (the keyboard's focus, with its ring).
+  for (let i = 0; i < 40 && (await page.evaluate(() => document.activeElement?.id)) !== 'btn-gallery'; i++) await page.keyboard.press('Tab');
+  expect(await page.evaluate(() => document.activeElement?.matches(':focus-visible') && document.activeElement.id)).toBe('btn-gallery');
+  await page.keyboard.press('Space');
+  await expect(page.locator('#btn-gallery')).toHaveAttribute('aria-expanded', 'true');
+  await page.waitForTimeout(300);
+  expect((await info(page)).playing).toBe(false);
 });
 
 test('transport keys: Home, arrows a frame (Shift: 10), End, J back, K pause, L on; arrows aim inside a focused palette button', async ({ page }) => {
@@ -69,6 +82,15 @@ test('transport keys: Home, arrows a frame (Shift: 10), End, J back, K pause, L 
   await expect.poll(async () => (await info(page)).events.length).toBe(1);
   const e = (await info(page)).events[0];
   expect([e.action, e.x, e.y]).toEqual(['stand-forward', 0.75, 0.45]);
+  // The very corner of a button (x 0, y 1) is inside it: the press counts, with those values.
+  await page.locator('.pbutton[data-action="crouch-forward"]').focus();
+  for (let i = 0; i < 3; i++) await page.keyboard.press('Shift+ArrowLeft');
+  for (let i = 0; i < 3; i++) await page.keyboard.press('Shift+ArrowUp');
+  await expect(page.locator('.palette-readout')).toHaveText(/x 0\.00\s+y 1\.00/);
+  await page.keyboard.press('Enter');
+  await expect.poll(async () => (await info(page)).events.length).toBe(2);
+  const corner = (await info(page)).events.find((ev) => ev.action === 'crouch-forward')!;
+  expect([corner.x, corner.y]).toEqual([0, 1]);
 });
 
 test('help: ? opens the keys and the 30-second tour, Esc closes it and gives the focus back to its opener (the gallery too); Open by keyboard', async ({ page }) => {

@@ -50,9 +50,24 @@ describe('shortcuts', () => {
     expect(esc.prevented).toBe(false); // the field may close its own popup too
   });
 
-  it('a focused button or checkbox does not keep Space: after clicking Retime, Space places the next event', () => {
+  it('a button the pointer clicked does not keep Space: after clicking Retime, Space places the next event', () => {
+    const clicked = (tag: string, type?: string, role?: string) => ({ tagName: tag, type, matches: () => false, getAttribute: (n: string) => (n === 'role' ? role ?? null : null) });
+    expect(fire(key(' ', { target: clicked('BUTTON') }))).toEqual([['play', 0]]);
+    expect(fire(key(' ', { target: clicked('INPUT', 'checkbox') }))).toEqual([['play', 0]]);
     expect(fire(key(' ', { tag: 'BUTTON' }))).toEqual([['play', 0]]);
-    expect(fire(key(' ', { tag: 'INPUT', type: 'checkbox' }))).toEqual([['play', 0]]);
+  });
+
+  it('a button the keyboard focused keeps Space and Enter, which press it; other keys still work there', () => {
+    const tabbed = (tag: string, type?: string, role?: string) => ({ tagName: tag, type, matches: (s: string) => s === ':focus-visible', getAttribute: (n: string) => (n === 'role' ? role ?? null : null) });
+    for (const target of [tabbed('BUTTON'), tabbed('INPUT', 'checkbox'), tabbed('g', undefined, 'button')]) {
+      const space = key(' ', { target });
+      expect(fire(space)).toEqual([]);
+      expect(space.prevented).toBe(false);
+      expect(fire(key('Enter', { target }))).toEqual([]);
+      expect(fire(key('j', { target }))).toEqual([['shuttle', 0]]);
+    }
+    // Not a button: a focused timeline or view keeps nothing.
+    expect(fire(key(' ', { target: tabbed('DIV') }))).toEqual([['play', 0]]);
   });
 
   it('keys with another modifier, or chords that are not shortcuts, are left to the browser', () => {

@@ -5,9 +5,11 @@
 // Rules, in order:
 //   - Ctrl/Cmd chords (undo, redo) work anywhere but in a text field; any other chord does nothing;
 //   - Esc works everywhere, text fields too (it cancels, closes, deselects);
-//   - plain keys do nothing in a text field, a list or a text area, or with a modifier held.
-//     Buttons and checkboxes do not keep them: after clicking Retime or Play, Space must still
-//     place the next event or pause (the browser would otherwise click the focused button again).
+//   - plain keys do nothing in a text field, a list or a text area, or with a modifier held;
+//   - Space and Enter belong to a button (a checkbox, a palette button) that the keyboard focused
+//     (it shows its focus ring: :focus-visible), which they press. A button the pointer clicked
+//     does not keep them: after clicking Retime or Play, Space still places the next event or
+//     pauses (the browser would otherwise click that button again).
 
 export type Command =
   | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'loop' | 'view' | 'follow' | 'help' | 'copy' | 'paste' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
@@ -77,7 +79,7 @@ export interface KeyInput {
   metaKey: boolean;
   altKey: boolean;
   shiftKey: boolean;
-  target?: EventTarget | { tagName?: string; type?: string } | null;
+  target?: EventTarget | { tagName?: string; type?: string; matches?(selector: string): boolean; getAttribute?(name: string): string | null } | null;
   preventDefault(): void;
 }
 
@@ -95,6 +97,15 @@ export function isTextEntry(target: KeyInput['target']): boolean {
   const tag = t.tagName.toUpperCase();
   return tag === 'SELECT' || tag === 'TEXTAREA' ||
     (tag === 'INPUT' && !['checkbox', 'radio', 'button', 'file', 'range'].includes(t.type ?? 'text'));
+}
+
+/** A button, checkbox or palette button focused from the keyboard: Space and Enter press it. */
+export function isKeyboardFocusedButton(target: KeyInput['target']): boolean {
+  const t = target as { tagName?: string; type?: string; matches?(selector: string): boolean; getAttribute?(name: string): string | null } | null | undefined;
+  if (!t?.tagName || typeof t.matches !== 'function') return false;
+  const tag = t.tagName.toUpperCase();
+  const button = tag === 'BUTTON' || (tag === 'INPUT' && ['checkbox', 'radio', 'button'].includes(t.type ?? '')) || t.getAttribute?.('role') === 'button';
+  return button && t.matches(':focus-visible');
 }
 
 function find(ev: KeyInput, chord: boolean, table: readonly Shortcut[]): Hit | null {
@@ -120,6 +131,7 @@ export function commandFor(ev: KeyInput, table: readonly Shortcut[] = SHORTCUTS)
   const hit = find(ev, false, anywhere);
   if (hit) return hit;
   if (typing || mod || ev.altKey) return null;
+  if ((ev.key === ' ' || ev.key === 'Enter') && isKeyboardFocusedButton(ev.target)) return null;
   return find(ev, false, table);
 }
 
