@@ -1,5 +1,6 @@
 // Camera presets (issue 11, item 5): the camera bar and the V and F keys. Default is the scene's own
-// camera (the side view for a dive); Front comes round a quarter turn; Top looks down from above;
+// camera (for a dive: from the side, holding the whole arc from the platform to the water); Side is
+// the scene's offset from the diver; Front comes round a quarter turn; Top looks down from above;
 // with Follow off the camera stays put while the diver moves; Reset puts it back at its view's place.
 import { expect, test, type Page } from '@playwright/test';
 import { choosePreset, info, openApp } from './helpers';
@@ -14,14 +15,15 @@ async function offset(page: Page): Promise<number[]> {
   return [c[0] - p[0], c[1] - p[1], c[2] - p[2]];
 }
 
-test('camera presets: default (side), front, top, follow off and reset, from the bar and the keys', async ({ page }) => {
+test('camera presets: side, front, top, follow off and reset, from the bar and the keys', async ({ page }) => {
   await openApp(page);
-  const side = await offset(page);
   expect((await camera(page)).view).toBe('default');
+  await page.locator('#camera-bar [data-view="side"]').click();
+  const side = await offset(page);
   const d = Math.hypot(...side);
   await page.locator('#camera-bar [data-view="front"]').click();
   await expect(page.locator('#camera-bar [data-view="front"]')).toHaveAttribute('aria-pressed', 'true');
-  await expect(page.locator('#camera-bar [data-view="default"]')).toHaveAttribute('aria-pressed', 'false');
+  await expect(page.locator('#camera-bar [data-view="side"]')).toHaveAttribute('aria-pressed', 'false');
   const front = await offset(page);
   expect((await camera(page)).view).toBe('front');
   // A quarter turn about world up: the same distance and height, the horizontal part at right angles.
@@ -47,4 +49,26 @@ test('camera presets: default (side), front, top, follow off and reset, from the
   const back = await offset(page);
   for (let i = 0; i < 3; i++) expect(back[i]).toBeCloseTo(top[i], 1);
   expect(await page.evaluate(() => window.__airtime!.lastError)).toBeNull();
+});
+
+test('the default view holds the whole dive: the camera barely moves while the diver crosses the frame', async ({ page }) => {
+  test.setTimeout(120_000);
+  await openApp(page);
+  expect((await camera(page)).view).toBe('default');
+  await choosePreset(page);
+  const seen: { cam: number[]; visible: boolean; y: number }[] = [];
+  await expect.poll(async () => {
+    const c = (await camera(page)).position;
+    const p = await page.evaluate(() => window.__airtime!.project('pelvis'));
+    seen.push({ cam: c, visible: p?.visible ?? false, y: (await pelvis(page))[1] });
+    return (await info(page)).playing === false && (await info(page)).time > 2;
+  }, { timeout: 60_000, intervals: [150] }).toBe(true);
+  // The diver went from the platform (5 m up) into the water, in view all the way...
+  expect(Math.max(...seen.map((s) => s.y))).toBeGreaterThan(4.5);
+  expect(Math.min(...seen.map((s) => s.y))).toBeLessThan(0);
+  expect(seen.filter((s) => !s.visible)).toEqual([]);
+  // ...while the camera moved a quarter of the way with it, not the whole 5 m (the scene does not swing).
+  const ys = seen.map((s) => s.cam[1]);
+  const fall = Math.max(...seen.map((s) => s.y)) - Math.min(...seen.map((s) => s.y));
+  expect(Math.max(...ys) - Math.min(...ys)).toBeLessThan(0.4 * fall);
 });

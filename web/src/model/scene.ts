@@ -125,7 +125,7 @@ export interface SceneDef {
   touchdown?: TouchdownDef;
   /** Air drag on every segment (see the core's sim_set_air); none: no drag in the air. */
   air?: Required<Static<typeof Air>>;
-  camera: Required<Omit<Static<typeof Camera>, 'chase'>> & { chase?: number };
+  camera: Required<Omit<Static<typeof Camera>, 'chase' | 'frame'>> & { chase?: number; frame?: { center: [number, number, number]; radius: number; follow: number } };
 }
 
 const DEG = Math.PI / 180;
@@ -468,7 +468,10 @@ export function parseScene(file: string, text: string): SceneDef {
     stabilizer,
     runEnd,
     air,
-    camera: { follow: doc.camera.follow, offset: doc.camera.offset, fov: doc.camera.fov ?? 40, lag: doc.camera.lag ?? 0, chase: doc.camera.chase },
+    camera: {
+      follow: doc.camera.follow, offset: doc.camera.offset, fov: doc.camera.fov ?? 40, lag: doc.camera.lag ?? 0, chase: doc.camera.chase,
+      frame: doc.camera.frame && { center: doc.camera.frame.center, radius: doc.camera.frame.radius, follow: doc.camera.frame.follow ?? 0.25 },
+    },
   };
 }
 

@@ -108,6 +108,9 @@ export class SceneView {
   private forceBody = -1;
   private readonly force = new Vector3();
   private forceShown = false;
+  private readonly aim = new Vector3();
+  /** The scene camera's frame (SceneDef camera.frame), or null: the default view follows the body. */
+  private frame: { center: [number, number, number]; radius: number; follow: number } | null = null;
   private readonly chaseLast = new Vector3();
   private readonly chaseVelocity = new Vector3();
   private readonly chaseHeading = new Vector3(0, 0, 1);
@@ -281,6 +284,7 @@ export class SceneView {
     this.followIndex = Math.max(0, character.bodies.findIndex((b) => b.name === scene.camera.follow));
     this.sceneOffset.set(...scene.camera.offset);
     this.sceneChase = scene.camera.chase ?? 0;
+    this.frame = scene.camera.frame ?? null;
     this.lag = scene.camera.lag;
     this.setView(this.view);
     this.forceBody = scene.stabilizer?.kind === 'lean' ? character.bodies.findIndex((b) => b.name === scene.stabilizer!.body) : -1;
@@ -499,15 +503,24 @@ export class SceneView {
       // Not following: the camera and its orbit centre stay where they are.
     } else if (follow && this.chase > 0) this.chaseFollow(follow.position, dt);
     else if (follow) {
-      if (!this.placed || this.lag === 0) this.target.copy(follow.position);
+      // The scene's frame (default view): aim part of the way from its centre toward the body.
+      const framed = this.frame !== null && this.view === 'default';
+      const goal = framed ? this.aim.fromArray(this.frame!.center).lerp(follow.position, this.frame!.follow) : follow.position;
+      if (!this.placed || this.lag === 0) this.target.copy(goal);
       else {
         // Catch up with the body by 1 - e^(-dt/lag) of the way each frame (frame-rate independent),
         // and keep drawing until the camera has arrived.
-        this.target.lerp(follow.position, 1 - Math.exp(-dt / this.lag));
-        if (this.target.distanceToSquared(follow.position) > 1e-6) this.dirty = true;
+        this.target.lerp(goal, 1 - Math.exp(-dt / this.lag));
+        if (this.target.distanceToSquared(goal) > 1e-6) this.dirty = true;
       }
       if (!this.placed) {
         this.camera.position.copy(this.target).add(this.offset);
+        if (framed) {
+          // Far enough back along the offset to hold the frame's sphere in the narrower of the two fields of view.
+          const half = Math.min(this.camera.fov, 2 * Math.atan(Math.tan((this.camera.fov * Math.PI) / 360) * this.camera.aspect) * (180 / Math.PI)) / 2;
+          const distance = Math.max(this.offset.length(), this.frame!.radius / Math.sin((half * Math.PI) / 180));
+          this.camera.position.copy(this.target).addScaledVector(this.offset, distance / this.offset.length());
+        }
         this.controls.target.copy(this.target);
         this.placed = true;
       } else {
