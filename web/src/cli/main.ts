@@ -1,5 +1,5 @@
 // The `airtime` command: headless simulation of motion files on the same .wasm the page runs.
-//   airtime sim <motion.json | link> [--trajectory <out.json>]
+//   airtime sim <motion.json | link> [--trajectory <out.json>] [--csv <out.csv>] [--bvh <out.bvh>]
 //   airtime link <motion.json> [--base <url>]
 //   airtime optimize <motion.json> --event <i> [--range s] [--samples n] [--out <file>]
 //   airtime audit [motion.json ...]
@@ -13,7 +13,9 @@ import { motionFromLink, motionToLink } from '../model/link';
 import { parseMotion, serializeMotion, type Motion } from '../model/motion';
 import { nodeReader, MODELS_DIR } from '../model/nodeReader';
 import { loadModuleNode } from '../sim/loadModuleNode';
-import { runMotion, TRAJECTORY_DT, type RunResult } from '../sim/runMotion';
+import { runMotion, type RunResult } from '../sim/runMotion';
+import { bvh } from '../exports/bvh';
+import { trajectoryCsv, trajectoryDocument } from '../exports/trajectory';
 import { SimCore } from '../sim/SimCore';
 import { judgeRun, sportOf, timingCostOf } from '../sports';
 import { evaluateTiming, firstAffectedStep, pickBest, planTiming, DEFAULT_RANGE, DEFAULT_SAMPLES } from '../sim/optimizeTiming';
@@ -22,7 +24,9 @@ import { durationSteps } from '../sim/runMotion';
 import { checkMotionActions } from '../model/motion';
 
 const USAGE = `usage:
-  airtime sim <motion.json | link> [--trajectory <out.json>]   simulate a motion headlessly, print JSON
+  airtime sim <motion.json | link> [--trajectory <out.json>] [--csv <out.csv>] [--bvh <out.bvh>]
+                                                               simulate a motion headlessly, print JSON;
+                                                               write its trajectory (10 ms), as CSV, as BVH
   airtime link <motion.json> [--base <url>]                    print a share link holding the motion
   airtime optimize <motion.json> --event <index from 0> [--range <s>] [--samples <n>] [--out <file>]
                                                                search the best time for one event
@@ -100,30 +104,22 @@ function summary(result: RunResult, wallTime: number) {
   return out;
 }
 
-function trajectoryJson(bundle: SceneBundle, result: RunResult): string {
-  const { character, scene } = bundle;
-  const doc = {
-    format: 'airtime-trajectory',
-    version: 1,
-    dt: TRAJECTORY_DT,
-    gravity: [0, scene.physics.gravity, 0],
-    waterSurfaceY: scene.water ? scene.water.surfaceY : null,
-    bodies: character.bodies.map((b) => ({ name: b.name, mass: b.mass, inertia: [...b.inertia, 0, 0, 0] })),
-    frames: result.trajectory,
-  };
-  return JSON.stringify(doc);
-}
-
 async function cmdSim(args: string[]): Promise<number> {
-  const { positional, flags } = parseArgs(args, ['trajectory']);
+  const { positional, flags } = parseArgs(args, ['trajectory', 'csv', 'bvh']);
   if (positional.length !== 1) throw new UsageError('sim takes one motion file');
   const { motion, source } = await readMotionArg(positional[0]);
   const bundle = await loadSceneBundle(nodeReader, motion.scene);
-  const trajectoryOut = flags.get('trajectory');
+  const trajectoryOut = flags.get('trajectory'), csvOut = flags.get('csv'), bvhOut = flags.get('bvh');
+  const wantTrajectory = trajectoryOut !== undefined || csvOut !== undefined || bvhOut !== undefined;
   // A sport's judge reads the 10 ms trajectory, so runs of a judged sport always record it.
   const sport = sportOf(bundle);
-  const { result, wallTime } = await simulate(bundle, motion, source, trajectoryOut !== undefined || sport !== undefined);
-  if (trajectoryOut) await writeFile(trajectoryOut, trajectoryJson(bundle, result));
+  const { result, wallTime } = await simulate(bundle, motion, source, wantTrajectory || sport !== undefined);
+  if (wantTrajectory) {
+    const doc = trajectoryDocument(bundle, result);
+    if (trajectoryOut) await writeFile(trajectoryOut, JSON.stringify(doc));
+    if (csvOut) await writeFile(csvOut, trajectoryCsv(doc));
+    if (bvhOut) await writeFile(bvhOut, bvh(bundle.character, doc));
+  }
   const out = summary(result, wallTime);
   if (sport) {
     const verdict = judgeRun(bundle, result);
