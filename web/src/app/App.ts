@@ -17,6 +17,8 @@ import { fetchReader } from '../model/readers';
 import { sportById } from '../sports';
 import { CAMERA_VIEWS, WebGLUnavailableError, type CameraView } from '../render/cameraViews';
 import type { SceneView } from '../render/SceneView';
+import { TakeExports } from './Exports';
+import { VideoRecorder } from './VideoRecorder';
 import { Gallery } from '../ui/Gallery';
 import { Palette } from '../ui/Palette';
 import { Timeline } from '../ui/Timeline';
@@ -428,6 +430,41 @@ export class App {
       },
       showError: (message) => this.showError(message, false),
     }, this.page, this.autosave);
+    new TakeExports(this.page, this.pool, {
+      currentMotion: () => this.state.currentMotion(),
+      bundle: () => this.state.bundle ?? null,
+      modelsBase: this.modelsBase,
+      recordVideo: (speed, caption) => this.recordVideo(speed, caption),
+    });
+  }
+
+  /**
+   * The video export: plays the take from the start at `speed` with the view's camera as it is,
+   * recording each drawn frame (with the verdict as a caption), and gives the WebM once it ends.
+   */
+  private async recordVideo(speed: number, caption: boolean): Promise<Blob> {
+    const view = this.view, s = this.state;
+    if (!view) throw new Error('there is no 3D view to record (WebGL did not start)');
+    if (!s.ready || s.modes.retime || s.modes.optimizing) throw new Error('wait for the take (or finish retiming or optimizing)');
+    const v = s.verdict;
+    const recorder = new VideoRecorder(view.canvas, caption ? (v ? `${v.code}  ${v.name} · ${v.summary}` : s.currentMotion().name) : null);
+    const speedBefore = s.clock.speed;
+    this.transport.reset();
+    this.transport.setSpeed(speed);
+    view.afterRender = () => recorder.frame();
+    recorder.start();
+    this.transport.togglePlay();
+    try {
+      // Until the take has played to its end (or playing was stopped).
+      await new Promise<void>((resolve) => {
+        const check = () => (s.playing ? setTimeout(check, 100) : resolve());
+        setTimeout(check, 100);
+      });
+    } finally {
+      view.afterRender = null;
+      this.transport.setSpeed(speedBefore);
+    }
+    return recorder.stop();
   }
 
   testInfo(): TestInfo {

@@ -2,7 +2,8 @@
 // own wasm module. A run hands every worker the saved state at the earliest affected step and the
 // events, then deals out sample times one at a time as workers become free, so slow samples do not
 // hold up the rest. Cancelling terminates the workers (they are respawned for the next run).
-import type { MotionEvent } from '../model/motion';
+import type { Motion, MotionEvent } from '../model/motion';
+import type { TrajectoryDoc } from '../exports/trajectory';
 import type { FromPool, ToPool } from '../worker/protocol';
 
 export const MAX_POOL = 8;
@@ -114,5 +115,39 @@ export class OptimizerPool {
 
   cancel(): void {
     this.cancelRun?.();
+  }
+
+  /**
+   * A whole motion simulated on the first worker, as the CLI's `sim --trajectory` does: its
+   * trajectory document and final hash (the exports). Refused while an optimization runs.
+   */
+  trajectory(sceneId: string, modelsBase: string, motion: Motion): Promise<{ doc: TrajectoryDoc; stateHash: string }> {
+    if (this.cancelRun) return Promise.reject(new Error('the pool is optimizing; export when it has finished'));
+    if (this.workers.length === 0) this.workers.push(this.spawn());
+    const w = this.workers[0];
+    const run = ++this.runId;
+    return new Promise((resolve, reject) => {
+      const done = () => {
+        w.removeEventListener('message', onMsg);
+        w.removeEventListener('error', onErr);
+      };
+      const onMsg = (ev: MessageEvent<FromPool>) => {
+        const m = ev.data;
+        if (m.run !== run) return;
+        done();
+        if (m.op === 'trajectory') resolve({ doc: m.doc, stateHash: m.stateHash });
+        else if (m.op === 'error') reject(new Error(`the export worker failed: ${m.message}`));
+      };
+      const onErr = (ev: ErrorEvent) => {
+        ev.preventDefault();
+        done();
+        this.workers.splice(this.workers.indexOf(w), 1);
+        w.terminate();
+        reject(new Error(`the export worker failed: ${ev.message || 'it did not start'}`));
+      };
+      w.addEventListener('message', onMsg);
+      w.addEventListener('error', onErr);
+      w.postMessage({ op: 'trajectory', run, sceneId, modelsBase, motion } satisfies ToPool);
+    });
   }
 }

@@ -57,6 +57,8 @@ export class PageView {
     del: $<HTMLButtonElement>('btn-delete'), speed: $<HTMLSelectElement>('speed'), motions: $<HTMLSelectElement>('motion-select'), scenes: $<HTMLSelectElement>('scene-select'),
     galleryBtn: $<HTMLButtonElement>('btn-gallery'), gallery: $('gallery'),
     exportTake: $<HTMLButtonElement>('btn-export'), importTake: $<HTMLInputElement>('import-file'), open: $<HTMLButtonElement>('btn-open'),
+    exports: $<HTMLButtonElement>('btn-exports'), exportPanel: $('export-panel'), exportStatus: $('export-status'),
+    exportSpeed: $<HTMLSelectElement>('export-speed'), exportCaption: $<HTMLInputElement>('export-caption'),
     share: $<HTMLButtonElement>('btn-share'), sharePanel: $('share-panel'), shareLink: $<HTMLInputElement>('share-link'),
     shareCopy: $<HTMLButtonElement>('btn-share-copy'), shareStatus: $('share-status'),
     optSamples: $<HTMLInputElement>('opt-samples'), optRange: $<HTMLInputElement>('opt-range'),
@@ -138,10 +140,17 @@ export class PageView {
     this.el.galleryBtn.classList.toggle('active', show);
   }
 
-  /** Save and Share need events. */
+  /** Save, Export and Share need events. */
   showEventCount(n: number): void {
     this.el.exportTake.disabled = n === 0;
+    this.el.exports.disabled = n === 0;
     this.el.share.disabled = n === 0;
+  }
+
+  showExports(show: boolean): void {
+    if (!show && this.el.exportPanel.contains(document.activeElement)) this.el.exports.focus();
+    this.el.exportPanel.hidden = !show;
+    this.el.exports.setAttribute('aria-expanded', String(show));
   }
 
   /** The final hash and the judge's verdict (pending while the take is not simulated to its end,

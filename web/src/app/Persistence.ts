@@ -141,13 +141,18 @@ export function shareLink(motion: Motion, href: string): string {
 
 /** Saves `motion` as a download; returns the file name. */
 export function downloadMotion(motion: Motion): string {
-  const url = URL.createObjectURL(new Blob([serializeMotion(motion)], { type: 'application/json' }));
+  return downloadFile(motionFileName(motion.name), serializeMotion(motion), 'application/json');
+}
+
+/** Offers `data` as a download named `name`; returns the name. */
+export function downloadFile(name: string, data: BlobPart, type: string): string {
+  const url = URL.createObjectURL(data instanceof Blob ? data : new Blob([data], { type }));
   const a = document.createElement('a');
   a.href = url;
-  a.download = motionFileName(motion.name);
+  a.download = name;
   a.click();
   setTimeout(() => URL.revokeObjectURL(url), 1000);
-  return a.download;
+  return name;
 }
 
 /** The motion is now the page's own: the address no longer carries it (a reload keeps edits). */

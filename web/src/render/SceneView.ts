@@ -99,6 +99,8 @@ export class SceneView {
   /** The stabilizer's force (the paper's Figure 9), drawn from its body while it acts; the body's
    *  segment index, -1 for none. */
   private readonly splash = new WaterSplash();
+  /** Called right after each draw, while the canvas still holds the picture (the video export). */
+  afterRender: (() => void) | null = null;
   /** Scenes built so far, and whether the last one's shaders are still compiling (build). */
   private builds = 0;
   private compiling = true; // nothing to draw before the first build
@@ -542,6 +544,7 @@ export class SceneView {
     this.sky.position.copy(this.camera.position);
     this.placeForceArrow();
     this.renderer.render(this.scene, this.camera);
+    this.afterRender?.();
     this.framesRendered++;
     return true;
   }

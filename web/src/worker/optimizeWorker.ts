@@ -1,8 +1,9 @@
 // One worker of the timing-optimization pool (paper section 3.2): its own wasm module and scene,
 // given the saved state at the earliest affected step and the events once per run (`begin`), then
 // one sample time at a time (`sample`), each simulated from that state to the end of the scene's
-// cost window by sim/optimizeTiming.ts's evaluateTiming. Written against a minimal Endpoint, like
-// simWorker.ts, so it runs in a Worker or over a MessageChannel in Node.
+// cost window by sim/optimizeTiming.ts's evaluateTiming. Between runs it also simulates a whole
+// motion for the page's exports (`trajectory`), as the CLI's `sim --trajectory` does. Written
+// against a minimal Endpoint, like simWorker.ts, so it runs in a Worker or over a MessageChannel in Node.
 import { loadSceneBundle, type ModelReader, type SceneBundle } from '../model/bundle';
 import type { MotionEvent } from '../model/motion';
 import type { AirtimeModule } from '../sim/abi';
@@ -10,6 +11,8 @@ import { evaluateTiming } from '../sim/optimizeTiming';
 import { SimCore } from '../sim/SimCore';
 import type { Endpoint, FromPool, PoolBeginMsg, ToPool } from './protocol';
 import { timingCostOf } from '../sports';
+import { runMotion } from '../sim/runMotion';
+import { trajectoryDocument } from '../exports/trajectory';
 
 export interface PoolWorkerDeps {
   loadModule(onAbort: (what: unknown) => void): Promise<AirtimeModule>;
@@ -25,14 +28,19 @@ export function attachOptimizeWorker(endpoint: Endpoint, deps: PoolWorkerDeps): 
   let aborted: string | undefined;
   const post = (m: FromPool) => endpoint.postMessage(m, []);
 
-  const begin = async (msg: PoolBeginMsg) => {
+  const coreFor = async (modelsBase: string, sceneId: string): Promise<SimCore> => {
     if (!module) module = await deps.loadModule((what) => (aborted = String(what ?? 'abort')));
-    const key = `${msg.modelsBase}|${msg.sceneId}`;
+    const key = `${modelsBase}|${sceneId}`;
     if (!core || key !== bundleKey) {
-      const bundle: SceneBundle = await loadSceneBundle(deps.reader(msg.modelsBase), msg.sceneId);
+      const bundle: SceneBundle = await loadSceneBundle(deps.reader(modelsBase), sceneId);
       core = new SimCore(module, bundle);
       bundleKey = key;
     }
+    return core;
+  };
+
+  const begin = async (msg: PoolBeginMsg) => {
+    await coreFor(msg.modelsBase, msg.sceneId);
     run = msg;
     events = msg.events.map((e) => ({ ...e }));
     post({ op: 'ready', run: msg.run });
@@ -45,6 +53,12 @@ export function attachOptimizeWorker(endpoint: Endpoint, deps: PoolWorkerDeps): 
       try {
         if (aborted) throw new Error(`the simulation module stopped (${aborted})`);
         if (msg.op === 'begin') await begin(msg);
+        else if (msg.op === 'trajectory') {
+          const c = await coreFor(msg.modelsBase, msg.sceneId);
+          run = undefined; // the core's state is this run's now
+          const result = runMotion(c, msg.motion, { trajectory: true, source: 'the take' });
+          post({ op: 'trajectory', run: msg.run, doc: trajectoryDocument(c.bundle, result), stateHash: result.stateHash });
+        }
         else if (msg.op === 'sample') {
           if (!run || !core || run.run !== msg.run) return; // a sample of a cancelled run
           const [cost] = evaluateTiming(core, events, run.eventIndex, [msg.t], { step: run.startStep, bytes: run.bytes }, run.durationSteps, timingCostOf);

@@ -21,6 +21,7 @@ import type { HudItem, Verdict } from '../sports/sport';
 import type { EntryMetrics } from '../sim/SimCore';
 import type { EdgeTrack } from '../analysis/edgeTracks';
 import type { Splash } from '../analysis/waterSplash';
+import type { TrajectoryDoc } from '../exports/trajectory';
 
 export const PROTOCOL_VERSION = 2;
 
@@ -307,11 +308,21 @@ export interface PoolSampleMsg {
   t: number;
 }
 
-export type ToPool = PoolBeginMsg | PoolSampleMsg;
+/** Page -> pool worker: simulate a whole motion and send back its trajectory (for the exports). */
+export interface PoolTrajectoryMsg {
+  op: 'trajectory';
+  run: number;
+  sceneId: string;
+  modelsBase: string;
+  motion: Motion;
+}
+
+export type ToPool = PoolBeginMsg | PoolSampleMsg | PoolTrajectoryMsg;
 
 export type FromPool =
   | { op: 'ready'; run: number }
   | { op: 'cost'; run: number; index: number; cost: number | null }
+  | { op: 'trajectory'; run: number; doc: TrajectoryDoc; stateHash: string }
   | { op: 'error'; run: number; message: string };
 
 // ---------------------------------------------------------------- transport
