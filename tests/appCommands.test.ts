@@ -15,7 +15,7 @@ beforeAll(async () => {
 function loaded() {
   const h = harness(bundle);
   h.ready(TAKE);
-  h.worker({ op: 'take', rev: h.state.edits.revision, events: TAKE, steps: 2500, stateHash: 'aaaaaaaaaaaaaaaa', blownUp: false, metrics: { cost: 0.4, submerged: 2 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: 0, tracks: [], splash: null, complete: true });
+  h.worker({ op: 'take', rev: h.state.edits.revision, events: TAKE, steps: 2500, stateHash: 'aaaaaaaaaaaaaaaa', blownUp: false, metrics: { cost: 0.4, submerged: 2 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: 0, tracks: [], splash: null, overlay: null as never, complete: true });
   h.sim.sent = [];
   return h;
 }
@@ -215,7 +215,7 @@ describe('edit commands', () => {
     expect(h.display.lastSaid).toBe('Inserted “tuck” at 1.700 s (x 0.30, y 0.60); resimulating.');
     // The worker's take with the event inserted: it is selected, and one undo removes it.
     const withTuck = [...TAKE.slice(0, 3), ev(1.7, 'tuck', 0.3, 0.6), TAKE[3]];
-    h.worker({ op: 'take', rev: h.state.edits.revision, events: withTuck, steps: 2500, stateHash: 'cccccccccccccccc', blownUp: false, metrics: { cost: 1 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: 0, tracks: [], splash: null, complete: true });
+    h.worker({ op: 'take', rev: h.state.edits.revision, events: withTuck, steps: 2500, stateHash: 'cccccccccccccccc', blownUp: false, metrics: { cost: 1 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: 0, tracks: [], splash: null, overlay: null as never, complete: true });
     expect(h.state.events).toEqual(withTuck);
     expect(h.state.selected).toBe(3);
     h.editing.undo();

@@ -116,7 +116,7 @@ export function harness(bundle?: SceneBundle): Harness {
     ready: (events = TAKE, durationSteps = 2500) => router.route({ op: 'ready', protocol: 1, sceneId: 'platform-5m', bodyCount: 13, dt: DT, durationSteps, events }),
     resimulated: (stateHash = 'feedfacefeedface') => {
       const m = sim.last('setEvents')!;
-      router.route({ op: 'take', rev: m.rev, events: m.events, steps: 2500, stateHash, blownUp: false, metrics: { cost: 0.5, submerged: 2.1 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: m.ghost ? 2500 : 0, tracks: [], splash: null, complete: true });
+      router.route({ op: 'take', rev: m.rev, events: m.events, steps: 2500, stateHash, blownUp: false, metrics: { cost: 0.5, submerged: 2.1 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: m.ghost ? 2500 : 0, tracks: [], splash: null, overlay: null as never, complete: true });
     },
   };
   return h;

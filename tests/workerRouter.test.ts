@@ -42,7 +42,7 @@ describe('worker router', () => {
     h.editing.move(1, 0.45);
     const old = h.sim.last('setEvents')!;
     h.editing.move(1, 0.4);
-    h.worker({ op: 'take', rev: old.rev, events: old.events, steps: 2500, stateHash: '1111111111111111', blownUp: false, metrics: { cost: 1, submerged: 2 }, verdict, resumedFrom: 0, wallMs: 1, ghostSteps: 0, tracks: [], splash: null, complete: true });
+    h.worker({ op: 'take', rev: old.rev, events: old.events, steps: 2500, stateHash: '1111111111111111', blownUp: false, metrics: { cost: 1, submerged: 2 }, verdict, resumedFrom: 0, wallMs: 1, ghostSteps: 0, tracks: [], splash: null, overlay: null as never, complete: true });
     expect(h.state.takeHash).toBeNull();
     expect(h.state.events[1].t).toBe(0.4);
     h.resimulated('2222222222222222');
@@ -56,7 +56,7 @@ describe('worker router', () => {
     h.ready();
     h.editing.move(3, 1.7);
     const m = h.sim.last('setEvents')!;
-    h.worker({ op: 'take', rev: m.rev, events: m.events, steps: 900, stateHash: '3333333333333333', blownUp: true, error: 'NaN in the torso', metrics: { cost: 0 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: 0, tracks: [], splash: null, complete: true });
+    h.worker({ op: 'take', rev: m.rev, events: m.events, steps: 900, stateHash: '3333333333333333', blownUp: true, error: 'NaN in the torso', metrics: { cost: 0 }, verdict: null, resumedFrom: 0, wallMs: 1, ghostSteps: 0, tracks: [], splash: null, overlay: null as never, complete: true });
     expect(h.display.lastSaid).toBe('The edited take blows up at 1.800 s: NaN in the torso. Undo (Ctrl+Z) to go back.');
     expect(h.state.takeCost).toBeNull(); // no entry, no cost
   });

@@ -417,6 +417,13 @@ export class App {
     for (const b of el.cameraBar.querySelectorAll<HTMLButtonElement>('[data-view]')) b.addEventListener('click', () => this.setCameraView(b.dataset.view as CameraView));
     el.cameraFollow.addEventListener('click', () => this.setCameraFollow(!(this.view?.following ?? true)));
     el.cameraReset.addEventListener('click', () => this.view?.recenter());
+    // The physics overlays: each button a toggle.
+    const overlayButtons = [...el.overlayBar.querySelectorAll<HTMLButtonElement>('[data-overlay]')];
+    for (const b of overlayButtons) b.addEventListener('click', () => {
+      b.setAttribute('aria-pressed', String(b.getAttribute('aria-pressed') !== 'true'));
+      const on = (k: string) => overlayButtons.some((o) => o.dataset.overlay === k && o.getAttribute('aria-pressed') === 'true');
+      this.view?.setOverlayFlags({ com: on('com'), parabola: on('parabola'), momentum: on('momentum'), onion: on('onion') });
+    });
     el.help.addEventListener('click', () => this.showHelp(el.helpPanel.hidden !== false));
     this.page.onEventField = (fields) => this.editing.setFields(this.state.selected, fields);
     el.helpClose.addEventListener('click', () => this.showHelp(false));

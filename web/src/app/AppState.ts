@@ -4,6 +4,7 @@
 // is tested in Node against a recording Display (tests/appCommands.test.ts, tests/workerRouter.test.ts).
 import type { EdgeTrack } from '../analysis/edgeTracks';
 import type { Splash } from '../analysis/waterSplash';
+import type { OverlayTrack } from '../analysis/overlays';
 import type { SceneBundle } from '../model/bundle';
 import type { Motion, MotionEvent } from '../model/motion';
 import type { EntryMetrics } from '../sim/SimCore';
@@ -146,8 +147,8 @@ export interface Display {
   showLoop(): void;
   /** The take's recorded controls on the timeline (state.controls; none clears them). */
   showControls(): void;
-  /** The marks the take left: its tracks in the snow, its splash on the water. */
-  showMarks(tracks: EdgeTrack[], splash: Splash | null): void;
+  /** The marks the take left: its tracks in the snow, its splash on the water; and its physics overlays. */
+  showMarks(tracks: EdgeTrack[], splash: Splash | null, overlay: OverlayTrack | null): void;
   /** The sport's live readout (the gamepad mode's HUD); empty hides it. */
   showHud(items: readonly HudItem[]): void;
   /** The stabilizer's force as an arrow (null hides it). */

@@ -74,7 +74,7 @@ export class PageView {
     keys: document.querySelector<HTMLElement>('.panel-section.keys'),
     rideHud: $('ride-hud'),
     help: $<HTMLButtonElement>('btn-help'), helpPanel: $('help-panel'), helpClose: $<HTMLButtonElement>('help-close'), helpKeys: $('help-keys'),
-    cameraBar: $('camera-bar'), cameraFollow: $<HTMLButtonElement>('cam-follow'), cameraReset: $<HTMLButtonElement>('cam-reset'),
+    cameraBar: $('camera-bar'), overlayBar: $('overlay-bar'), cameraFollow: $<HTMLButtonElement>('cam-follow'), cameraReset: $<HTMLButtonElement>('cam-reset'),
   };
   /** The HUD's value nodes, by line: written in place every frame, rebuilt only when the lines change. */
   private hudValues: Text[] = [];

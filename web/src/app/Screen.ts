@@ -3,6 +3,7 @@
 import type { HudItem } from '../sports/sport';
 import type { EdgeTrack } from '../analysis/edgeTracks';
 import type { Splash } from '../analysis/waterSplash';
+import type { OverlayTrack } from '../analysis/overlays';
 import type { SceneView } from '../render/SceneView';
 import { sportOf } from '../sports';
 import type { Gallery } from '../ui/Gallery';
@@ -118,9 +119,10 @@ export class Screen implements Display {
     this.timeline.setControls(s.controls, s.bundle?.palette.channels ?? []);
   }
 
-  showMarks(tracks: EdgeTrack[], splash: Splash | null): void {
+  showMarks(tracks: EdgeTrack[], splash: Splash | null, overlay: OverlayTrack | null): void {
     this.view()?.setTracks(tracks);
     this.view()?.setSplash(splash);
+    this.view()?.setOverlayTrack(overlay);
   }
 
   clearCurve(): void {

@@ -43,6 +43,8 @@ export interface TestInfo {
   /** Line segments of the take's edge tracks, and how many are drawn (those laid down by the playhead). */
   /** The take's splash on the water: whether it is drawn now, its drops in the air, its time (null: none). */
   readonly splash: { shown: boolean; drops: number; time: number | null };
+  /** The physics overlays: which are on, and what they draw now. */
+  readonly overlays: { flags: object; comPoints: number; parabola: boolean; momentum: number; onions: number } | null;
   readonly trackSegments: number;
   readonly trackSegmentsShown: number;
   /** A body's on-screen centre in page CSS pixels (null without a 3D view). */
@@ -65,6 +67,7 @@ export interface InspectableView {
   projectGhost(i: number): { x: number; y: number; visible: boolean };
   readonly view: string;
   readonly following: boolean;
+  readonly overlayState?: { flags: { readonly [k: string]: boolean } | object; comPoints: number; parabola: boolean; momentum: number; onions: number };
   readonly camera: { position: { x: number; y: number; z: number } };
 }
 
@@ -115,6 +118,7 @@ export function testInfo({ state: s, frames, pool, view }: TestSources): TestInf
     get busy() { return s.takeHash === null && s.modes.retime === null; },
     segmentNames: () => view()?.segments.map((seg) => String(seg.userData.segment)) ?? [],
     get sceneObjectNames() { const v = view(); return v ? v.scene.children.map((c) => c.name) : []; },
+    get overlays() { return view()?.overlayState ?? null; },
     get splash() {
       const o = view()?.scene.children.find((c) => c.name === 'splash');
       return { shown: o?.visible === true, drops: Number(o?.visible ? o.userData.drops ?? 0 : 0), time: typeof o?.userData.time === 'number' ? o.userData.time : null };

@@ -288,7 +288,7 @@ export class Figure {
   private readonly q0 = new Quaternion();
   private readonly q1 = new Quaternion();
 
-  constructor(character: CharacterDef, tag: 'segment' | 'ghost', { material, geometry }: { material?: Material; geometry?: BufferGeometry } = {}) {
+  constructor(character: CharacterDef, tag: 'segment' | 'ghost' | 'onion', { material, geometry }: { material?: Material; geometry?: BufferGeometry } = {}) {
     this.bones = character.bodies.map((b) => {
       const bone = new Bone();
       bone.name = `${tag}:${b.name}`;

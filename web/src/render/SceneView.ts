@@ -10,11 +10,14 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { SceneBundle } from '../model/bundle';
+import type { CharacterDef } from '../model/character';
 import type { HeightGrid } from '../model/scene';
 import type { EdgeTrack } from '../analysis/edgeTracks';
 import { WebGLUnavailableError, type CameraView } from './cameraViews';
 import { Figure } from './Figure';
 import { WaterSplash } from './WaterSplash';
+import { NO_OVERLAYS, PhysicsOverlays, type OverlayFlags } from './PhysicsOverlays';
+import type { OverlayTrack } from '../analysis/overlays';
 import type { Splash } from '../analysis/waterSplash';
 
 
@@ -28,6 +31,8 @@ const TRACK = '#7d93ad';
 const TRACK_LIFT = 0.012;
 /** The longest the first draw of a scene waits for its shaders to compile in the background. */
 const COMPILE_WAIT_MS = 4000;
+const ONION_SKINS = 4;
+const ONION_STEP_S = 0.2;
 
 /** Segments dressed in the swimsuit colour; the rest is skin. */
 /** Equipment (a ski, a board: a body with a sidecut, or made of a "... base") in its own colour. */
@@ -48,6 +53,7 @@ export class SceneView {
   readonly controls: OrbitControls;
   /** The drawn character; its bones are the bodies, in body order. */
   private figure: Figure | null = null;
+  private character: CharacterDef | null = null;
   /** The ghost: the take before the last optimization, translucent, beside the character. */
   private ghost: Figure | null = null;
   private ghostMaterial = new MeshStandardMaterial({
@@ -99,6 +105,12 @@ export class SceneView {
   /** The stabilizer's force (the paper's Figure 9), drawn from its body while it acts; the body's
    *  segment index, -1 for none. */
   private readonly splash = new WaterSplash();
+  private readonly overlays = new PhysicsOverlays();
+  private overlayTrack: OverlayTrack | null = null;
+  private overlayFlags: OverlayFlags = NO_OVERLAYS;
+  /** Onion skins: translucent copies of the figure at earlier poses (built when first shown). */
+  private onions: Figure[] = [];
+  private readonly onionMaterial = new MeshStandardMaterial({ color: '#dfe8f5', roughness: 0.6, transparent: true, opacity: 0.3, depthWrite: false });
   /** Called right after each draw, while the canvas still holds the picture (the video export). */
   afterRender: (() => void) | null = null;
   /** Scenes built so far, and whether the last one's shaders are still compiling (build). */
@@ -162,7 +174,7 @@ export class SceneView {
     this.scene.add(this.sun, this.sun.target, this.hemi);
 
     this.sky = makeSky();
-    this.scene.add(this.sky, this.splash.object);
+    this.scene.add(this.sky, this.splash.object, this.overlays.object);
     this.scene.fog = this.airFog;
     this.scene.background = this.airBackground;
 
@@ -205,6 +217,12 @@ export class SceneView {
     this.world = [];
     this.setTracks([]);
     this.setSplash(null);
+    this.setOverlayTrack(null);
+    for (const o of this.onions) {
+      this.scene.remove(...o.objects);
+      o.dispose();
+    }
+    this.onions = [];
     const { scene, character } = bundle;
 
     for (const s of scene.statics) {
@@ -275,6 +293,7 @@ export class SceneView {
       this.waterBackground.set(w.color).multiplyScalar(0.45);
     }
 
+    this.character = character;
     this.figure = new Figure(character, 'segment');
     this.scene.add(...this.figure.objects);
     this.ghost = new Figure(character, 'ghost', { material: this.ghostMaterial, geometry: this.figure.skin.geometry });
@@ -347,9 +366,68 @@ export class SceneView {
     this.markDirty();
   }
 
-  /** Draws the take's marks as they are at simulated time t: the tracks laid down by then, the splash. */
+  /** What the physics overlays draw for this take (null: none yet). */
+  setOverlayTrack(track: OverlayTrack | null): void {
+    this.overlayTrack = track;
+    this.overlays.setTrack(track);
+    this.onionShownAt = NaN;
+    this.markDirty();
+  }
+
+  /** Which overlays are on. Off, they cost nothing a frame. */
+  setOverlayFlags(flags: OverlayFlags): void {
+    this.overlayFlags = flags;
+    this.overlays.setFlags(flags);
+    if (flags.onion && this.onions.length === 0 && this.figure && this.character) {
+      for (let k = 0; k < ONION_SKINS; k++) {
+        const f = new Figure(this.character, 'onion', { material: this.onionMaterial, geometry: this.figure.skin.geometry });
+        f.skin.name = `onion:${k}`;
+        f.skin.renderOrder = 2;
+        this.onions.push(f);
+        this.scene.add(...f.objects);
+      }
+    }
+    for (const o of this.onions) o.visible = false;
+    this.onionShownAt = NaN;
+    this.markDirty();
+  }
+
+  get overlayState(): { flags: OverlayFlags; comPoints: number; parabola: boolean; momentum: number; onions: number } {
+    const o = this.overlays.object;
+    const path = o.getObjectByName('overlay:com-path') as { visible: boolean; geometry: BufferGeometry } | undefined;
+    const arrow = o.getObjectByName('overlay:momentum');
+    return {
+      flags: this.overlayFlags,
+      comPoints: path?.visible ? path.geometry.drawRange.count : 0,
+      parabola: o.getObjectByName('overlay:parabola')?.visible === true,
+      momentum: arrow?.visible ? Number(arrow.userData.momentum) : 0,
+      onions: this.onions.filter((f) => f.skin.visible).length,
+    };
+  }
+
+  private onionShownAt = NaN;
+
+  /** The onion skins posed ONION_STEP_S, 2 ONION_STEP_S, ... before t (those before the take's start hidden). */
+  private showOnionsAt(t: number): void {
+    const track = this.overlayTrack;
+    if (!this.overlayFlags.onion || !track || t === this.onionShownAt) return;
+    this.onionShownAt = t;
+    const n = track.bodies, count = track.poses.length / (7 * n);
+    this.onions.forEach((f, k) => {
+      const j = Math.round((t - (k + 1) * ONION_STEP_S) / track.poseEvery);
+      f.visible = j >= 0 && j < count;
+      if (!f.visible) return;
+      const pose = track.poses.subarray(j * n * 7, (j + 1) * n * 7);
+      f.pose(pose, pose, 1);
+    });
+    this.markDirty();
+  }
+
+  /** Draws the take's marks as they are at simulated time t: the tracks laid down by then, the splash, the overlays. */
   showMarksAt(t: number): void {
     if (this.splash.showAt(t)) this.markDirty();
+    if (this.overlays.showAt(t)) this.markDirty();
+    this.showOnionsAt(t);
     const times = this.trackTimes;
     let lo = 0, hi = times.length;
     while (lo < hi) {

@@ -21,6 +21,7 @@ import type { HudItem, Verdict } from '../sports/sport';
 import type { EntryMetrics } from '../sim/SimCore';
 import type { EdgeTrack } from '../analysis/edgeTracks';
 import type { Splash } from '../analysis/waterSplash';
+import type { OverlayTrack } from '../analysis/overlays';
 import type { TrajectoryDoc } from '../exports/trajectory';
 
 export const PROTOCOL_VERSION = 2;
@@ -172,6 +173,8 @@ export interface TakeMsg {
   tracks: EdgeTrack[];
   /** Where and how the take entered the water (analysis/waterSplash.ts); null: it did not. */
   splash: Splash | null;
+  /** What the physics overlays draw (analysis/overlays.ts). */
+  overlay: OverlayTrack;
   /** The take's control track in the file form (model/controlTrack.ts); absent without channels. */
   controls?: Record<string, number[]>;
   /** The take runs to its end (false for a driven take, simulated as the playhead goes). */

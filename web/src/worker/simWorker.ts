@@ -10,6 +10,7 @@
 // playhead is at or before it. Poses before the end come from the take's recorded frames.
 import { edgeTracks } from '../analysis/edgeTracks';
 import { waterSplash } from '../analysis/waterSplash';
+import { overlayTrack } from '../analysis/overlays';
 import { loadSceneBundle, type ModelReader } from '../model/bundle';
 import { ModelError } from '../model/check';
 import { checkMotionActions, controlTrackOf, type Motion, type MotionEvent } from '../model/motion';
@@ -215,6 +216,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
       blownUp: r.blownUp, error: r.error, metrics: core.entryMetrics(), verdict: judge(),
       resumedFrom: r.resumedFrom, wallMs, ghostSteps: ghost ? ghostSteps : 0, tracks: edgeTracks(core.bundle, take.record()),
       splash: waterSplash(core.bundle, take.record()),
+      overlay: overlayTrack(core.bundle, take.record()),
       controls: controlsJson(), complete: take.finished,
     });
   };
