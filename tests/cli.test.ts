@@ -147,5 +147,24 @@ describe('airtime link and optimize', () => {
     expect(bad.code).toBe(2);
     expect(bad.stderr).toMatch(/there is no event 7/);
   });
-});
 
+  it('find: asked for a dive no preset holds (105C), it writes a motion that the judge, through sim, calls 105C', async () => {
+    const index = JSON.parse(readFileSync(MODELS_DIR + 'index.json', 'utf8')) as { motions: { code?: string }[] };
+    expect(index.motions.map((m) => m.code)).not.toContain('105C');
+    const dir = mkdtempSync(join(tmpdir(), 'airtime-'));
+    const out = join(dir, 'found.json');
+    const r = await airtime('find', 'platform-5m', '105C', '--budget', '90', '--out', out);
+    expect(r.code).toBe(0);
+    const res = JSON.parse(r.stdout);
+    expect(res.found).toBe(true);
+    expect(res.judge.code).toBe('105C');
+    // The answer stands on its own: simulated again from the file, the judge says the same.
+    const sim = JSON.parse((await airtime('sim', out)).stdout);
+    expect(sim.judge.code).toBe('105C');
+    expect(sim.judge.entry.headFirst).toBe(true);
+    expect(sim.judge.entry.angleDeg).toBeLessThanOrEqual(12);
+    const unknown = await airtime('find', 'platform-5m', 'XYZ');
+    expect(unknown.code).toBe(2);
+    expect(unknown.stderr).toMatch(/XYZ is not a stunt the diving judge can name/);
+  }, 120_000);
+});

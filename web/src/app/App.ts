@@ -18,6 +18,7 @@ import { sportById } from '../sports';
 import { CAMERA_VIEWS, WebGLUnavailableError, type CameraView } from '../render/cameraViews';
 import type { SceneView } from '../render/SceneView';
 import { TakeExports } from './Exports';
+import { FindPanel } from './FindPanel';
 import { VideoRecorder } from './VideoRecorder';
 import { Gallery } from '../ui/Gallery';
 import { Palette } from '../ui/Palette';
@@ -51,6 +52,7 @@ export class App {
   private readonly state = new AppState();
   private readonly client: SimClient;
   private readonly pool = new OptimizerPool();
+  private find?: FindPanel;
   private view: SceneView | null = null;
   private readonly palette: Palette;
   private readonly timeline: Timeline;
@@ -168,6 +170,7 @@ export class App {
         if (this.el.keys) renderLegend(this.el.keys, this.shortcuts);
         // A ride's run is its recorded sticks: no timing optimization (TimingOptimizer.run says why).
         this.el.optimizeSection.hidden = !!this.ride;
+        this.find?.update();
         await nextTask(); // the palette is drawn before the scene's meshes are built
         this.view?.build(bundle);
         this.el.sceneName.textContent = bundle.scene.name;
@@ -437,6 +440,19 @@ export class App {
       },
       showError: (message) => this.showError(message, false),
     }, this.page, this.autosave);
+    this.find = new FindPanel(this.page, this.pool, {
+      bundle: () => this.state.bundle ?? null,
+      currentMotion: () => this.state.currentMotion(),
+      modelsBase: this.modelsBase,
+      presets: async (sceneId) => {
+        const reader = fetchReader(this.modelsBase);
+        return Promise.all((this.index?.motions ?? []).filter((m) => m.scene === sceneId).map(async (m) => ({ code: m.code, motion: parseMotion(m.file, await reader(m.file)) })));
+      },
+      open: (motion, note) => {
+        this.state.restoredNote = note;
+        return this.loadScene(motion.scene, motion, 'the search', true, -1);
+      },
+    });
     new TakeExports(this.page, this.pool, {
       currentMotion: () => this.state.currentMotion(),
       bundle: () => this.state.bundle ?? null,

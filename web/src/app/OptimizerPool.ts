@@ -118,6 +118,58 @@ export class OptimizerPool {
   }
 
   /**
+   * "Find me a …" on the first worker: `onBest` with each improvement, the result at the end
+   * (found or the budget spent). `cancelFind()` stops it (the worker is replaced).
+   */
+  find(job: { sceneId: string; modelsBase: string; code: string; start: Motion; budget: number; seed: number },
+    onBest: (p: { evaluations: number; seconds: number; value: number; summary: string | null }, motion: Motion) => void,
+  ): Promise<{ found: boolean; evaluations: number; seconds: number; summary: string | null; motion: Motion }> {
+    if (this.cancelRun) return Promise.reject(new Error('the pool is optimizing; search when it has finished'));
+    if (this.workers.length === 0) this.workers.push(this.spawn());
+    const w = this.workers[0];
+    const run = ++this.runId;
+    return new Promise((resolve, reject) => {
+      const done = () => {
+        w.removeEventListener('message', onMsg);
+        w.removeEventListener('error', onErr);
+        this.cancelRun = null;
+      };
+      const onMsg = (ev: MessageEvent<FromPool>) => {
+        const m = ev.data;
+        if (m.run !== run) return;
+        if (m.op === 'findBest') onBest(m, m.motion);
+        else if (m.op === 'found') {
+          done();
+          resolve(m);
+        } else if (m.op === 'error') {
+          done();
+          reject(new Error(`the search failed: ${m.message}`));
+        }
+      };
+      const onErr = (ev: ErrorEvent) => {
+        ev.preventDefault();
+        done();
+        this.replace(w);
+        reject(new Error(`the search's worker failed: ${ev.message || 'it did not start'}`));
+      };
+      this.cancelRun = () => {
+        done();
+        this.replace(w);
+        reject(new CancelledError('search cancelled'));
+      };
+      w.addEventListener('message', onMsg);
+      w.addEventListener('error', onErr);
+      w.postMessage({ op: 'find', run, ...job } satisfies ToPool);
+    });
+  }
+
+  /** A busy worker cannot be interrupted: it is terminated and dropped (respawned when next needed). */
+  private replace(w: Worker): void {
+    w.terminate();
+    this.workers = this.workers.filter((o) => o !== w);
+  }
+
+  /**
    * A whole motion simulated on the first worker, as the CLI's `sim --trajectory` does: its
    * trajectory document and final hash (the exports). Refused while an optimization runs.
    */
@@ -141,8 +193,7 @@ export class OptimizerPool {
       const onErr = (ev: ErrorEvent) => {
         ev.preventDefault();
         done();
-        this.workers.splice(this.workers.indexOf(w), 1);
-        w.terminate();
+        this.replace(w);
         reject(new Error(`the export worker failed: ${ev.message || 'it did not start'}`));
       };
       w.addEventListener('message', onMsg);

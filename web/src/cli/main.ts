@@ -18,6 +18,7 @@ import { bvh } from '../exports/bvh';
 import { trajectoryCsv, trajectoryDocument } from '../exports/trajectory';
 import { SimCore } from '../sim/SimCore';
 import { judgeRun, sportOf, timingCostOf } from '../sports';
+import { findStunt } from '../sports/find';
 import { evaluateTiming, firstAffectedStep, pickBest, planTiming, DEFAULT_RANGE, DEFAULT_SAMPLES } from '../sim/optimizeTiming';
 import { MotionPlayer } from '../sim/MotionPlayer';
 import { durationSteps } from '../sim/runMotion';
@@ -32,6 +33,9 @@ const USAGE = `usage:
                                                                search the best time for one event
   airtime audit [<motion.json> ...]                            physics audit (every preset by default): angular
                                                                momentum and fall in flight, self-overlap, arm line
+  airtime find <scene> <code> [--from <motion.json>] [--budget <s>] [--seed <n>] [--out <file>]
+                                                               search palette presses until the judge calls the
+                                                               run <code> (a dive code: 207C); print the verdict
   airtime bench                                                real-time factor and optimization time`;
 
 const DEFAULT_BASE = 'http://127.0.0.1:4173/';
@@ -192,6 +196,33 @@ async function cmdOptimize(args: string[]): Promise<number> {
   return result.best ? 0 : 3;
 }
 
+/** Prints one JSON line: found or not, the verdict, the search's evaluations and seconds, the file written. */
+async function cmdFind(args: string[]): Promise<number> {
+  const { positional, flags } = parseArgs(args, ['from', 'budget', 'seed', 'out']);
+  if (positional.length !== 2) throw new UsageError('find takes a scene and a code');
+  const [sceneId, code] = positional;
+  const index = await loadIndex(nodeReader);
+  const bundle = await loadSceneBundle(nodeReader, sceneId, index);
+  const sport = sportOf(bundle);
+  const target = sport?.findTarget?.(code);
+  if (!target) throw new UsageError(`${code} is not a stunt the ${bundle.scene.sport} judge can name`);
+  const start = flags.has('from')
+    ? (await readMotionArg(flags.get('from')!)).motion
+    : target.seed(await Promise.all(index.motions.filter((m) => m.scene === sceneId).map(async (m) => ({ code: m.code, motion: parseMotion(m.file, await nodeReader(m.file)) }))));
+  if (!start) throw new UsageError(`no preset of ${sceneId} to start from: give one with --from`);
+  const budget = Number(flags.get('budget') ?? 120);
+  if (!(budget > 0)) throw new UsageError('--budget is seconds, above 0');
+  const core = new SimCore(await loadModuleNode(), bundle);
+  const result = findStunt(core, bundle, target, start, { budget, seed: Number(flags.get('seed') ?? 1) });
+  const out = flags.get('out') ?? `${target.code.toLowerCase()}.found.json`;
+  await writeFile(out, serializeMotion({ ...result.motion, name: `${target.code} (found)` }));
+  process.stdout.write(JSON.stringify({
+    code: target.code, found: result.found, evaluations: result.evaluations, seconds: Number(result.seconds.toFixed(1)),
+    out, judge: result.verdict && sport ? sport.toJson(result.verdict) : null,
+  }) + '\n');
+  return result.found ? 0 : 4;
+}
+
 async function cmdAudit(args: string[]): Promise<number> {
   const { positional } = parseArgs(args, []);
   const index = await loadIndex(nodeReader);
@@ -304,6 +335,7 @@ export async function main(argv: string[]): Promise<number> {
     if (command === 'optimize') return await cmdOptimize(rest);
     if (command === 'audit') return await cmdAudit(rest);
     if (command === 'bench') return await cmdBench();
+    if (command === 'find') return await cmdFind(rest);
     if (command === undefined || command === 'help' || command === '--help') {
       process.stdout.write(USAGE + '\n');
       return command === undefined ? 2 : 0;

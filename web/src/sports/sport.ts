@@ -42,6 +42,15 @@ export interface LiveReadout {
   read(): readonly HudItem[];
 }
 
+/** A named stunt to search for (sports/find.ts): how near a run's verdict is, and where to start. */
+export interface FindTarget<V extends Verdict = Verdict> {
+  code: string;
+  /** Lower is nearer; below 1 only when the judge calls the run the target, cleanly. */
+  score(verdict: V | null): number;
+  /** The motion to start from, made from the nearest of the sport's presets (null: none fits). */
+  seed(presets: readonly { code?: string; motion: Motion }[]): Motion | null;
+}
+
 export interface Sport<V extends Verdict = Verdict> {
   id: string;
   /** The verdict on a recorded run, from its poses and contacts (and the core's sensors); null when
@@ -63,6 +72,8 @@ export interface Sport<V extends Verdict = Verdict> {
   raceScore?(verdict: V): number;
   /** A live readout for the HUD (the gamepad snowboarder: speed, airtime, spin, gates, time). */
   liveReadout?(bundle: SceneBundle): LiveReadout;
+  /** "Find me a …": the named stunt as a search target, or null when `code` is not one of this sport's. */
+  findTarget?(code: string): FindTarget<V> | null;
   /** `airtime audit`: a Markdown table of the physics checks the sport's presets are held to. */
   audit?: { header: string; line(core: SimCore, bundle: SceneBundle, motion: Motion, name: string): string };
 }

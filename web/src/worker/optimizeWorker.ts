@@ -10,7 +10,8 @@ import type { AirtimeModule } from '../sim/abi';
 import { evaluateTiming } from '../sim/optimizeTiming';
 import { SimCore } from '../sim/SimCore';
 import type { Endpoint, FromPool, PoolBeginMsg, ToPool } from './protocol';
-import { timingCostOf } from '../sports';
+import { sportOf, timingCostOf } from '../sports';
+import { findStunt } from '../sports/find';
 import { runMotion } from '../sim/runMotion';
 import { trajectoryDocument } from '../exports/trajectory';
 
@@ -58,6 +59,17 @@ export function attachOptimizeWorker(endpoint: Endpoint, deps: PoolWorkerDeps): 
           run = undefined; // the core's state is this run's now
           const result = runMotion(c, msg.motion, { trajectory: true, source: 'the take' });
           post({ op: 'trajectory', run: msg.run, doc: trajectoryDocument(c.bundle, result), stateHash: result.stateHash });
+        } else if (msg.op === 'find') {
+          const c = await coreFor(msg.modelsBase, msg.sceneId);
+          run = undefined;
+          const target = sportOf(c.bundle)?.findTarget?.(msg.code);
+          if (!target) throw new Error(`${msg.code} is not a stunt the ${c.bundle.scene.sport} judge can name`);
+          // The page cancels by terminating the worker: the search runs to its end or its budget.
+          const r = findStunt(c, c.bundle, target, msg.start, {
+            budget: msg.budget, seed: msg.seed,
+            onBest: (p, motion) => post({ op: 'findBest', run: msg.run, evaluations: p.evaluations, seconds: p.seconds, value: p.value, summary: p.verdict?.summary ?? null, motion }),
+          });
+          post({ op: 'found', run: msg.run, found: r.found, evaluations: r.evaluations, seconds: r.seconds, summary: r.verdict?.summary ?? null, motion: r.motion });
         }
         else if (msg.op === 'sample') {
           if (!run || !core || run.run !== msg.run) return; // a sample of a cancelled run

@@ -320,12 +320,26 @@ export interface PoolTrajectoryMsg {
   motion: Motion;
 }
 
-export type ToPool = PoolBeginMsg | PoolSampleMsg | PoolTrajectoryMsg;
+/** Page -> pool worker: search palette presses for a named stunt (sports/find.ts). */
+export interface PoolFindMsg {
+  op: 'find';
+  run: number;
+  sceneId: string;
+  modelsBase: string;
+  code: string;
+  start: Motion;
+  budget: number;
+  seed: number;
+}
+
+export type ToPool = PoolBeginMsg | PoolSampleMsg | PoolTrajectoryMsg | PoolFindMsg;
 
 export type FromPool =
   | { op: 'ready'; run: number }
   | { op: 'cost'; run: number; index: number; cost: number | null }
   | { op: 'trajectory'; run: number; doc: TrajectoryDoc; stateHash: string }
+  | { op: 'findBest'; run: number; evaluations: number; seconds: number; value: number; summary: string | null; motion: Motion }
+  | { op: 'found'; run: number; found: boolean; evaluations: number; seconds: number; summary: string | null; motion: Motion }
   | { op: 'error'; run: number; message: string };
 
 // ---------------------------------------------------------------- transport

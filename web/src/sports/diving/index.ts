@@ -5,6 +5,7 @@ import { degreeOfDifficulty5m, parseDiveCode } from './difficulty';
 import { diveName, entryKind, type DiveVerdict } from './diveJudge';
 import { AUDIT_HEADER, auditLine, auditMotion } from './audit';
 import { judgeRecord } from './judgeRun';
+import { diveTarget } from './find';
 
 const GROUPS = ['forward', 'back', 'reverse', 'inward', 'twisting'];
 const round3 = (x: number) => Number(x.toFixed(3));
@@ -35,6 +36,7 @@ export const diving: Sport<DiveVerdict> = {
       sortKey: `1${GROUPS.indexOf(p.halfTwists > 0 ? 'twisting' : p.group)}${code.toUpperCase().padStart(5, '0')}`,
     };
   },
+  findTarget: diveTarget,
   audit: { header: AUDIT_HEADER, line: (core, bundle, motion, name) => auditLine(name, auditMotion(core, bundle, motion)) },
   // The entry cost, once the upper body is under water.
   timingCost: (core) => (core.submergedTime >= 0 ? core.entryMetrics().cost : null),

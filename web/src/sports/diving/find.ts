@@ -1,0 +1,46 @@
+// "Find me a 207C": a dive code as a search target. A run's distance from it counts the half
+// somersaults and twists off, the wrong group or position, and an entry that is not head first
+// within 12° of vertical; below 1 only when the judge calls the run the code with such an entry.
+// The search starts from the nearest preset, its tucks turned into pikes (or back) when the
+// position differs.
+import type { Motion } from '../../model/motion';
+import type { FindTarget } from '../sport';
+import { parseDiveCode } from './difficulty';
+import type { DiveVerdict } from './diveJudge';
+
+/** Degrees from vertical a found dive may enter at (the presets' authoring rule). */
+export const FIND_ENTRY_DEG = 12;
+
+export function diveTarget(code: string): FindTarget<DiveVerdict> | null {
+  const want = parseDiveCode(code);
+  if (!want) return null;
+  const wanted = code.toUpperCase();
+  return {
+    code: wanted,
+    score(v) {
+      if (!v) return 100;
+      let d = Math.abs(Math.abs(v.rotationDeg) - want.halfSomersaults * 180) / 90;
+      if (v.baseGroup !== want.group) d += 4;
+      if (v.position !== want.position) d += 2;
+      d += Math.abs(Math.abs(v.twistDeg) / 180 - want.halfTwists);
+      if (!v.entry || !v.entry.headFirst) d += 2;
+      else d += Math.max(0, v.entry.angleDeg - FIND_ENTRY_DEG) / 10;
+      const clean = v.entry !== null && v.entry.headFirst && v.entry.angleDeg <= FIND_ENTRY_DEG;
+      return v.code === wanted && clean ? Math.min(0.99, v.entry!.angleDeg / 100) : 1 + d;
+    },
+    seed(presets) {
+      let best: { motion: Motion; distance: number } | null = null;
+      for (const p of presets) {
+        const have = p.code ? parseDiveCode(p.code) : undefined;
+        if (!have) continue;
+        const distance = (have.group === want.group ? 0 : 8) + Math.abs(have.halfSomersaults - want.halfSomersaults) +
+          Math.abs(have.halfTwists - want.halfTwists) * 2 + (have.position === want.position ? 0 : 1);
+        if (!best || distance < best.distance) best = { motion: p.motion, distance };
+      }
+      if (!best) return null;
+      // The position's action: a tuck for C, a pike for B (the events' times and parameters kept).
+      const swap: Record<string, string> = want.position === 'B' ? { tuck: 'pike' } : want.position === 'C' ? { pike: 'tuck', 'open-pike': 'tuck' } : {};
+      return { ...best.motion, name: `${wanted} (found)`, events: best.motion.events.map((e) => ({ ...e, action: swap[e.action] ?? e.action })) };
+    },
+  };
+}
