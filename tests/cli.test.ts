@@ -167,4 +167,19 @@ describe('airtime link and optimize', () => {
     expect(unknown.code).toBe(2);
     expect(unknown.stderr).toMatch(/XYZ is not a stunt the diving judge can name/);
   }, 120_000);
+
+  it('check: a challenge link is judged by simulating its motion; a forged goal is refused', async () => {
+    const link = (await airtime('link', MODELS_DIR + 'motions/dive-205c.json', '--goal', '{"stunt":"205C","within":5}')).stdout.trim();
+    const met = await airtime('check', link);
+    expect(met.code).toBe(0);
+    expect(JSON.parse(met.stdout)).toMatchObject({ says: 'enter a 205C within 5° of vertical', met: true, judge: { code: '205C' } });
+    // The same goal with another dive's motion: the link cannot say it is met.
+    const other = (await airtime('link', PRESET, '--goal', '{"stunt":"205C","within":5}')).stdout.trim();
+    const notMet = await airtime('check', other);
+    expect(notMet.code).toBe(5);
+    expect(JSON.parse(notMet.stdout)).toMatchObject({ met: false, why: 'the judge calls this take 101B, not 205C' });
+    const forged = await airtime('check', link.replace(/goal=.*/, 'goal=' + encodeURIComponent('{"stunt":"205C","met":true}')));
+    expect(forged.code).not.toBe(0);
+    expect(forged.stderr).toMatch(/goal\.met: is not a goal field/);
+  }, 60_000);
 });

@@ -14,7 +14,7 @@
 import { loadIndex, loadSceneBundle, type ModelIndex } from '../model/bundle';
 import { parseMotion, type Motion, type MotionEvent } from '../model/motion';
 import { fetchReader } from '../model/readers';
-import { sportById } from '../sports';
+import { sportById, sportOf } from '../sports';
 import { CAMERA_VIEWS, WebGLUnavailableError, type CameraView } from '../render/cameraViews';
 import type { SceneView } from '../render/SceneView';
 import { TakeExports } from './Exports';
@@ -130,6 +130,7 @@ export class App {
     for (const message of open.errors) this.showError(message, false);
     if (open.fromLink) dropFragment();
     this.state.restoredNote = open.note ?? null;
+    this.state.goal = open.goal ?? null;
     await this.loadScene(open.motion?.scene ?? this.index.scenes[0].id, open.motion, open.source, false, -1);
   }
 
@@ -434,9 +435,14 @@ export class App {
     if (el.keys) renderLegend(el.keys);
     new MotionFiles({
       currentMotion: () => this.state.currentMotion(),
-      open: (motion, source, note) => {
+      open: (motion, source, note, goal) => {
         this.state.restoredNote = note;
+        this.state.goal = goal ?? null;
         return this.loadScene(motion.scene, motion, source, false, -1);
+      },
+      goalOfTake: () => {
+        const s = this.state, sport = s.bundle ? sportOf(s.bundle) : undefined;
+        return s.verdict && sport?.goal ? sport.goal.fromVerdict(s.verdict as never) : null;
       },
       showError: (message) => this.showError(message, false),
     }, this.page, this.autosave);

@@ -12,6 +12,7 @@ import type { HudItem, Verdict } from '../sports/sport';
 import { Modes } from './Modes';
 import { PlaybackClock } from './PlaybackClock';
 import { copyEvents, TakeEdits } from './TakeEdits';
+import type { Goal } from '../model/goal';
 
 export const MAX_HISTORY = 200;
 
@@ -63,6 +64,8 @@ export class AppState {
   motionChoice = '';
   /** The status line once the loading take is ready (restored, opened from a file or link). */
   restoredNote: string | null = null;
+  /** A challenge link's goal: the page says whether its own judging of the take meets it. */
+  goal: Goal | null = null;
   lastError: string | null = null;
 
   /** The events on screen: the take's, or during a retiming run the run's. */

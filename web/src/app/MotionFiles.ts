@@ -5,12 +5,15 @@
 import type { Motion } from '../model/motion';
 import type { PageView } from './PageView';
 import { acceptDroppedFiles, type Autosave, downloadMotion, dropFragment, errText, openLink, readMotionFile, shareLink } from './Persistence';
+import type { Goal } from '../model/goal';
 
 export interface MotionFilesHost {
   /** The take as a motion (what is saved, shared and autosaved). */
   currentMotion(): Motion;
-  /** Opens `motion` in place of the take; `note` is the status line once it is loaded. */
-  open(motion: Motion, source: string, note: string): Promise<void>;
+  /** Opens `motion` in place of the take; `note` is the status line once it is loaded; `goal`, a challenge's. */
+  open(motion: Motion, source: string, note: string, goal?: Goal): Promise<void>;
+  /** The goal this take's verdict meets, for a challenge link (null: no verdict to challenge with). */
+  goalOfTake(): Goal | null;
   showError(message: string): void;
 }
 
@@ -32,6 +35,7 @@ export class MotionFiles {
     acceptDroppedFiles(el.dropOverlay, (f) => void this.openFile(f));
     el.share.addEventListener('click', () => this.share());
     el.shareCopy.addEventListener('click', () => void this.copyLink());
+    el.shareChallenge.addEventListener('change', () => this.fillLink());
     document.addEventListener('pointerdown', (ev) => {
       const t = ev.target as Node;
       if (!el.sharePanel.hidden && !el.sharePanel.contains(t) && !el.share.contains(t)) page.showShare(false);
@@ -69,14 +73,23 @@ export class MotionFiles {
     }
     if (!opened) return;
     dropFragment();
-    void this.host.open(opened.motion, 'share link', opened.note);
+    void this.host.open(opened.motion, 'share link', opened.note, opened.goal);
+  }
+
+  /** The link in the Share panel: the motion, and as a challenge the goal this take's verdict meets. */
+  private fillLink(): void {
+    const el = this.page.el;
+    const goal = this.host.goalOfTake();
+    el.shareChallenge.disabled = !goal;
+    if (!goal) el.shareChallenge.checked = false;
+    el.shareLink.value = shareLink(this.host.currentMotion(), location.href, el.shareChallenge.checked && goal ? goal : undefined);
   }
 
   /** Share: shows the link in its panel and copies it (a second press closes the panel). */
   share(): void {
     const el = this.page.el;
     if (!el.sharePanel.hidden) return this.page.showShare(false);
-    el.shareLink.value = shareLink(this.host.currentMotion(), location.href);
+    this.fillLink();
     this.page.showShare(true);
     el.shareLink.focus();
     el.shareLink.select();

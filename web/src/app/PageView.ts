@@ -6,6 +6,7 @@ import type { MotionEvent } from '../model/motion';
 import type { ActionDef } from '../model/palette';
 import type { EntryMetrics } from '../sim/SimCore';
 import type { HudItem, Sport, Verdict } from '../sports/sport';
+import type { Goal } from '../model/goal';
 import { SPEEDS } from './PlaybackClock';
 import type { RetimeRun } from './RetimeRun';
 
@@ -59,7 +60,8 @@ export class PageView {
     exportTake: $<HTMLButtonElement>('btn-export'), importTake: $<HTMLInputElement>('import-file'), open: $<HTMLButtonElement>('btn-open'),
     exports: $<HTMLButtonElement>('btn-exports'), exportPanel: $('export-panel'), exportStatus: $('export-status'),
     exportSpeed: $<HTMLSelectElement>('export-speed'), exportCaption: $<HTMLInputElement>('export-caption'),
-    share: $<HTMLButtonElement>('btn-share'), sharePanel: $('share-panel'), shareLink: $<HTMLInputElement>('share-link'),
+    share: $<HTMLButtonElement>('btn-share'), sharePanel: $('share-panel'), shareChallenge: $<HTMLInputElement>('share-challenge'),
+    challenge: $('challenge'), shareLink: $<HTMLInputElement>('share-link'),
     shareCopy: $<HTMLButtonElement>('btn-share-copy'), shareStatus: $('share-status'),
     optSamples: $<HTMLInputElement>('opt-samples'), optRange: $<HTMLInputElement>('opt-range'),
     optimize: $<HTMLButtonElement>('btn-optimize'), optimizeSection: $('optimize-section'), optProgressRow: $('opt-progress-row'),
@@ -145,6 +147,18 @@ export class PageView {
     this.el.exportTake.disabled = n === 0;
     this.el.exports.disabled = n === 0;
     this.el.share.disabled = n === 0;
+  }
+
+  /** A challenge's goal, and once the run has been seen, whether the take meets it (the page's own judging). */
+  showChallenge(goal: Goal | null, sport: Sport | undefined, verdict: Verdict | null, runSeen: boolean): void {
+    const el = this.el.challenge;
+    el.hidden = !goal || !sport?.goal;
+    if (!goal || !sport?.goal) return;
+    const says = sport.goal.describe(goal);
+    const check = runSeen ? sport.goal.check(goal, verdict as never) : null;
+    el.classList.toggle('met', check?.met === true);
+    el.textContent = `Challenge: ${says}. ${check ? (check.met ? `Met: ${check.why}.` : `Not yet: ${check.why}.`) : 'Play your take to its end to check it.'}`;
+    el.dataset.met = String(check?.met ?? false);
   }
 
   showExports(show: boolean): void {

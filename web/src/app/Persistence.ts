@@ -6,6 +6,7 @@
 import { ModelError } from '../model/check';
 import { motionFromLink, motionToLink } from '../model/link';
 import { MAX_MOTION_BYTES, parseMotion, serializeMotion, type Motion } from '../model/motion';
+import { goalFromLink, type Goal } from '../model/goal';
 
 export const AUTOSAVE_KEY = 'airtime.autosave.v1';
 /** Edits come in bursts (a drag, a retiming run): the save waits for a quiet moment. */
@@ -80,6 +81,8 @@ export interface StartMotion {
   note?: string;
   /** The address carried the motion: it should now be dropped from it. */
   fromLink: boolean;
+  /** A challenge link's goal (checked by the page against its own judging of the take). */
+  goal?: Goal;
   /** Problems to show (the page then starts with what it could open). */
   errors: string[];
 }
@@ -94,6 +97,8 @@ export function startMotion(href: string, autosave: Autosave): StartMotion {
       out.motion = motion;
       out.source = 'share link';
       out.fromLink = true;
+      out.goal = goalFromLink(href);
+      if (out.goal) out.note = `Opened the challenge “${motion!.name}” from the link.`;
     } catch (err) {
       out.errors.push(`Could not open the link in the address bar: ${errText(err)}`);
     }
@@ -115,9 +120,10 @@ export function startMotion(href: string, autosave: Autosave): StartMotion {
 }
 
 /** A motion opened from a link pasted or navigated to; undefined when the link carries none. */
-export function openLink(href: string): { motion: Motion; note: string } | undefined {
+export function openLink(href: string): { motion: Motion; note: string; goal?: Goal } | undefined {
   const motion = motionFromLink(href);
-  return motion ? { motion, note: `Opened “${motion.name}” from the share link.` } : undefined;
+  const goal = motion && goalFromLink(href);
+  return motion ? { motion, goal, note: `Opened ${goal ? 'the challenge' : ''} “${motion.name}” from the ${goal ? 'link' : 'share link'}.`.replace('Opened  ', 'Opened ') } : undefined;
 }
 
 /** A motion file's contents (opened or dropped); ModelError naming the file when it is not one. */
@@ -133,8 +139,8 @@ export function motionFileName(takeName: string): string {
   return `${takeName.replace(/[^a-z0-9]+/gi, '-').replace(/^-|-$/g, '').toLowerCase() || 'take'}.json`;
 }
 
-export function shareLink(motion: Motion, href: string): string {
-  return motionToLink(motion, href);
+export function shareLink(motion: Motion, href: string, goal?: Goal): string {
+  return motionToLink(motion, href, goal);
 }
 
 // ------------------------------------------------------------------ browser-only steps

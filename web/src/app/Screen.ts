@@ -54,6 +54,7 @@ export class Screen implements Display {
   showTakeState(): void {
     const s = this.state;
     this.page.showTakeState(s.takeHash, s.verdict, s.bundle ? sportOf(s.bundle) : undefined, !!s.modes.retime, s.events.length, s.runSeen);
+    this.page.showChallenge(s.goal, s.bundle ? sportOf(s.bundle) : undefined, s.verdict, s.runSeen);
   }
 
   showMetrics(): void {

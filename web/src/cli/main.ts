@@ -19,6 +19,7 @@ import { trajectoryCsv, trajectoryDocument } from '../exports/trajectory';
 import { SimCore } from '../sim/SimCore';
 import { judgeRun, sportOf, timingCostOf } from '../sports';
 import { findStunt } from '../sports/find';
+import { goalFromLink, parseGoal } from '../model/goal';
 import { evaluateTiming, firstAffectedStep, pickBest, planTiming, DEFAULT_RANGE, DEFAULT_SAMPLES } from '../sim/optimizeTiming';
 import { MotionPlayer } from '../sim/MotionPlayer';
 import { durationSteps } from '../sim/runMotion';
@@ -28,7 +29,8 @@ const USAGE = `usage:
   airtime sim <motion.json | link> [--trajectory <out.json>] [--csv <out.csv>] [--bvh <out.bvh>]
                                                                simulate a motion headlessly, print JSON;
                                                                write its trajectory (10 ms), as CSV, as BVH
-  airtime link <motion.json> [--base <url>]                    print a share link holding the motion
+  airtime link <motion.json> [--base <url>] [--goal <json>]    print a share link holding the motion (with a
+                                                               goal, a challenge: '{"stunt":"205C","within":5}')
   airtime optimize <motion.json> --event <index from 0> [--range <s>] [--samples <n>] [--out <file>]
                                                                search the best time for one event
   airtime audit [<motion.json> ...]                            physics audit (every preset by default): angular
@@ -36,6 +38,8 @@ const USAGE = `usage:
   airtime find <scene> <code> [--from <motion.json>] [--budget <s>] [--seed <n>] [--out <file>]
                                                                search palette presses until the judge calls the
                                                                run <code> (a dive code: 207C); print the verdict
+  airtime check <link>                                         a challenge link: simulate its motion, judge it
+                                                               and say whether it meets the link's goal
   airtime bench                                                real-time factor and optimization time`;
 
 const DEFAULT_BASE = 'http://127.0.0.1:4173/';
@@ -134,11 +138,12 @@ async function cmdSim(args: string[]): Promise<number> {
 }
 
 async function cmdLink(args: string[]): Promise<number> {
-  const { positional, flags } = parseArgs(args, ['base']);
+  const { positional, flags } = parseArgs(args, ['base', 'goal']);
   if (positional.length !== 1) throw new UsageError('link takes one motion file');
   const { motion } = await readMotionArg(positional[0]);
   await loadSceneBundle(nodeReader, motion.scene); // a link to a scene that does not exist helps nobody
-  process.stdout.write(motionToLink(motion, flags.get('base') ?? DEFAULT_BASE) + '\n');
+  const goal = flags.has('goal') ? parseGoal(flags.get('goal')!) : undefined;
+  process.stdout.write(motionToLink(motion, flags.get('base') ?? DEFAULT_BASE, goal) + '\n');
   return 0;
 }
 
@@ -194,6 +199,23 @@ async function cmdOptimize(args: string[]): Promise<number> {
     out: out ?? null,
   }) + '\n');
   return result.best ? 0 : 3;
+}
+
+/** A challenge link's verdict, decided by simulating its motion (the link's word is never taken). */
+async function cmdCheck(args: string[]): Promise<number> {
+  const { positional } = parseArgs(args, []);
+  if (positional.length !== 1) throw new UsageError('check takes one challenge link');
+  const goal = goalFromLink(positional[0]);
+  if (!goal) throw new UsageError('the link carries no goal (a challenge link has &goal=... after its motion)');
+  const { motion, source } = await readMotionArg(positional[0]);
+  const bundle = await loadSceneBundle(nodeReader, motion.scene);
+  const sport = sportOf(bundle);
+  if (!sport?.goal) throw new UsageError(`the ${bundle.scene.sport} sport has no goals`);
+  const { result } = await simulate(bundle, motion, source, true);
+  const verdict = judgeRun(bundle, result);
+  const { met, why } = sport.goal.check(goal, verdict as never);
+  process.stdout.write(JSON.stringify({ goal, says: sport.goal.describe(goal), met, why, judge: verdict ? sport.toJson(verdict) : null, stateHash: result.stateHash }) + '\n');
+  return met ? 0 : 5;
 }
 
 /** Prints one JSON line: found or not, the verdict, the search's evaluations and seconds, the file written. */
@@ -336,6 +358,7 @@ export async function main(argv: string[]): Promise<number> {
     if (command === 'audit') return await cmdAudit(rest);
     if (command === 'bench') return await cmdBench();
     if (command === 'find') return await cmdFind(rest);
+    if (command === 'check') return await cmdCheck(rest);
     if (command === undefined || command === 'help' || command === '--help') {
       process.stdout.write(USAGE + '\n');
       return command === undefined ? 2 : 0;

@@ -4,6 +4,7 @@
 import { Inflate, deflateSync, strToU8, strFromU8 } from 'fflate';
 import { ModelError } from './check';
 import { MAX_MOTION_BYTES, parseMotion, serializeMotion, type Motion } from './motion';
+import { goalToParam, type Goal } from './goal';
 
 export const LINK_KEY = 'motion';
 const LINK_SOURCE = 'share link';
@@ -74,8 +75,9 @@ export function motionToFragment(motion: Motion): string {
   return `${LINK_KEY}=${toBase64Url(deflateSync(strToU8(json), { level: 9 }))}`;
 }
 
-export function motionToLink(motion: Motion, base: string): string {
-  return `${base.split('#')[0]}#${motionToFragment(motion)}`;
+/** A link holding the motion, and with a goal, a challenge (model/goal.ts). */
+export function motionToLink(motion: Motion, base: string, goal?: Goal): string {
+  return `${base.split('#')[0]}#${motionToFragment(motion)}${goal ? '&' + goalToParam(goal) : ''}`;
 }
 
 /** The motion in a link or fragment; undefined when it carries none; ModelError when it is broken. */

@@ -4,6 +4,7 @@
 // prints a verdict. Registered in sports/index.ts by the id scene files name.
 import type { SceneBundle } from '../model/bundle';
 import type { Motion } from '../model/motion';
+import type { Goal } from '../model/goal';
 import type { EntryMetrics, SimCore } from '../sim/SimCore';
 import type { RunRecord } from './record';
 
@@ -72,6 +73,13 @@ export interface Sport<V extends Verdict = Verdict> {
   raceScore?(verdict: V): number;
   /** A live readout for the HUD (the gamepad snowboarder: speed, airtime, spin, gates, time). */
   liveReadout?(bundle: SceneBundle): LiveReadout;
+  /** A challenge's goal against a verdict: what it asks in words, and whether this run does it. */
+  goal?: {
+    describe(goal: Goal): string;
+    check(goal: Goal, verdict: V | null): { met: boolean; why: string };
+    /** The goal a verdict meets, to challenge others with (null: nothing to challenge). */
+    fromVerdict(verdict: V): Goal | null;
+  };
   /** "Find me a …": the named stunt as a search target, or null when `code` is not one of this sport's. */
   findTarget?(code: string): FindTarget<V> | null;
   /** `airtime audit`: a Markdown table of the physics checks the sport's presets are held to. */

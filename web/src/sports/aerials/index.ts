@@ -5,11 +5,13 @@ import type { Sport } from '../sport';
 import { aerialsDD, FLIP_WORDS, jumpName, parseJumpCode, type AerialsVerdict } from './aerialsJudge';
 import { judgeAerialsRecord } from './aerialsRun';
 import { AERIALS_AUDIT_HEADER, aerialsAuditLine, auditJump } from './audit';
+import { jumpGoal } from '../goals';
 
 const round3 = (x: number) => Number(x.toFixed(3));
 
 export const aerials: Sport<AerialsVerdict> = {
   id: 'aerials',
+  goal: jumpGoal,
   judge: (bundle, record) => judgeAerialsRecord(bundle, record),
   view(v) {
     const details = [

@@ -6,12 +6,14 @@ import { diveName, entryKind, type DiveVerdict } from './diveJudge';
 import { AUDIT_HEADER, auditLine, auditMotion } from './audit';
 import { judgeRecord } from './judgeRun';
 import { diveTarget } from './find';
+import { diveGoal } from '../goals';
 
 const GROUPS = ['forward', 'back', 'reverse', 'inward', 'twisting'];
 const round3 = (x: number) => Number(x.toFixed(3));
 
 export const diving: Sport<DiveVerdict> = {
   id: 'diving',
+  goal: diveGoal,
   judge: judgeRecord,
   view(v) {
     const details: string[] = [v.dd !== undefined ? `DD ${v.dd.toFixed(1)}` : 'no DD'];

@@ -5,6 +5,7 @@ import type { Sport } from '../sport';
 import { halfpipeName, parseHalfpipeCode } from '../halfpipe/halfpipeJudge';
 import { rideReadout } from './liveReadout';
 import { judgeRideRecord, rideRaceScore, type RideJump, type RideVerdict } from './rideJudge';
+import { courseGoal } from '../goals';
 
 const round3 = (x: number) => Number(x.toFixed(3));
 
@@ -16,6 +17,7 @@ function jumpLine(j: RideJump): string {
 
 export const ride: Sport<RideVerdict> = {
   id: 'ride',
+  goal: courseGoal,
   judge: (bundle, record) => judgeRideRecord(bundle, record),
   view(v) {
     const missed = (v.gates ?? []).map((g, i) => (g.result && g.result !== 'passed' ? `${i + 1} ${g.result}` : '')).filter(Boolean);
