@@ -6,12 +6,14 @@ import { aerialsDD, FLIP_WORDS, jumpName, parseJumpCode, type AerialsVerdict } f
 import { judgeAerialsRecord } from './aerialsRun';
 import { AERIALS_AUDIT_HEADER, aerialsAuditLine, auditJump } from './audit';
 import { jumpGoal } from '../goals';
+import { jumpTarget } from './find';
 
 const round3 = (x: number) => Number(x.toFixed(3));
 
 export const aerials: Sport<AerialsVerdict> = {
   id: 'aerials',
   goal: jumpGoal,
+  findTarget: jumpTarget,
   judge: (bundle, record) => judgeAerialsRecord(bundle, record),
   view(v) {
     const details = [

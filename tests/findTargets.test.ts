@@ -1,0 +1,41 @@
+// The sports' "find me a …" targets (sports/*/find.ts): a preset's own verdict scores below 1 for its
+// code and 1 or more for any other, and the search starts from the nearest preset.
+import { describe, expect, it } from 'vitest';
+import { loadIndex, loadSceneBundle } from '../web/src/model/bundle';
+import { parseMotion } from '../web/src/model/motion';
+import { nodeReader } from '../web/src/model/nodeReader';
+import { runMotion } from '../web/src/sim/runMotion';
+import { judgeRun, sportOf } from '../web/src/sports';
+import { loadMotion, newCore } from './helpers';
+
+describe('find targets', async () => {
+  const index = await loadIndex(nodeReader);
+  const presetsOf = async (scene: string) => Promise.all(index.motions.filter((m) => m.scene === scene).map(async (m) => ({ code: m.code, motion: parseMotion(m.file, await nodeReader(m.file)) })));
+
+  for (const [scene, file, own, other, unknown] of [
+    ['platform-5m', 'motions/dive-205c.json', '205C', '205B', 'bLTL'],
+    ['aerials-site', 'motions/aerial-bL.json', 'bL', 'bTT', '205C'],
+  ] as const) {
+    it(`${scene}: ${own}'s preset is ${own} and not ${other}; ${unknown} is not this sport's`, async () => {
+      const bundle = await loadSceneBundle(nodeReader, scene, index);
+      const sport = sportOf(bundle)!;
+      const verdict = judgeRun(bundle, runMotion(await newCore(bundle), loadMotion(file), { trajectory: true }));
+      expect(sport.findTarget!(own)!.score(verdict as never)).toBeLessThan(1);
+      expect(sport.findTarget!(other)!.score(verdict as never)).toBeGreaterThanOrEqual(1);
+      expect(sport.findTarget!(unknown)).toBeNull();
+    });
+  }
+
+  it('start from the nearest preset: a dive of the same group and somersaults, its tucks made pikes', async () => {
+    const presets = await presetsOf('platform-5m');
+    const bundle = await loadSceneBundle(nodeReader, 'platform-5m', index);
+    const seed = sportOf(bundle)!.findTarget!('205B')!.seed(presets)!;
+    const from205C = presets.find((p) => p.code === '205C')!.motion;
+    expect(seed.events.map((e) => e.t)).toEqual(from205C.events.map((e) => e.t));
+    expect(seed.events.map((e) => e.action)).toEqual(from205C.events.map((e) => (e.action === 'tuck' ? 'pike' : e.action)));
+    const jumps = await presetsOf('aerials-site');
+    const aerials = sportOf(await loadSceneBundle(nodeReader, 'aerials-site', index))!;
+    const jumpSeed = aerials.findTarget!('bTTT')!.seed(jumps)!;
+    expect(jumpSeed.events).toEqual(jumps.find((p) => p.code === 'bTT')!.motion.events);
+  });
+});

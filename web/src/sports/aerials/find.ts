@@ -1,0 +1,45 @@
+// "Find me a bLTL": an aerial jump's code as a search target. A run's distance from it counts the
+// somersault turned off the code's flips (120° either way still counts the flips), the flips whose
+// letter differs, each flip's twist off its letter's, and a landing that is not "landed" on the
+// skis; below 1 only when the judge calls the run the code, landed. The search starts from the
+// preset nearest in direction, flips and letters.
+import type { Motion } from '../../model/motion';
+import type { FindTarget } from '../sport';
+import { AERIALS_RULES, parseJumpCode, type AerialsVerdict } from './aerialsJudge';
+
+const LANDING_COST = { landed: 0, 'hand drag': 2, 'back slap': 3, fall: 5 } as const;
+/** Each letter's twist (deg) and how far from it still reads as that letter. */
+const TWIST: Record<string, [number, number]> = { L: [0, 60], T: [0, 60], P: [0, 60], H: [180, 60], F: [360, 60], dF: [720, 60] };
+
+export function jumpTarget(code: string): FindTarget<AerialsVerdict> | null {
+  const want = parseJumpCode(code);
+  if (!want) return null;
+  const sign = want.direction === 'b' ? -1 : 1;
+  const wanted = want.direction + want.letters.join('');
+  return {
+    code: wanted,
+    score(v) {
+      if (!v) return 100;
+      let d = Math.max(0, Math.abs(v.rotationDeg - sign * 360 * want.letters.length) - 120) / 90;
+      if (v.code !== wanted) d += 2 + want.letters.filter((l, i) => v.flips[i]?.letter !== l).length;
+      want.letters.forEach((l, i) => {
+        const [twist, band] = TWIST[l];
+        d += Math.max(0, Math.abs(Math.abs(v.flips[i]?.twistDeg ?? 0) - twist) - band) / 180;
+      });
+      d += v.landing ? LANDING_COST[v.landing] : 6;
+      d += Math.max(0, (v.touchdownTiltDeg ?? 180) - AERIALS_RULES.landingOffSkis) / 30 + Math.max(0, (v.landingTurnDeg ?? 360) - AERIALS_RULES.landingTurn) / 90;
+      return v.code === wanted && v.landing === 'landed' ? Math.min(0.99, (v.touchdownTiltDeg ?? 0) / 100) : 1 + d;
+    },
+    seed(presets) {
+      let best: { motion: Motion; distance: number } | null = null;
+      for (const p of presets) {
+        const have = p.code ? parseJumpCode(p.code) : undefined;
+        if (!have) continue;
+        const distance = (have.direction === want.direction ? 0 : 8) + 2 * Math.abs(have.letters.length - want.letters.length) +
+          want.letters.filter((l, i) => have.letters[i] !== l).length;
+        if (!best || distance < best.distance) best = { motion: p.motion, distance };
+      }
+      return best && { ...best.motion, name: `${wanted} (found)` };
+    },
+  };
+}
