@@ -395,6 +395,7 @@ export class App {
     click(el.clear, () => this.editing.clear());
     click(el.del, () => this.editing.deleteSelected());
     click(el.optimize, () => this.optimize());
+    click(el.optimizeAll, () => { if (this.state.usable) void this.optimizer.runAll(); });
     click(el.optCancel, () => this.optimizer.cancel());
     click(el.galleryBtn, () => this.showGallery(el.gallery.hidden !== false));
     click(el.errorDismiss, () => this.page.hideError());

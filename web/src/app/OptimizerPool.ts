@@ -163,6 +163,49 @@ export class OptimizerPool {
     });
   }
 
+  /** Several events at once on the first worker (Nelder-Mead); `cancel()` stops it. */
+  optimizeEvents(job: Omit<Extract<ToPool, { op: 'optimizeEvents' }>, 'op' | 'run'>, onProgress: (evaluations: number, best: number | null) => void,
+  ): Promise<{ events: MotionEvent[]; cost: number | null; previous: number | null; evaluations: number }> {
+    if (this.cancelRun) return Promise.reject(new Error('an optimization is already running'));
+    if (this.workers.length === 0) this.workers.push(this.spawn());
+    const w = this.workers[0];
+    const run = ++this.runId;
+    return new Promise((resolve, reject) => {
+      const done = () => {
+        w.removeEventListener('message', onMsg);
+        w.removeEventListener('error', onErr);
+        this.cancelRun = null;
+      };
+      const onMsg = (ev: MessageEvent<FromPool>) => {
+        const m = ev.data;
+        if (m.run !== run) return;
+        if (m.op === 'eventsProgress') onProgress(m.evaluations, m.best);
+        else if (m.op === 'eventsDone') {
+          done();
+          resolve(m);
+        } else if (m.op === 'error') {
+          done();
+          reject(new Error(`an optimization worker failed: ${m.message}`));
+        }
+      };
+      const onErr = (ev: ErrorEvent) => {
+        ev.preventDefault();
+        done();
+        this.replace(w);
+        reject(new Error(`an optimization worker failed: ${ev.message || 'it did not start'}`));
+      };
+      this.cancelRun = () => {
+        done();
+        this.replace(w);
+        reject(new CancelledError('optimization cancelled'));
+      };
+      w.addEventListener('message', onMsg);
+      w.addEventListener('error', onErr);
+      const bytes = job.bytes?.slice();
+      w.postMessage({ op: 'optimizeEvents', run, ...job, bytes } satisfies ToPool, bytes ? [bytes.buffer] : []);
+    });
+  }
+
   /** A busy worker cannot be interrupted: it is terminated and dropped (respawned when next needed). */
   private replace(w: Worker): void {
     w.terminate();

@@ -64,7 +64,7 @@ export class PageView {
     challenge: $('challenge'), shareLink: $<HTMLInputElement>('share-link'),
     shareCopy: $<HTMLButtonElement>('btn-share-copy'), shareStatus: $('share-status'),
     optSamples: $<HTMLInputElement>('opt-samples'), optRange: $<HTMLInputElement>('opt-range'),
-    optimize: $<HTMLButtonElement>('btn-optimize'), optimizeSection: $('optimize-section'), optProgressRow: $('opt-progress-row'),
+    optimize: $<HTMLButtonElement>('btn-optimize'), optimizeAll: $<HTMLButtonElement>('btn-optimize-all'), optimizeSection: $('optimize-section'), optProgressRow: $('opt-progress-row'),
     optProgress: $<HTMLProgressElement>('opt-progress'), optProgressText: $('opt-progress-text'),
     optCancel: $<HTMLButtonElement>('btn-opt-cancel'), optResult: $('opt-result'),
     ghostToggle: $<HTMLInputElement>('ghost-toggle'), ghostLegend: $('ghost-legend'),
@@ -314,6 +314,7 @@ export class PageView {
     el.redo.disabled = !can || s.redoDepth === 0 || s.retiming;
     el.del.disabled = !can || s.selected < 0 || s.retiming;
     el.optimize.disabled = !can || s.selected < 0 || s.optimizing || s.retiming;
+    el.optimizeAll.disabled = !can || s.eventCount === 0 || s.optimizing || s.retiming;
     el.undo.title = s.undoLabel ? `Undo: ${s.undoLabel} (Ctrl+Z)` : 'Undo (Ctrl+Z)';
     el.redo.title = s.redoLabel ? `Redo: ${s.redoLabel} (Ctrl+Shift+Z)` : 'Redo (Ctrl+Shift+Z or Ctrl+Y)';
     el.play.classList.toggle('playing', s.playing);

@@ -143,4 +143,68 @@ export class TimingOptimizer {
       host.ended();
     }
   }
+
+  /**
+   * Optimizes every event after t = 0 at once, times and (x, y), by the simplex method on a pool
+   * worker (sim/optimizeEvents.ts), from the saved state before the first of them.
+   */
+  async runAll(): Promise<void> {
+    const host = this.host, el = this.view.el;
+    if (!this.modes.can('optimize')) return;
+    if (host.driven) {
+      host.say('A gamepad ride has no timing optimization: its run is its recorded sticks, which the sample runs do not replay.');
+      return;
+    }
+    const events = copyEvents(host.events);
+    const indices = events.flatMap((e, i) => (e.t > 0 ? [i] : []));
+    if (indices.length === 0) {
+      host.say('Nothing to optimize: press events after t = 0 first.');
+      return;
+    }
+    const range = Number(el.optRange.value) || DEFAULT_RANGE;
+    const iterations = ALL_ITERATIONS;
+    const rev = host.revision();
+    this.modes.startOptimize();
+    host.began();
+    el.optProgressRow.hidden = false;
+    el.optProgress.value = 0;
+    el.optProgressText.textContent = '0 runs';
+    el.optResult.classList.remove('muted');
+    el.optResult.textContent = `Optimizing ${indices.length} events' times and x, y together (simplex method, ± ${range} s)…`;
+    const t0 = performance.now();
+    try {
+      const first = Math.round(Math.max(0, Math.min(...indices.map((i) => events[i].t)) - range) / host.dt);
+      const start = await this.client.stateBefore(first);
+      const r = await this.pool.optimizeEvents(
+        { sceneId: host.sceneId, modelsBase: host.modelsBase, events, indices, startStep: start.step, bytes: start.bytes, durationSteps: host.durationSteps, iterations, range },
+        (n, best) => {
+          el.optProgress.value = Math.min(1, n / (2 * iterations));
+          el.optProgressText.textContent = `${n} runs, best ${best === null ? '—' : best.toFixed(4)}`;
+        },
+      );
+      const wall = (performance.now() - t0) / 1000;
+      const fmt = (c: number | null) => (c === null ? 'none' : c.toFixed(4));
+      if (host.revision() !== rev) {
+        el.optResult.textContent = 'The take changed while optimizing: the result was discarded.';
+        return;
+      }
+      if (r.cost === null || (r.previous !== null && r.cost >= r.previous)) {
+        el.optResult.textContent = `No better take found (cost ${fmt(r.previous)}; ${r.evaluations} runs in ${wall.toFixed(1)} s).`;
+        return;
+      }
+      host.commit(r.events, `optimize ${indices.length} events`, indices[0]);
+      el.optResult.textContent = `Moved ${indices.length} events together: cost ${fmt(r.previous)} → ${fmt(r.cost)}, ${r.evaluations} runs in ${wall.toFixed(1)} s. The ghost shows the take before.`;
+      host.say('Optimization done (undo restores the take before).');
+    } catch (err) {
+      if (err instanceof CancelledError) el.optResult.textContent = 'Optimization cancelled; the take is unchanged.';
+      else host.showError(`Optimize: ${errText(err)}`);
+    } finally {
+      this.modes.finish('optimize');
+      el.optProgressRow.hidden = true;
+      host.ended();
+    }
+  }
 }
+
+/** The simplex method's iterations for "Optimize all" (about two runs each). */
+const ALL_ITERATIONS = 40;

@@ -19,6 +19,7 @@ import { trajectoryCsv, trajectoryDocument } from '../exports/trajectory';
 import { SimCore } from '../sim/SimCore';
 import { judgeRun, sportOf, timingCostOf } from '../sports';
 import { findStunt } from '../sports/find';
+import { optimizeEvents } from '../sim/optimizeEvents';
 import { goalFromLink, parseGoal } from '../model/goal';
 import { evaluateTiming, firstAffectedStep, pickBest, planTiming, DEFAULT_RANGE, DEFAULT_SAMPLES } from '../sim/optimizeTiming';
 import { MotionPlayer } from '../sim/MotionPlayer';
@@ -33,6 +34,8 @@ const USAGE = `usage:
                                                                goal, a challenge: '{"stunt":"205C","within":5}')
   airtime optimize <motion.json> --event <index from 0> [--range <s>] [--samples <n>] [--out <file>]
                                                                search the best time for one event
+  airtime optimize <motion.json> --events <i,j,...> [--iterations <n>] [--range <s>] [--out <file>]
+                                                               several events' times and x, y at once (Nelder-Mead)
   airtime audit [<motion.json> ...]                            physics audit (every preset by default): angular
                                                                momentum and fall in flight, self-overlap, arm line
   airtime find <scene> <code> [--from <motion.json>] [--budget <s>] [--seed <n>] [--out <file>]
@@ -176,9 +179,10 @@ export async function optimizeMotion(core: SimCore, motion: Motion, eventIndex: 
 }
 
 async function cmdOptimize(args: string[]): Promise<number> {
-  const { positional, flags } = parseArgs(args, ['event', 'range', 'samples', 'out']);
+  const { positional, flags } = parseArgs(args, ['event', 'events', 'iterations', 'range', 'samples', 'out']);
   if (positional.length !== 1) throw new UsageError('optimize takes one motion file');
-  if (!flags.has('event')) throw new UsageError('optimize needs --event <index from 0>');
+  if (flags.has('events')) return cmdOptimizeEvents(positional[0], flags);
+  if (!flags.has('event')) throw new UsageError('optimize needs --event <index from 0> (or --events <i,j,...>)');
   const { motion, source } = await readMotionArg(positional[0]);
   const bundle = await loadSceneBundle(nodeReader, motion.scene);
   checkMotionActions(source, motion, bundle.palette);
@@ -199,6 +203,33 @@ async function cmdOptimize(args: string[]): Promise<number> {
     out: out ?? null,
   }) + '\n');
   return result.best ? 0 : 3;
+}
+
+/** --events: several events' times and (x, y) at once (Nelder-Mead, sim/optimizeEvents.ts). */
+async function cmdOptimizeEvents(file: string, flags: Map<string, string>): Promise<number> {
+  const { motion, source } = await readMotionArg(file);
+  const bundle = await loadSceneBundle(nodeReader, motion.scene);
+  checkMotionActions(source, motion, bundle.palette);
+  const indices = flags.get('events')!.split(',').map((v) => Number(v.trim()));
+  if (indices.some((i) => !Number.isInteger(i))) throw new UsageError(`--events takes event indices from 0, as 3,4,5: got "${flags.get('events')}"`);
+  const core = new SimCore(await loadModuleNode(), bundle);
+  const t0 = performance.now();
+  let result;
+  try {
+    result = optimizeEvents(core, motion.events, indices, { step: 0 }, durationSteps(core, motion), timingCostOf,
+      { iterations: numberFlag(flags, 'iterations', 60), range: numberFlag(flags, 'range', DEFAULT_RANGE) });
+  } catch (e) {
+    if (e instanceof RangeError) throw new UsageError(e.message);
+    throw e;
+  }
+  const out = flags.get('out');
+  if (out) await writeFile(out, serializeMotion({ ...motion, events: result.events }));
+  process.stdout.write(JSON.stringify({
+    events: indices, previous: result.previous, best: result.cost, evaluations: result.evaluations,
+    changed: indices.map((i) => ({ index: i, action: motion.events[i].action, from: motion.events[i], to: result.events[i] })),
+    wallTime: Number(((performance.now() - t0) / 1000).toFixed(3)), out: out ?? null,
+  }) + '\n');
+  return result.cost !== null && result.previous !== null && result.cost <= result.previous ? 0 : 3;
 }
 
 /** A challenge link's verdict, decided by simulating its motion (the link's word is never taken). */

@@ -80,19 +80,28 @@ export function evaluateTiming(
   cost: RunCost,
 ): (number | null)[] {
   const player = new MotionPlayer(core);
-  return times.map((t) => {
-    const trial = events.map((e, i) => (i === eventIndex ? { ...e, t } : e));
-    if (start.step > 0 && start.bytes) {
-      core.loadSnapshot(start.bytes);
-      player.resume(trial);
-    } else player.start(trial);
-    let value = cost(core);
-    while (value === null && !core.blownUp && core.stepCount < durationSteps) {
-      player.advance(Math.min(25, durationSteps - core.stepCount));
-      value = cost(core);
-    }
-    return core.blownUp ? null : value;
-  });
+  return times.map((t) => evaluateEvents(core, events.map((e, i) => (i === eventIndex ? { ...e, t } : e)), start, durationSteps, cost, player));
+}
+
+/** The cost of one set of events, simulated on `core` from `start` (as evaluateTiming's samples). */
+export function evaluateEvents(
+  core: SimCore,
+  events: readonly MotionEvent[],
+  start: { step: number; bytes?: Uint8Array },
+  durationSteps: number,
+  cost: RunCost,
+  player = new MotionPlayer(core),
+): number | null {
+  if (start.step > 0 && start.bytes) {
+    core.loadSnapshot(start.bytes);
+    player.resume(events);
+  } else player.start(events);
+  let value = cost(core);
+  while (value === null && !core.blownUp && core.stepCount < durationSteps) {
+    player.advance(Math.min(25, durationSteps - core.stepCount));
+    value = cost(core);
+  }
+  return core.blownUp ? null : value;
 }
 
 export function pickBest(plan: TimingPlan, costs: readonly (number | null)[], current: number): TimingResult {

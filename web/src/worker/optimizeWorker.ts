@@ -12,6 +12,7 @@ import { SimCore } from '../sim/SimCore';
 import type { Endpoint, FromPool, PoolBeginMsg, ToPool } from './protocol';
 import { sportOf, timingCostOf } from '../sports';
 import { findStunt } from '../sports/find';
+import { optimizeEvents } from '../sim/optimizeEvents';
 import { runMotion } from '../sim/runMotion';
 import { trajectoryDocument } from '../exports/trajectory';
 
@@ -59,6 +60,14 @@ export function attachOptimizeWorker(endpoint: Endpoint, deps: PoolWorkerDeps): 
           run = undefined; // the core's state is this run's now
           const result = runMotion(c, msg.motion, { trajectory: true, source: 'the take' });
           post({ op: 'trajectory', run: msg.run, doc: trajectoryDocument(c.bundle, result), stateHash: result.stateHash });
+        } else if (msg.op === 'optimizeEvents') {
+          const c = await coreFor(msg.modelsBase, msg.sceneId);
+          run = undefined;
+          const r = optimizeEvents(c, msg.events, msg.indices, { step: msg.startStep, bytes: msg.bytes }, msg.durationSteps, timingCostOf, {
+            iterations: msg.iterations, range: msg.range,
+            onEvaluation: (n, best) => { if (n % 4 === 0) post({ op: 'eventsProgress', run: msg.run, evaluations: n, best }); },
+          });
+          post({ op: 'eventsDone', run: msg.run, events: r.events, cost: r.cost, previous: r.previous, evaluations: r.evaluations });
         } else if (msg.op === 'find') {
           const c = await coreFor(msg.modelsBase, msg.sceneId);
           run = undefined;

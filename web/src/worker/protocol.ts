@@ -332,12 +332,29 @@ export interface PoolFindMsg {
   seed: number;
 }
 
-export type ToPool = PoolBeginMsg | PoolSampleMsg | PoolTrajectoryMsg | PoolFindMsg;
+/** Page -> pool worker: several events' times and (x, y) at once (sim/optimizeEvents.ts). */
+export interface PoolEventsMsg {
+  op: 'optimizeEvents';
+  run: number;
+  sceneId: string;
+  modelsBase: string;
+  events: MotionEvent[];
+  indices: number[];
+  startStep: number;
+  bytes?: Uint8Array;
+  durationSteps: number;
+  iterations: number;
+  range: number;
+}
+
+export type ToPool = PoolBeginMsg | PoolSampleMsg | PoolTrajectoryMsg | PoolFindMsg | PoolEventsMsg;
 
 export type FromPool =
   | { op: 'ready'; run: number }
   | { op: 'cost'; run: number; index: number; cost: number | null }
   | { op: 'trajectory'; run: number; doc: TrajectoryDoc; stateHash: string }
+  | { op: 'eventsProgress'; run: number; evaluations: number; best: number | null }
+  | { op: 'eventsDone'; run: number; events: MotionEvent[]; cost: number | null; previous: number | null; evaluations: number }
   | { op: 'findBest'; run: number; evaluations: number; seconds: number; value: number; summary: string | null; motion: Motion }
   | { op: 'found'; run: number; found: boolean; evaluations: number; seconds: number; summary: string | null; motion: Motion }
   | { op: 'error'; run: number; message: string };
