@@ -59,7 +59,7 @@ export class FindPanel {
     const code = this.code.value.trim();
     const target = sport.findTarget(code);
     if (!target) {
-      this.result.textContent = `“${code}” is not a code the ${bundle.scene.sport} judge names (a dive: group, somersaults, position, as 105C or 5132D).`;
+      this.result.textContent = `“${code}” is not a code the ${bundle.scene.sport} judge names.`;
       return;
     }
     const budget = Math.min(900, Math.max(5, Number(this.budget.value) || 60));

@@ -40,7 +40,7 @@ const USAGE = `usage:
                                                                momentum and fall in flight, self-overlap, arm line
   airtime find <scene> <code> [--from <motion.json>] [--budget <s>] [--seed <n>] [--out <file>]
                                                                search palette presses until the judge calls the
-                                                               run <code> (a dive code: 207C); print the verdict
+                                                               run <code> (105C, bLTL); print the verdict
   airtime check <link>                                         a challenge link: simulate its motion, judge it
                                                                and say whether it meets the link's goal
   airtime bench                                                real-time factor and optimization time`;

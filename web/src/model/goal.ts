@@ -5,9 +5,9 @@
 import { ModelError } from './check';
 
 export interface Goal {
-  /** The stunt to do, as the sport's judge names it (a dive code, an aerial code). */
+  /** The stunt to do, as the sport's judge names it (205C, bLTL). */
   stunt?: string;
-  /** Degrees: the entry (a dive) or the landing (a jump) at most this far from vertical. */
+  /** Degrees: the entry into water, or the landing, at most this far from vertical. */
   within?: number;
   /** Gates to pass on a course (a ride). */
   gates?: number;

@@ -240,7 +240,7 @@ export const Camera = Strict({
   lag: Type.Optional(Range(0, 2, 'Seconds the camera takes to catch up with the body (about 63 %); 0, the default, follows rigidly. A little lag keeps a fast jump readable.')),
   chase: Type.Optional(Range(0, 3, 'A chase camera: the offset is taken in the body\'s heading (its smoothed horizontal velocity; -z behind, +y up), and the camera looks this many seconds of travel ahead of the body. Absent: the offset is in the world\'s axes.')),
   frame: Type.Optional(Strict({
-    center: Vector3({ description: 'm: the middle of the motion (a dive\'s arc from the platform to the water).' }),
+    center: Vector3({ description: 'm: the middle of the motion (its whole arc, take-off to landing or entry).' }),
     radius: Positive('m: how much around it the view holds.'),
     follow: Type.Optional(Range(0, 1, 'How far the aim moves from the centre toward the body (default 0.25).')),
   }, { description: 'The default camera holds this region in view from the offset\'s direction, far enough back to hold it all, and aims only part of the way toward the body: the scene stays still while the athlete crosses it, so the whole arc reads. Absent: the default camera follows the body.' })),
