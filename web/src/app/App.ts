@@ -432,7 +432,17 @@ export class App {
     el.help.addEventListener('click', () => this.showHelp(el.helpPanel.hidden !== false));
     this.page.onEventField = (fields) => this.editing.setFields(this.state.selected, fields);
     el.helpClose.addEventListener('click', () => this.showHelp(false));
-    window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg, ev.timeStamp), this.shortcuts));
+    // Which focus the pointer gave (a click on a button): Space is then still the page's.
+    const pointerFocus = new WeakSet<EventTarget>();
+    let pointerAt = -Infinity;
+    document.addEventListener('pointerdown', () => (pointerAt = performance.now()), true);
+    document.addEventListener('keydown', () => (pointerAt = -Infinity), true); // Tab after a click: the keyboard's
+    document.addEventListener('focusin', (ev) => {
+      if (!ev.target) return;
+      if (performance.now() - pointerAt < 1000) pointerFocus.add(ev.target);
+      else pointerFocus.delete(ev.target);
+    }, true);
+    window.addEventListener('keydown', (ev) => handleKey(ev, (c, arg) => this.commands[c](arg, ev.timeStamp), this.shortcuts, (t) => !pointerFocus.has(t as EventTarget)));
     if (el.keys) renderLegend(el.keys);
     new MotionFiles({
       currentMotion: () => this.state.currentMotion(),

@@ -56,7 +56,7 @@ export class TakeExports {
       this.done(await this.write(format, bundle, doc, base, motion.name));
     } catch (err) {
       this.status('');
-      this.page.say(`Export failed: ${errText(err)}. The take is unchanged.`);
+      this.page.say(`Export: ${errText(err)}. The take is unchanged.`);
     } finally {
       this.busy = false;
     }

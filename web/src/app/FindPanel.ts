@@ -87,7 +87,7 @@ export class FindPanel {
         this.result.textContent = `Found ${target.code}: ${r.summary} (${how}).`;
       } else this.result.textContent = `Not found in ${budget} s (${how}). The nearest: ${r.summary ?? 'no verdict'}. Try a longer budget, or start from a take that is closer.`;
     } catch (err) {
-      this.result.textContent = err instanceof CancelledError ? 'Search cancelled; the take is unchanged.' : `The search failed: ${errText(err)}`;
+      this.result.textContent = err instanceof CancelledError ? 'Search cancelled; the take is unchanged.' : `${errText(err)}.`;
     } finally {
       clearInterval(clock);
       this.running = false;

@@ -118,17 +118,17 @@ export class OptimizerPool {
   }
 
   /**
-   * "Find me a …" on the first worker: `onBest` with each improvement, the result at the end
-   * (found or the budget spent). `cancelFind()` stops it (the worker is replaced).
+   * One job on the first worker, with its run id: `message` is sent, `handle` reads the worker's
+   * replies (calling `resolve` with the result) until the job ends. `cancel()` stops it (the busy
+   * worker is replaced: it cannot be interrupted).
    */
-  find(job: { sceneId: string; modelsBase: string; code: string; start: Motion; budget: number; seed: number },
-    onBest: (p: { evaluations: number; seconds: number; value: number; summary: string | null }, motion: Motion) => void,
-  ): Promise<{ found: boolean; evaluations: number; seconds: number; summary: string | null; motion: Motion }> {
-    if (this.cancelRun) return Promise.reject(new Error('the pool is optimizing; search when it has finished'));
+  private single<R>(message: (run: number) => ToPool, transfer: Transferable[], what: string,
+    handle: (m: FromPool, resolve: (r: R) => void) => void): Promise<R> {
+    if (this.cancelRun) return Promise.reject(new Error('the pool is busy with an optimization; try again when it has finished'));
     if (this.workers.length === 0) this.workers.push(this.spawn());
     const w = this.workers[0];
     const run = ++this.runId;
-    return new Promise((resolve, reject) => {
+    return new Promise<R>((resolve, reject) => {
       const done = () => {
         w.removeEventListener('message', onMsg);
         w.removeEventListener('error', onErr);
@@ -137,72 +137,28 @@ export class OptimizerPool {
       const onMsg = (ev: MessageEvent<FromPool>) => {
         const m = ev.data;
         if (m.run !== run) return;
-        if (m.op === 'findBest') onBest(m, m.motion);
-        else if (m.op === 'found') {
+        if (m.op === 'error') {
           done();
-          resolve(m);
-        } else if (m.op === 'error') {
+          reject(new Error(`${what} failed: ${m.message}`));
+        } else handle(m, (r) => {
           done();
-          reject(new Error(`the search failed: ${m.message}`));
-        }
+          resolve(r);
+        });
       };
       const onErr = (ev: ErrorEvent) => {
         ev.preventDefault();
         done();
         this.replace(w);
-        reject(new Error(`the search's worker failed: ${ev.message || 'it did not start'}`));
+        reject(new Error(`${what} failed: ${ev.message || 'its worker did not start'}`));
       };
       this.cancelRun = () => {
         done();
         this.replace(w);
-        reject(new CancelledError('search cancelled'));
+        reject(new CancelledError(`${what} cancelled`));
       };
       w.addEventListener('message', onMsg);
       w.addEventListener('error', onErr);
-      w.postMessage({ op: 'find', run, ...job } satisfies ToPool);
-    });
-  }
-
-  /** Several events at once on the first worker (Nelder-Mead); `cancel()` stops it. */
-  optimizeEvents(job: Omit<Extract<ToPool, { op: 'optimizeEvents' }>, 'op' | 'run'>, onProgress: (evaluations: number, best: number | null) => void,
-  ): Promise<{ events: MotionEvent[]; cost: number | null; previous: number | null; evaluations: number }> {
-    if (this.cancelRun) return Promise.reject(new Error('an optimization is already running'));
-    if (this.workers.length === 0) this.workers.push(this.spawn());
-    const w = this.workers[0];
-    const run = ++this.runId;
-    return new Promise((resolve, reject) => {
-      const done = () => {
-        w.removeEventListener('message', onMsg);
-        w.removeEventListener('error', onErr);
-        this.cancelRun = null;
-      };
-      const onMsg = (ev: MessageEvent<FromPool>) => {
-        const m = ev.data;
-        if (m.run !== run) return;
-        if (m.op === 'eventsProgress') onProgress(m.evaluations, m.best);
-        else if (m.op === 'eventsDone') {
-          done();
-          resolve(m);
-        } else if (m.op === 'error') {
-          done();
-          reject(new Error(`an optimization worker failed: ${m.message}`));
-        }
-      };
-      const onErr = (ev: ErrorEvent) => {
-        ev.preventDefault();
-        done();
-        this.replace(w);
-        reject(new Error(`an optimization worker failed: ${ev.message || 'it did not start'}`));
-      };
-      this.cancelRun = () => {
-        done();
-        this.replace(w);
-        reject(new CancelledError('optimization cancelled'));
-      };
-      w.addEventListener('message', onMsg);
-      w.addEventListener('error', onErr);
-      const bytes = job.bytes?.slice();
-      w.postMessage({ op: 'optimizeEvents', run, ...job, bytes } satisfies ToPool, bytes ? [bytes.buffer] : []);
+      w.postMessage(message(run), transfer);
     });
   }
 
@@ -212,36 +168,30 @@ export class OptimizerPool {
     this.workers = this.workers.filter((o) => o !== w);
   }
 
-  /**
-   * A whole motion simulated on the first worker, as the CLI's `sim --trajectory` does: its
-   * trajectory document and final hash (the exports). Refused while an optimization runs.
-   */
+  /** "Find me a …" (sports/find.ts): `onBest` with each improvement, then the result (found or the budget spent). */
+  find(job: { sceneId: string; modelsBase: string; code: string; start: Motion; budget: number; seed: number },
+    onBest: (p: { evaluations: number; seconds: number; value: number; summary: string | null }, motion: Motion) => void,
+  ): Promise<{ found: boolean; evaluations: number; seconds: number; summary: string | null; motion: Motion }> {
+    return this.single((run) => ({ op: 'find', run, ...job }), [], 'the search', (m, resolve) => {
+      if (m.op === 'findBest') onBest(m, m.motion);
+      else if (m.op === 'found') resolve(m);
+    });
+  }
+
+  /** Several events at once by the simplex method (sim/optimizeEvents.ts). */
+  optimizeEvents(job: Omit<Extract<ToPool, { op: 'optimizeEvents' }>, 'op' | 'run'>, onProgress: (evaluations: number, best: number | null) => void,
+  ): Promise<{ events: MotionEvent[]; cost: number | null; previous: number | null; evaluations: number }> {
+    const bytes = job.bytes?.slice();
+    return this.single((run) => ({ op: 'optimizeEvents', run, ...job, bytes }), bytes ? [bytes.buffer] : [], 'the optimization', (m, resolve) => {
+      if (m.op === 'eventsProgress') onProgress(m.evaluations, m.best);
+      else if (m.op === 'eventsDone') resolve(m);
+    });
+  }
+
+  /** A whole motion simulated as the CLI's `sim --trajectory` does: its trajectory and final hash (the exports). */
   trajectory(sceneId: string, modelsBase: string, motion: Motion): Promise<{ doc: TrajectoryDoc; stateHash: string }> {
-    if (this.cancelRun) return Promise.reject(new Error('the pool is optimizing; export when it has finished'));
-    if (this.workers.length === 0) this.workers.push(this.spawn());
-    const w = this.workers[0];
-    const run = ++this.runId;
-    return new Promise((resolve, reject) => {
-      const done = () => {
-        w.removeEventListener('message', onMsg);
-        w.removeEventListener('error', onErr);
-      };
-      const onMsg = (ev: MessageEvent<FromPool>) => {
-        const m = ev.data;
-        if (m.run !== run) return;
-        done();
-        if (m.op === 'trajectory') resolve({ doc: m.doc, stateHash: m.stateHash });
-        else if (m.op === 'error') reject(new Error(`the export worker failed: ${m.message}`));
-      };
-      const onErr = (ev: ErrorEvent) => {
-        ev.preventDefault();
-        done();
-        this.replace(w);
-        reject(new Error(`the export worker failed: ${ev.message || 'it did not start'}`));
-      };
-      w.addEventListener('message', onMsg);
-      w.addEventListener('error', onErr);
-      w.postMessage({ op: 'trajectory', run, sceneId, modelsBase, motion } satisfies ToPool);
+    return this.single((run) => ({ op: 'trajectory', run, sceneId, modelsBase, motion }), [], 'the export', (m, resolve) => {
+      if (m.op === 'trajectory') resolve({ doc: m.doc, stateHash: m.stateHash });
     });
   }
 }

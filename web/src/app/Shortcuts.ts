@@ -6,10 +6,11 @@
 //   - Ctrl/Cmd chords (undo, redo) work anywhere but in a text field; any other chord does nothing;
 //   - Esc works everywhere, text fields too (it cancels, closes, deselects);
 //   - plain keys do nothing in a text field, a list or a text area, or with a modifier held;
-//   - Space and Enter belong to a button (a checkbox, a palette button) that the keyboard focused
-//     (it shows its focus ring: :focus-visible), which they press. A button the pointer clicked
-//     does not keep them: after clicking Retime or Play, Space still places the next event or
-//     pauses (the browser would otherwise click that button again).
+//   - Space and Enter belong to a button (a checkbox, a palette button) that the keyboard focused,
+//     which they press. A button the pointer clicked does not keep them: after clicking Retime or
+//     Play, Space still places the next event or pauses (the browser would otherwise click that
+//     button again). The page says which focus came from the pointer (App tracks it: Chromium's
+//     :focus-visible matched a clicked button after an earlier key press).
 
 export type Command =
   | 'play' | 'reset' | 'end' | 'frame' | 'shuttle' | 'loop' | 'view' | 'follow' | 'help' | 'copy' | 'paste' | 'retime' | 'speed' | 'undo' | 'redo' | 'delete' | 'optimize' | 'gallery' | 'escape' | 'checkpoint';
@@ -99,13 +100,18 @@ export function isTextEntry(target: KeyInput['target']): boolean {
     (tag === 'INPUT' && !['checkbox', 'radio', 'button', 'file', 'range'].includes(t.type ?? 'text'));
 }
 
+/** Whether the focused element got its focus from the keyboard (or a script), not from the pointer. */
+export type KeyboardFocus = (target: NonNullable<KeyInput['target']>) => boolean;
+
+const focusVisible: KeyboardFocus = (t) => typeof (t as { matches?: unknown }).matches === 'function' && (t as Element).matches(':focus-visible');
+
 /** A button, checkbox or palette button focused from the keyboard: Space and Enter press it. */
-export function isKeyboardFocusedButton(target: KeyInput['target']): boolean {
-  const t = target as { tagName?: string; type?: string; matches?(selector: string): boolean; getAttribute?(name: string): string | null } | null | undefined;
-  if (!t?.tagName || typeof t.matches !== 'function') return false;
+export function isKeyboardFocusedButton(target: KeyInput['target'], keyboardFocus: KeyboardFocus = focusVisible): boolean {
+  const t = target as { tagName?: string; type?: string; getAttribute?(name: string): string | null } | null | undefined;
+  if (!t?.tagName) return false;
   const tag = t.tagName.toUpperCase();
   const button = tag === 'BUTTON' || (tag === 'INPUT' && ['checkbox', 'radio', 'button'].includes(t.type ?? '')) || t.getAttribute?.('role') === 'button';
-  return button && t.matches(':focus-visible');
+  return button && keyboardFocus(t as NonNullable<KeyInput['target']>);
 }
 
 function find(ev: KeyInput, chord: boolean, table: readonly Shortcut[]): Hit | null {
@@ -123,7 +129,7 @@ function find(ev: KeyInput, chord: boolean, table: readonly Shortcut[]): Hit | n
 }
 
 /** The command a key press means here, or null (the key is left to the browser). */
-export function commandFor(ev: KeyInput, table: readonly Shortcut[] = SHORTCUTS): Hit | null {
+export function commandFor(ev: KeyInput, table: readonly Shortcut[] = SHORTCUTS, keyboardFocus?: KeyboardFocus): Hit | null {
   const typing = isTextEntry(ev.target);
   const mod = ev.ctrlKey || ev.metaKey;
   if (mod && !ev.altKey && !typing) return find(ev, true, table);
@@ -131,13 +137,13 @@ export function commandFor(ev: KeyInput, table: readonly Shortcut[] = SHORTCUTS)
   const hit = find(ev, false, anywhere);
   if (hit) return hit;
   if (typing || mod || ev.altKey) return null;
-  if ((ev.key === ' ' || ev.key === 'Enter') && isKeyboardFocusedButton(ev.target)) return null;
+  if ((ev.key === ' ' || ev.key === 'Enter') && isKeyboardFocusedButton(ev.target, keyboardFocus)) return null;
   return find(ev, false, table);
 }
 
 /** Handles a key press with `run`; true when it was a shortcut. */
-export function handleKey(ev: KeyInput, run: (command: Command, arg: number) => void, table: readonly Shortcut[] = SHORTCUTS): boolean {
-  const hit = commandFor(ev, table);
+export function handleKey(ev: KeyInput, run: (command: Command, arg: number) => void, table: readonly Shortcut[] = SHORTCUTS, keyboardFocus?: KeyboardFocus): boolean {
+  const hit = commandFor(ev, table, keyboardFocus);
   if (!hit) return false;
   if (!hit.shortcut.anywhere) ev.preventDefault();
   run(hit.command, hit.arg);
