@@ -2,15 +2,15 @@
 // code and 1 or more for any other, and the search starts from the nearest preset.
 import { describe, expect, it } from 'vitest';
 import { loadIndex, loadSceneBundle } from '../web/src/model/bundle';
-import { parseMotion } from '../web/src/model/motion';
 import { nodeReader } from '../web/src/model/nodeReader';
 import { runMotion } from '../web/src/sim/runMotion';
 import { judgeRun, sportOf } from '../web/src/sports';
+import { scenePresets } from '../web/src/sports/find';
 import { loadMotion, newCore } from './helpers';
 
 describe('find targets', async () => {
   const index = await loadIndex(nodeReader);
-  const presetsOf = async (scene: string) => Promise.all(index.motions.filter((m) => m.scene === scene).map(async (m) => ({ code: m.code, motion: parseMotion(m.file, await nodeReader(m.file)) })));
+  const presetsOf = (scene: string) => scenePresets(nodeReader, index, scene);
 
   for (const [scene, file, own, other, unknown] of [
     ['platform-5m', 'motions/dive-205c.json', '205C', '205B', 'bLTL'],

@@ -41,6 +41,7 @@ import { PaceMeter } from './PaceMeter';
 import { RideMode } from './RideMode';
 import { Transport } from './Transport';
 import { WorkerRouter } from './WorkerRouter';
+import { scenePresets } from '../sports/find';
 
 export { SPEEDS } from './PlaybackClock';
 export { AUTOSAVE_KEY } from './Persistence';
@@ -461,10 +462,7 @@ export class App {
       bundle: () => this.state.bundle ?? null,
       currentMotion: () => this.state.currentMotion(),
       modelsBase: this.modelsBase,
-      presets: async (sceneId) => {
-        const reader = fetchReader(this.modelsBase);
-        return Promise.all((this.index?.motions ?? []).filter((m) => m.scene === sceneId).map(async (m) => ({ code: m.code, motion: parseMotion(m.file, await reader(m.file)) })));
-      },
+      presets: (sceneId) => (this.index ? scenePresets(fetchReader(this.modelsBase), this.index, sceneId) : Promise.resolve([])),
       open: (motion, note) => {
         this.state.restoredNote = note;
         return this.loadScene(motion.scene, motion, 'the search', true, -1);

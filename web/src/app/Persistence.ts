@@ -123,7 +123,8 @@ export function startMotion(href: string, autosave: Autosave): StartMotion {
 export function openLink(href: string): { motion: Motion; note: string; goal?: Goal } | undefined {
   const motion = motionFromLink(href);
   const goal = motion && goalFromLink(href);
-  return motion ? { motion, goal, note: `Opened ${goal ? 'the challenge' : ''} “${motion.name}” from the ${goal ? 'link' : 'share link'}.`.replace('Opened  ', 'Opened ') } : undefined;
+  if (!motion) return undefined;
+  return { motion, goal, note: goal ? `Opened the challenge “${motion.name}” from the link.` : `Opened “${motion.name}” from the share link.` };
 }
 
 /** A motion file's contents (opened or dropped); ModelError naming the file when it is not one. */

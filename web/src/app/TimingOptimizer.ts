@@ -54,6 +54,30 @@ export class TimingOptimizer {
     this.pool.cancel();
   }
 
+  /** A gamepad ride is refused, with the reason said. */
+  private refusedDriven(): boolean {
+    if (this.host.driven) this.host.say('A gamepad ride has no timing optimization: its run is its recorded sticks, which the sample runs do not replay.');
+    return this.host.driven;
+  }
+
+  /** Into optimize mode, the progress row shown at `progress`, the result line saying `intro`. */
+  private begin(progress: string, intro: string): void {
+    const el = this.view.el;
+    this.modes.startOptimize();
+    this.host.began();
+    el.optProgressRow.hidden = false;
+    el.optProgress.value = 0;
+    el.optProgressText.textContent = progress;
+    el.optResult.classList.remove('muted');
+    el.optResult.textContent = intro;
+  }
+
+  private end(): void {
+    this.modes.finish('optimize');
+    this.view.el.optProgressRow.hidden = true;
+    this.host.ended();
+  }
+
   /** Optimizes the selected event's time (the caller checked the simulation is usable). */
   async run(): Promise<void> {
     const host = this.host;
@@ -61,10 +85,7 @@ export class TimingOptimizer {
     if (!this.modes.can('optimize')) return;
     const i = host.selected;
     const e = host.events[i];
-    if (host.driven) {
-      host.say('A gamepad ride has no timing optimization: its run is its recorded sticks, which the sample runs do not replay.');
-      return;
-    }
+    if (this.refusedDriven()) return;
     if (!e) {
       host.say('Select the event to optimize on the timeline first.');
       el.optResult.textContent = 'Select an event on the timeline, then optimize its time.';
@@ -81,14 +102,8 @@ export class TimingOptimizer {
     }
     const events = copyEvents(host.events);
     const rev = host.revision();
-    this.modes.startOptimize();
-    host.began();
     const total = plan.valid.filter(Boolean).length;
-    el.optProgressRow.hidden = false;
-    el.optProgress.value = 0;
-    el.optProgressText.textContent = `0 / ${total}`;
-    el.optResult.classList.remove('muted');
-    el.optResult.textContent = `Sampling ${host.label(e)} at ${plan.times.length} times in ${e.t.toFixed(3)} ± ${range} s on ${Math.min(this.pool.size, total)} worker${this.pool.size === 1 ? '' : 's'}…`;
+    this.begin(`0 / ${total}`, `Sampling ${host.label(e)} at ${plan.times.length} times in ${e.t.toFixed(3)} ± ${range} s on ${Math.min(this.pool.size, total)} worker${this.pool.size === 1 ? '' : 's'}…`);
     const curve = plan.times.map((t) => ({ t, cost: null as number | null }));
     this.timeline.setCurve(curve, undefined, i);
     const t0 = performance.now();
@@ -138,9 +153,7 @@ export class TimingOptimizer {
         this.timeline.setCurve(null);
       } else host.showError(`Optimize timing: ${errText(err)}`);
     } finally {
-      this.modes.finish('optimize');
-      el.optProgressRow.hidden = true;
-      host.ended();
+      this.end();
     }
   }
 
@@ -151,10 +164,7 @@ export class TimingOptimizer {
   async runAll(): Promise<void> {
     const host = this.host, el = this.view.el;
     if (!this.modes.can('optimize')) return;
-    if (host.driven) {
-      host.say('A gamepad ride has no timing optimization: its run is its recorded sticks, which the sample runs do not replay.');
-      return;
-    }
+    if (this.refusedDriven()) return;
     const events = copyEvents(host.events);
     const indices = events.flatMap((e, i) => (e.t > 0 ? [i] : []));
     if (indices.length === 0) {
@@ -164,13 +174,7 @@ export class TimingOptimizer {
     const range = Number(el.optRange.value) || DEFAULT_RANGE;
     const iterations = ALL_ITERATIONS;
     const rev = host.revision();
-    this.modes.startOptimize();
-    host.began();
-    el.optProgressRow.hidden = false;
-    el.optProgress.value = 0;
-    el.optProgressText.textContent = '0 runs';
-    el.optResult.classList.remove('muted');
-    el.optResult.textContent = `Optimizing ${indices.length} events' times and x, y together (simplex method, ± ${range} s)…`;
+    this.begin('0 runs', `Optimizing ${indices.length} events' times and x, y together (simplex method, ± ${range} s)…`);
     const t0 = performance.now();
     try {
       const first = Math.round(Math.max(0, Math.min(...indices.map((i) => events[i].t)) - range) / host.dt);
@@ -199,9 +203,7 @@ export class TimingOptimizer {
       if (err instanceof CancelledError) el.optResult.textContent = 'Optimization cancelled; the take is unchanged.';
       else host.showError(`Optimize: ${errText(err)}`);
     } finally {
-      this.modes.finish('optimize');
-      el.optProgressRow.hidden = true;
-      host.ended();
+      this.end();
     }
   }
 }

@@ -18,7 +18,7 @@ import { bvh } from '../exports/bvh';
 import { trajectoryCsv, trajectoryDocument } from '../exports/trajectory';
 import { SimCore } from '../sim/SimCore';
 import { judgeRun, sportOf, timingCostOf } from '../sports';
-import { findStunt } from '../sports/find';
+import { findStunt, scenePresets } from '../sports/find';
 import { optimizeEvents } from '../sim/optimizeEvents';
 import { goalFromLink, parseGoal } from '../model/goal';
 import { evaluateTiming, firstAffectedStep, pickBest, planTiming, DEFAULT_RANGE, DEFAULT_SAMPLES } from '../sim/optimizeTiming';
@@ -261,7 +261,7 @@ async function cmdFind(args: string[]): Promise<number> {
   if (!target) throw new UsageError(`${code} is not a stunt the ${bundle.scene.sport} judge can name`);
   const start = flags.has('from')
     ? (await readMotionArg(flags.get('from')!)).motion
-    : target.seed(await Promise.all(index.motions.filter((m) => m.scene === sceneId).map(async (m) => ({ code: m.code, motion: parseMotion(m.file, await nodeReader(m.file)) }))));
+    : target.seed(await scenePresets(nodeReader, index, sceneId));
   if (!start) throw new UsageError(`no preset of ${sceneId} to start from: give one with --from`);
   const budget = Number(flags.get('budget') ?? 120);
   if (!(budget > 0)) throw new UsageError('--budget is seconds, above 0');

@@ -22,11 +22,6 @@ const OWN_SHARE = 0.4;
 
 const partOf = (b: BodyDef): Part => b.look?.part ?? 'limb';
 
-/** Geometry of a body's drawn part in its own frame, before colour and skinning. */
-interface LocalPart {
-  geometry: BufferGeometry;
-}
-
 /**
  * The merged surface of the skinned bodies, in the zero pose (world coordinates), with a colour,
  * up to four bone indices (body indices) and weights per vertex.
@@ -42,7 +37,7 @@ export function figureGeometry(character: CharacterDef): BufferGeometry {
     const reach = Math.min(thickness(bodies[a]), thickness(bodies[c]));
     return [{ a, c, anchor: new Vector3(...j.anchor), axial: Math.min(0.06, Math.max(0.03, 0.8 * reach)), lateral: 2.5 * reach }];
   });
-  const parts = bodies.map((b, i) => (skinned[i] ? localPart(b, character, bind[i]).geometry : null));
+  const parts = bodies.map((b, i) => (skinned[i] ? localPart(b, character, bind[i]) : null));
   const vertexCount = parts.reduce((n, g) => n + (g?.getAttribute('position').count ?? 0), 0);
   const indexCount = parts.reduce((n, g) => n + (g ? (g.getIndex()?.count ?? g.getAttribute('position').count) : 0), 0);
   const positions = new Float32Array(3 * vertexCount), normals = new Float32Array(3 * vertexCount), colors = new Float32Array(3 * vertexCount);
@@ -132,8 +127,8 @@ function smoothstep(a: number, b: number, x: number): number {
   return t * t * (3 - 2 * t);
 }
 
-/** The body's drawn part in its own frame (origin at the centre of mass, Y along the segment). */
-function localPart(b: BodyDef, character: CharacterDef, bind: Matrix4): LocalPart {
+/** The body's drawn part in its own frame (origin at the centre of mass, Y along the segment), before colour and skinning. */
+function localPart(b: BodyDef, character: CharacterDef, bind: Matrix4): BufferGeometry {
   const s = b.shape;
   const inverse = bind.clone().invert();
   const local = (anchor: [number, number, number]) => new Vector3(...anchor).applyMatrix4(inverse);
@@ -141,9 +136,9 @@ function localPart(b: BodyDef, character: CharacterDef, bind: Matrix4): LocalPar
   const childJoints = character.joints.filter((j) => j.parent === b.name && partOf(bodyNamed(character, j.child)) !== 'equipment');
   const part = partOf(b);
   if (s.type !== 'capsule' || part === 'hips' || part === 'foot') {
-    if (s.type === 'box' && part === 'hips') return { geometry: ellipsoid(0.55 * s.size[0], 0.75 * s.size[1], 0.62 * s.size[2]) };
-    if (s.type === 'box' && part === 'foot') return { geometry: foot(s.size) };
-    return { geometry: shapeGeometry(b) };
+    if (s.type === 'box' && part === 'hips') return ellipsoid(0.55 * s.size[0], 0.75 * s.size[1], 0.62 * s.size[2]);
+    if (s.type === 'box' && part === 'foot') return foot(s.size);
+    return shapeGeometry(b);
   }
   const { radius: r, length: L } = s;
   const half = L / 2 + r;
@@ -156,7 +151,7 @@ function localPart(b: BodyDef, character: CharacterDef, bind: Matrix4): LocalPar
     const neckTop = up * 0.35 * half;
     const neckBase = near + up * 0.03;
     const neck = lathe((neckBase < neckTop ? [[0.055, neckBase], [0.05, 0.5 * (neckBase + neckTop)], [0.052, neckTop]] : [[0.052, neckTop], [0.05, 0.5 * (neckBase + neckTop)], [0.055, neckBase]]) as [number, number][], 14);
-    return { geometry: merge([head, nose, neck]) };
+    return merge([head, nose, neck]);
   }
   if (part === 'trunk') {
     // From a little into the parent (the waist) to the far end (the neck).
@@ -176,7 +171,7 @@ function localPart(b: BodyDef, character: CharacterDef, bind: Matrix4): LocalPar
       pos.setZ(v, pos.getZ(v) * 0.82);
     }
     g.computeVertexNormals();
-    return { geometry: g };
+    return g;
   }
   // A limb from its parent joint to its next joint (or its far end), tapering toward the far end.
   const next = childJoints.length === 1 ? local(childJoints[0].anchor).y : -up * (half - 0.3 * r);
@@ -202,13 +197,13 @@ function localPart(b: BodyDef, character: CharacterDef, bind: Matrix4): LocalPar
     rings.push([rHi * Math.sin(a), yHi + rHi * Math.cos(a)]);
   }
   const limb = lathe(rings, 16);
-  if (part !== 'hand') return { geometry: limb };
+  if (part !== 'hand') return limb;
   // The hand: a flat palm from the wrist past the capsule's end, the palm toward the body (x), a thumb
   // forward (z).
   const palmCentre = far - up * 0.075;
   const palm = ellipsoid(0.021, 0.072, 0.046).translate(0, palmCentre, 0);
   const thumb = ellipsoid(0.014, 0.034, 0.014).rotateX(up * 0.5).translate(0.004, far - up * 0.04, 0.04);
-  return { geometry: merge([limb, palm, thumb]) };
+  return merge([limb, palm, thumb]);
 }
 
 function bodyNamed(character: CharacterDef, name: string): BodyDef {
@@ -341,6 +336,16 @@ export class Figure {
       this.q0.fromArray(prev, o + 3);
       this.q1.fromArray(curr, o + 3);
       bone.quaternion.slerpQuaternions(this.q0, this.q1, a);
+    }
+  }
+
+  /** Places the bones at pose `index` of a run of poses (each FRAME_FLOATS_PER_BODY floats per body). */
+  poseAt(poses: Float32Array, index: number): void {
+    const base = index * this.bones.length * FRAME_FLOATS_PER_BODY;
+    for (let i = 0; i < this.bones.length; i++) {
+      const o = base + i * FRAME_FLOATS_PER_BODY;
+      this.bones[i].position.fromArray(poses, o);
+      this.bones[i].quaternion.fromArray(poses, o + 3);
     }
   }
 

@@ -27,6 +27,8 @@ export class PhysicsOverlays {
   private readonly dot = new Mesh(new SphereGeometry(0.05, 12, 8), new MeshBasicMaterial({ color: '#ffd23f', depthTest: false }));
   private readonly drop = new Line(new BufferGeometry(), new LineDashedMaterial({ color: '#ffd23f', dashSize: 0.08, gapSize: 0.06, depthTest: false }));
   private readonly dropPoints = new Float32Array(6);
+  /** The drop's dash distances (0 at the centre of mass, its length at the floor), set in place. */
+  private readonly dropDistances = new Float32Array(2);
   private readonly arc = new Line(new BufferGeometry(), new LineDashedMaterial({ color: '#7fe3ff', dashSize: 0.12, gapSize: 0.08, depthTest: false }));
   private readonly arcPoints = new Float32Array(3 * PARABOLA_POINTS);
   private arcFlight = -1;
@@ -37,6 +39,7 @@ export class PhysicsOverlays {
   constructor() {
     this.object.name = 'overlays';
     this.drop.geometry.setAttribute('position', new BufferAttribute(this.dropPoints, 3));
+    this.drop.geometry.setAttribute('lineDistance', new BufferAttribute(this.dropDistances, 1));
     this.arc.geometry.setAttribute('position', new BufferAttribute(this.arcPoints, 3));
     this.path.name = 'overlay:com-path';
     this.arc.name = 'overlay:parabola';
@@ -88,11 +91,17 @@ export class PhysicsOverlays {
       this.path.geometry.setDrawRange(0, j + 1);
       this.dot.position.copy(c);
       const floor = lowestBody(track, t);
-      this.dropPoints.set([c.x, c.y, c.z, c.x, floor, c.z]);
+      const p = this.dropPoints;
+      p[0] = p[3] = c.x;
+      p[1] = c.y;
+      p[4] = floor;
+      p[2] = p[5] = c.z;
+      this.dropDistances[1] = Math.max(0, c.y - floor);
       (this.drop.geometry.getAttribute('position') as BufferAttribute).needsUpdate = true;
-      this.drop.computeLineDistances();
+      (this.drop.geometry.getAttribute('lineDistance') as BufferAttribute).needsUpdate = true;
     }
-    const f = track.flights.findIndex((fl) => t >= fl.start - 1e-9 && t <= fl.end + 0.5);
+    let f = -1;
+    for (let k = 0; k < track.flights.length && f < 0; k++) if (t >= track.flights[k].start - 1e-9 && t <= track.flights[k].end + 0.5) f = k;
     this.arc.visible = parabola && f >= 0;
     if (this.arc.visible && f !== this.arcFlight) {
       this.arcFlight = f;
@@ -109,15 +118,22 @@ export class PhysicsOverlays {
     const L = this.v.fromArray(track.momentum, 3 * j);
     const size = L.length();
     this.arrow.visible = momentum && size > 0.5;
+    this.momentumShown = this.arrow.visible ? size : 0;
     if (this.arrow.visible) {
       this.arrow.position.fromArray(track.com, 3 * j);
       this.arrow.setDirection(L.divideScalar(size));
       const length = Math.max(0.15, size * MOMENTUM_SCALE);
       this.arrow.setLength(length, Math.min(0.16, 0.3 * length), Math.min(0.09, 0.2 * length));
-      this.arrow.userData.momentum = size;
     }
     return true;
   }
+
+  /** What is drawn now: the path's points, whether the parabola shows, the arrow's momentum (0: none). */
+  get state(): { comPoints: number; parabola: boolean; momentum: number } {
+    return { comPoints: this.path.visible ? this.path.geometry.drawRange.count : 0, parabola: this.arc.visible, momentum: this.arrow.visible ? this.momentumShown : 0 };
+  }
+
+  private momentumShown = 0;
 }
 
 /** The height of the lowest body centre in the pose nearest t, less 4 cm (about a sole's depth). */

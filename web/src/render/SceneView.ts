@@ -17,6 +17,7 @@ import { WebGLUnavailableError, type CameraView } from './cameraViews';
 import { Figure } from './Figure';
 import { WaterSplash } from './WaterSplash';
 import { NO_OVERLAYS, PhysicsOverlays, type OverlayFlags } from './PhysicsOverlays';
+import { OnionSkins } from './OnionSkins';
 import type { OverlayTrack } from '../analysis/overlays';
 import type { Splash } from '../analysis/waterSplash';
 
@@ -31,8 +32,6 @@ const TRACK = '#7d93ad';
 const TRACK_LIFT = 0.012;
 /** The longest the first draw of a scene waits for its shaders to compile in the background. */
 const COMPILE_WAIT_MS = 4000;
-const ONION_SKINS = 4;
-const ONION_STEP_S = 0.2;
 
 /** Segments dressed in the swimsuit colour; the rest is skin. */
 /** Equipment (a ski, a board: a body with a sidecut, or made of a "... base") in its own colour. */
@@ -108,9 +107,7 @@ export class SceneView {
   private readonly overlays = new PhysicsOverlays();
   private overlayTrack: OverlayTrack | null = null;
   private overlayFlags: OverlayFlags = NO_OVERLAYS;
-  /** Onion skins: translucent copies of the figure at earlier poses (built when first shown). */
-  private onions: Figure[] = [];
-  private readonly onionMaterial = new MeshStandardMaterial({ color: '#dfe8f5', roughness: 0.6, transparent: true, opacity: 0.3, depthWrite: false });
+  private readonly onions = new OnionSkins();
   /** Called right after each draw, while the canvas still holds the picture (the video export). */
   afterRender: (() => void) | null = null;
   /** Scenes built so far, and whether the last one's shaders are still compiling (build). */
@@ -218,11 +215,8 @@ export class SceneView {
     this.setTracks([]);
     this.setSplash(null);
     this.setOverlayTrack(null);
-    for (const o of this.onions) {
-      this.scene.remove(...o.objects);
-      o.dispose();
-    }
-    this.onions = [];
+    const skins = this.onions.dispose();
+    if (skins.length) this.scene.remove(...skins);
     const { scene, character } = bundle;
 
     for (const s of scene.statics) {
@@ -370,7 +364,7 @@ export class SceneView {
   setOverlayTrack(track: OverlayTrack | null): void {
     this.overlayTrack = track;
     this.overlays.setTrack(track);
-    this.onionShownAt = NaN;
+    this.onions.hide();
     this.markDirty();
   }
 
@@ -378,56 +372,20 @@ export class SceneView {
   setOverlayFlags(flags: OverlayFlags): void {
     this.overlayFlags = flags;
     this.overlays.setFlags(flags);
-    if (flags.onion && this.onions.length === 0 && this.figure && this.character) {
-      for (let k = 0; k < ONION_SKINS; k++) {
-        const f = new Figure(this.character, 'onion', { material: this.onionMaterial, geometry: this.figure.skin.geometry });
-        f.skin.name = `onion:${k}`;
-        f.skin.renderOrder = 2;
-        this.onions.push(f);
-        this.scene.add(...f.objects);
-      }
-    }
-    for (const o of this.onions) o.visible = false;
-    this.onionShownAt = NaN;
+    if (flags.onion && !this.onions.built && this.figure && this.character) this.scene.add(...this.onions.build(this.character, this.figure));
+    this.onions.hide();
     this.markDirty();
   }
 
   get overlayState(): { flags: OverlayFlags; comPoints: number; parabola: boolean; momentum: number; onions: number } {
-    const o = this.overlays.object;
-    const path = o.getObjectByName('overlay:com-path') as { visible: boolean; geometry: BufferGeometry } | undefined;
-    const arrow = o.getObjectByName('overlay:momentum');
-    return {
-      flags: this.overlayFlags,
-      comPoints: path?.visible ? path.geometry.drawRange.count : 0,
-      parabola: o.getObjectByName('overlay:parabola')?.visible === true,
-      momentum: arrow?.visible ? Number(arrow.userData.momentum) : 0,
-      onions: this.onions.filter((f) => f.skin.visible).length,
-    };
-  }
-
-  private onionShownAt = NaN;
-
-  /** The onion skins posed ONION_STEP_S, 2 ONION_STEP_S, ... before t (those before the take's start hidden). */
-  private showOnionsAt(t: number): void {
-    const track = this.overlayTrack;
-    if (!this.overlayFlags.onion || !track || t === this.onionShownAt) return;
-    this.onionShownAt = t;
-    const n = track.bodies, count = track.poses.length / (7 * n);
-    this.onions.forEach((f, k) => {
-      const j = Math.round((t - (k + 1) * ONION_STEP_S) / track.poseEvery);
-      f.visible = j >= 0 && j < count;
-      if (!f.visible) return;
-      const pose = track.poses.subarray(j * n * 7, (j + 1) * n * 7);
-      f.pose(pose, pose, 1);
-    });
-    this.markDirty();
+    return { flags: this.overlayFlags, ...this.overlays.state, onions: this.onions.shown };
   }
 
   /** Draws the take's marks as they are at simulated time t: the tracks laid down by then, the splash, the overlays. */
   showMarksAt(t: number): void {
     if (this.splash.showAt(t)) this.markDirty();
     if (this.overlays.showAt(t)) this.markDirty();
-    this.showOnionsAt(t);
+    if (this.overlayFlags.onion && this.overlayTrack && this.onions.showAt(this.overlayTrack, t)) this.markDirty();
     const times = this.trackTimes;
     let lo = 0, hi = times.length;
     while (lo < hi) {

@@ -137,14 +137,14 @@ export class WaterSplash {
     this.foam.scale.setScalar(foam * (1 + 0.35 * tau));
     this.foam.position.y = 0.012;
     (this.foam.material as MeshBasicMaterial).opacity = (0.35 + 0.6 * size) * fade;
-    this.rings.forEach((m, k) => {
-      const since = tau - 0.3 * k;
+    for (let k = 0; k < RINGS; k++) {
+      const m = this.rings[k], since = tau - 0.3 * k;
       m.visible = since > 0;
-      if (!m.visible) return;
+      if (!m.visible) continue;
       m.scale.setScalar(foam + (0.7 + 0.6 * size) * since);
       m.position.y = 0.01;
       (m.material as MeshBasicMaterial).opacity = (0.25 + 0.35 * size) * Math.max(0, 1 - since / (LASTS_S - 0.3 * k));
-    });
+    }
     return true;
   }
 

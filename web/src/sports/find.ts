@@ -2,13 +2,18 @@
 // the sport's judge calls the run the named stunt (FindTarget.score below 1), within a time budget.
 // It moves presses only, so what it finds is a motion a user could have pressed, and a normal,
 // editable take. The CLI's `airtime find` and the page's worker pool run it alike.
-import type { SceneBundle } from '../model/bundle';
-import type { Motion, MotionEvent } from '../model/motion';
+import type { ModelIndex, ModelReader, SceneBundle } from '../model/bundle';
+import { parseMotion, type Motion, type MotionEvent } from '../model/motion';
 import { runMotion } from '../sim/runMotion';
 import type { SimCore } from '../sim/SimCore';
 import { judgeRun } from '.';
 import { perturbPresses } from './pressSearch';
 import type { FindTarget, Verdict } from './sport';
+
+/** A scene's presets with their codes: the starts a FindTarget chooses from (its seed). */
+export function scenePresets(reader: ModelReader, index: ModelIndex, sceneId: string): Promise<{ code?: string; motion: Motion }[]> {
+  return Promise.all(index.motions.filter((m) => m.scene === sceneId).map(async (m) => ({ code: m.code, motion: parseMotion(m.file, await reader(m.file)) })));
+}
 
 export interface FindProgress {
   evaluations: number;

@@ -5,7 +5,8 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { dot, rotate } from '../../analysis/geometry';
-import { AERIALS_RULES, parseJumpCode } from './aerialsJudge';
+import { parseJumpCode } from './aerialsJudge';
+import { jumpDistance } from './find';
 import { judgeAerialsRun } from './aerialsRun';
 import { loadSceneBundle } from '../../model/bundle';
 import { parseMotion, serializeMotion, type Motion, type MotionEvent } from '../../model/motion';
@@ -41,13 +42,9 @@ const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 214748
 const bundle = await loadSceneBundle(nodeReader, motion.scene);
 const core = new SimCore(await loadModuleNode(), bundle);
 const C = bundle.character;
-const jump = parseJumpCode(code);
-if (!jump) throw new Error(`"${code}" is not a jump code (b or f, then 1 to 3 of L, T, P, H, F, dF)`);
-const flips = jump.letters;
-const direction = jump.direction === 'b' ? -1 : 1;
-const LANDING_COST = { landed: 0, 'hand drag': 2, 'back slap': 3, fall: 5 } as const;
-/** Each letter's twist (deg) and how far from it still reads as that letter. */
-const TWIST = { L: [0, 60], T: [0, 60], P: [0, 60], H: [180, 60], F: [360, 60], dF: [720, 60] } as Record<string, [number, number]>;
+const parsed = parseJumpCode(code);
+if (!parsed) throw new Error(`"${code}" is not a jump code (b or f, then 1 to 3 of L, T, P, H, F, dF)`);
+const jump = parsed;
 const onStep = (t: number) => Number((Math.round(t / core.dt) * core.dt).toFixed(6));
 const torso = C.bodyIndex('torso');
 const skis = [C.bodyIndex('ski_l'), C.bodyIndex('ski_r')];
@@ -57,16 +54,9 @@ function score(events: MotionEvent[]) {
   const v = judgeAerialsRun(bundle, result);
   if (!v || result.blownUp) return { value: 100, v, notes: 'no flight' };
   const frames = result.trajectory!;
-  const rotationOff = Math.abs(v.rotationDeg - direction * 360 * flips.length);
-  // Within 120° of whole flips the count is safe (a clean landing is seldom at exactly n turns).
-  let value = Math.max(0, rotationOff - 120) / 90;
-  if (v.code !== code) value += 2 + flips.filter((l, i) => v.flips[i]?.letter !== l).length;
-  // Each flip's twist against its letter's, so a search can walk towards a full from a double.
-  flips.forEach((l, i) => {
-    const [want, band] = TWIST[l];
-    value += Math.max(0, Math.abs(Math.abs(v.flips[i]?.twistDeg ?? 0) - want) - band) / 180;
-  });
-  value += v.landing ? LANDING_COST[v.landing] : 6;
+  // The flips against the code's (find.ts's distance, which the page's "find me a …" uses too).
+  const distance = jumpDistance(v, jump);
+  let value = distance.jump;
   // Rides away standing: at the end, only the skis on the snow and the torso upright.
   const upOf = (f: (typeof frames)[number]) => rotate(f.bodies.flat(), torso * 13 + 3, [0, 1, 0]);
   const last = frames[frames.length - 1];
@@ -74,7 +64,7 @@ function score(events: MotionEvent[]) {
   if (!standing) value += 2;
   // The judge's own landing terms (they decide "landed" with or without --loose).
   const tilt = v.touchdownTiltDeg ?? 180, turn = v.landingTurnDeg ?? 360;
-  value += Math.max(0, tilt - AERIALS_RULES.landingOffSkis) / 30 + Math.max(0, turn - AERIALS_RULES.landingTurn) / 90;
+  value += distance.landing;
   let landedClean = true, notes = `standing ${standing}, touchdown tilt ${tilt.toFixed(0)}°, turn ${turn.toFixed(0)}°`;
   if (clean) {
     let air = 0, run = 0, others = 0;
@@ -90,6 +80,7 @@ function score(events: MotionEvent[]) {
     notes += `, then ${air.toFixed(2)} s up, ${others.toFixed(2)} s other contact`;
   }
   const ok = v.code === code && v.landing === 'landed' && standing && landedClean;
+  const rotationOff = Math.abs(v.rotationDeg - (jump.direction === 'b' ? -1 : 1) * 360 * jump.letters.length);
   return { value: ok ? Math.min(0.99, rotationOff / 1000) : 1 + value, v, notes };
 }
 

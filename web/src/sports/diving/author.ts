@@ -21,6 +21,8 @@ import { loadModuleNode } from '../../sim/loadModuleNode';
 import { runMotion } from '../../sim/runMotion';
 import { SimCore } from '../../sim/SimCore';
 import { perturbPresses } from '../pressSearch';
+import { parseDiveCode } from './difficulty';
+import { diveCodeDistance } from './find';
 
 interface SpecEvent extends MotionEvent {
   vary?: { t?: [number, number]; x?: [number, number]; y?: [number, number] };
@@ -74,13 +76,9 @@ const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 214748
 const bundle = await loadSceneBundle(nodeReader, 'platform-5m');
 const core = new SimCore(await loadModuleNode(), bundle);
 const C = bundle.character;
-const target = {
-  group: Number(spec.code.length === 5 ? spec.code[1] : spec.code[0]),
-  half: Number(spec.code[2]),
-  twists: spec.code.length === 5 ? Number(spec.code[3]) : 0,
-  position: spec.code.at(-1)!,
-};
-const GROUPS = ['forward', 'back', 'reverse', 'inward'];
+const parsed = parseDiveCode(spec.code);
+if (!parsed) throw new Error(`"${spec.code}" is not a dive code`);
+const target = parsed;
 const DEG = 180 / Math.PI;
 const b = (n: string) => C.bodyIndex(n);
 
@@ -112,10 +110,9 @@ function score(events: MotionEvent[]) {
   }
   let value = 0;
   // --focus rotation: a first stage that only chases the somersaults (the arms come after).
-  value += (Math.abs(Math.abs(verdict.rotationDeg) - target.half * 180) / 90) * (values.focus === 'rotation' ? 10 : 1);
-  if (verdict.baseGroup !== GROUPS[target.group - 1]) value += 4;
-  if (verdict.position !== target.position) value += 2;
-  value += Math.abs(Math.abs(verdict.twistDeg) / 180 - target.twists);
+  // The code (find.ts's distance, which the page's "find me a …" uses too).
+  const off = diveCodeDistance(verdict, target);
+  value += off.rotation * (values.focus === 'rotation' ? 10 : 1) + off.code;
   if (retouch) value += 3;
   if (!verdict.entry.headFirst) value += 2;
   // The position must be clear of the judge's thresholds, so both judging paths agree with room.

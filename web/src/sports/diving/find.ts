@@ -5,11 +5,25 @@
 // position differs.
 import type { Motion } from '../../model/motion';
 import type { FindTarget } from '../sport';
-import { parseDiveCode } from './difficulty';
+import { parseDiveCode, type DiveCodeParts } from './difficulty';
 import type { DiveVerdict } from './diveJudge';
 
 /** Degrees from vertical a found dive may enter at (the presets' authoring rule). */
 export const FIND_ENTRY_DEG = 12;
+
+/**
+ * How far a dive's verdict is from a code: the somersault off the code's half turns (`rotation`, in
+ * quarter turns) and the rest of the code (`code`: the wrong group 4, the wrong position 2, and the
+ * half twists off). Also the authoring search's score (author.ts).
+ */
+export function diveCodeDistance(v: DiveVerdict, want: DiveCodeParts): { rotation: number; code: number } {
+  const rotation = Math.abs(Math.abs(v.rotationDeg) - want.halfSomersaults * 180) / 90;
+  let code = 0;
+  if (v.baseGroup !== want.group) code += 4;
+  if (v.position !== want.position) code += 2;
+  code += Math.abs(Math.abs(v.twistDeg) / 180 - want.halfTwists);
+  return { rotation, code };
+}
 
 export function diveTarget(code: string): FindTarget<DiveVerdict> | null {
   const want = parseDiveCode(code);
@@ -19,10 +33,8 @@ export function diveTarget(code: string): FindTarget<DiveVerdict> | null {
     code: wanted,
     score(v) {
       if (!v) return 100;
-      let d = Math.abs(Math.abs(v.rotationDeg) - want.halfSomersaults * 180) / 90;
-      if (v.baseGroup !== want.group) d += 4;
-      if (v.position !== want.position) d += 2;
-      d += Math.abs(Math.abs(v.twistDeg) / 180 - want.halfTwists);
+      const off = diveCodeDistance(v, want);
+      let d = off.rotation + off.code;
       if (!v.entry || !v.entry.headFirst) d += 2;
       else d += Math.max(0, v.entry.angleDeg - FIND_ENTRY_DEG) / 10;
       const clean = v.entry !== null && v.entry.headFirst && v.entry.angleDeg <= FIND_ENTRY_DEG;
