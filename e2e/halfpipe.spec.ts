@@ -53,5 +53,10 @@ test('a run authored with the palette: the page\'s take is the CLI\'s, and the j
   await expect.poll(shown).toBe(total);
   // Riding straight down the middle never leaves the snow off a wall: the judge's note says so.
   await expect(page.locator('#judge-verdict')).toContainText('no hit');
+  // The edge overlay: the board's edge angle at the playhead, from the take's probe run.
+  await page.locator('#overlay-bar [data-overlay="edge"]').click();
+  await expect.poll(() => page.evaluate(() => window.__airtime!.overlays!.probed), { timeout: 30_000 }).toBe(true);
+  await scrub(6);
+  await expect(page.locator('#overlay-readout')).toHaveText(/^edge -?\d+°$/);
   expect((await info(page)).lastError).toBeNull();
 });

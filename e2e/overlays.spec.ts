@@ -1,6 +1,8 @@
 // The physics overlays (issue 12, item 1) on the real page: off by default and drawing nothing; on,
 // mid-flight, the centre of mass's path so far, the flight's parabola, the angular momentum (about
-// the somersault axis, its size the flight's), and four onion skins; off again, gone.
+// the somersault axis, its size the flight's), and four onion skins; off again, gone. Then the
+// overlays from the core's probe (the take simulated again on a pool worker): contacts and the
+// balance target on the platform, none in the air, and the plot panel's series under the timeline.
 import { expect, test } from '@playwright/test';
 import { info, playPreset } from './helpers';
 
@@ -36,4 +38,39 @@ test('overlays: centre-of-mass path, parabola, angular momentum and onion skins,
   // All off: nothing drawn.
   for (const k of ['com', 'parabola', 'momentum', 'onion']) await page.locator(`#overlay-bar [data-overlay="${k}"]`).click();
   await expect.poll(async () => await overlays(page)).toMatchObject({ comPoints: 0, parabola: false, momentum: 0, onions: 0 });
+});
+
+test('probe overlays and the plot: contacts and balance on the platform, none in flight, a joint against its target', async ({ page }) => {
+  test.setTimeout(120_000);
+  await playPreset(page);
+  expect(await overlays(page)).toMatchObject({ contacts: 0, balance: false, probed: false });
+  for (const k of ['contacts', 'balance', 'plot']) await page.locator(`#overlay-bar [data-overlay="${k}"]`).click();
+  await expect(page.locator('#plot-panel')).toBeVisible();
+  // The probe run comes back from the pool: the track is the take's.
+  await expect.poll(async () => (await overlays(page)).probed, { timeout: 30_000 }).toBe(true);
+  await page.locator('#viewport').click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('Home');
+  await page.keyboard.press('Shift+ArrowRight'); // 0.16 s: standing on the platform
+  await expect.poll(async () => (await overlays(page)).contacts).toBeGreaterThan(0);
+  expect((await overlays(page)).balance).toBe(true);
+  for (let i = 0; i < 13; i++) await page.keyboard.press('Shift+ArrowRight'); // 2.24 s: in the air
+  await expect.poll(async () => (await overlays(page)).contacts).toBe(0);
+  expect((await overlays(page)).balance).toBe(false);
+  // The plot: somersault and twist by default, drawn over the take; the playhead at the time shown.
+  const plot = page.locator('#plot svg');
+  await expect(plot).toHaveAttribute('data-series', 'turns');
+  expect(Number(await plot.getAttribute('data-points'))).toBeGreaterThan(100);
+  // 101B turns about half a somersault before the water: the plot's top is near 180°.
+  expect(Number(await plot.getAttribute('data-max'))).toBeGreaterThan(150);
+  // A joint against its PD target.
+  await page.locator('#plot-series').selectOption('dof:0');
+  await expect(plot).toHaveAttribute('data-series', 'dof:0');
+  await expect(plot.locator('polyline[data-label="target"]').first()).toBeAttached();
+  // The cost through time: diving's entry cost builds up from the water.
+  await page.locator('#plot-series').selectOption('cost');
+  expect(Number(await plot.getAttribute('data-points'))).toBeGreaterThan(10);
+  // Off: nothing drawn, the panel gone.
+  for (const k of ['contacts', 'balance', 'plot']) await page.locator(`#overlay-bar [data-overlay="${k}"]`).click();
+  await expect(page.locator('#plot-panel')).toBeHidden();
+  await expect.poll(async () => (await overlays(page)).contacts).toBe(0);
 });

@@ -1,7 +1,7 @@
 // The hand-written TypeScript view of the module (abi.ts) against the built .wasm.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { METRIC, SIM_ABI_VERSION, STABILIZER, STATE_DOUBLES_PER_BODY, FRAME_FLOATS_PER_BODY } from '../web/src/sim/abi';
+import { METRIC, PROBE, PROBE_COUNT, SIM_ABI_VERSION, STABILIZER, STATE_DOUBLES_PER_BODY, FRAME_FLOATS_PER_BODY } from '../web/src/sim/abi';
 import { loadModuleNode } from '../web/src/sim/loadModuleNode';
 
 const header = readFileSync(new URL('../wasm/include/airtime_sim.h', import.meta.url), 'utf8');
@@ -20,6 +20,13 @@ describe('ABI', () => {
     expect(define('SIM_STABILIZER_LEAN_ANGLE')).toBe(STABILIZER.leanAngle);
     expect(define('SIM_STABILIZER_ACTIVE')).toBe(STABILIZER.active);
     expect(define('SIM_STABILIZER_COUNT')).toBe(STABILIZER.count);
+    expect(define('SIM_PROBE_MAX_CONTACTS')).toBe(PROBE.maxContacts);
+    expect(define('SIM_PROBE_HEADER')).toBe(PROBE.header);
+    expect(define('SIM_PROBE_CONTACT_DOUBLES')).toBe(PROBE.contactDoubles);
+    expect(define('SIM_PROBE_TARGET')).toBe(PROBE.target);
+    expect(define('SIM_PROBE_SUPPORT')).toBe(PROBE.support);
+    expect(define('SIM_PROBE_COM')).toBe(PROBE.com);
+    expect(PROBE_COUNT).toBe(PROBE.header + PROBE.maxContacts * PROBE.contactDoubles);
     const declared = [...header.matchAll(/^\S[^()\n]*?\b(sim_\w+)\(/gm)].map((x) => x[1]);
     expect(declared.length).toBeGreaterThan(30);
     for (const name of declared) expect(typeof (m as unknown as Record<string, unknown>)['_' + name], name).toBe('function');

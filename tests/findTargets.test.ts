@@ -7,6 +7,8 @@ import { runMotion } from '../web/src/sim/runMotion';
 import { judgeRun, sportOf } from '../web/src/sports';
 import { scenePresets } from '../web/src/sports/find';
 import { loadMotion, newCore } from './helpers';
+import { halfpipe } from '../web/src/sports/halfpipe';
+import type { HalfpipeVerdict } from '../web/src/sports/halfpipe/halfpipeJudge';
 
 describe('find targets', async () => {
   const index = await loadIndex(nodeReader);
@@ -37,5 +39,33 @@ describe('find targets', async () => {
     const aerials = sportOf(await loadSceneBundle(nodeReader, 'aerials-site', index))!;
     const jumpSeed = aerials.findTarget!('bTTT')!.seed(jumps)!;
     expect(jumpSeed.events).toEqual(jumps.find((p) => p.code === 'bTT')!.motion.events);
+  });
+});
+
+describe('the half-pipe find target', () => {
+  const target = (code: string) => halfpipe.findTarget!(code)!;
+  const hit = (over: Partial<HalfpipeVerdict>): HalfpipeVerdict => ({
+    code: 'bs360', name: 'backside 360', summary: '', takeoffTime: 5, touchdownTime: 6.2, airtime: 1.2, amplitude: 1.5, wall: 'backside',
+    spinDeg: 360, spinExactDeg: 362, direction: 'backside', alleyOop: false, grab: null, landing: 'riding away', caughtEdge: null,
+    landingRollDeg: 2, touchdownMisalignmentDeg: 8, ...over,
+  });
+  const indy = { hand: 'rear', side: 'right', zone: 'toe', name: 'indy', start: 5.3, holdTime: 0.4 } satisfies HalfpipeVerdict['grab'];
+
+  it('scores the hit it names, ridden away, below 1, and every other run 1 or more', () => {
+    expect(target('bs360').score(hit({}))).toBeLessThan(1);
+    expect(target('bs360').score(hit({ landing: 'fall' }))).toBeGreaterThanOrEqual(1);
+    expect(target('bs360-indy').score(hit({}))).toBeGreaterThanOrEqual(1);
+    expect(target('bs360-indy').score(hit({ code: 'bs360-indy', grab: indy }))).toBeLessThan(1);
+    expect(target('bs0').score(hit({}))).toBeGreaterThanOrEqual(1);
+    expect(target('bs360').score(null)).toBe(100);
+    expect(halfpipe.findTarget!('205C')).toBeNull();
+  });
+
+  it('is nearer as the run comes closer: a 180 is nearer a 360 than a straight air, a landed one nearer than a fall', () => {
+    const t = target('bs360');
+    const straight = t.score(hit({ code: 'bs0', spinDeg: 0, spinExactDeg: 10 }));
+    const half = t.score(hit({ code: 'bs180', spinDeg: 180, spinExactDeg: 175 }));
+    expect(half).toBeLessThan(straight);
+    expect(t.score(hit({ code: 'bs180', spinDeg: 180, spinExactDeg: 175, landing: 'fall' }))).toBeGreaterThan(half);
   });
 });

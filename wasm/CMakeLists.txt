@@ -30,13 +30,13 @@ set(ODE_WITH_GIMPACT OFF CACHE BOOL "" FORCE)
 set(ODE_NO_TRIMESH OFF CACHE BOOL "" FORCE)
 add_subdirectory(${ODE_DIR} ode EXCLUDE_FROM_ALL)
 
-set(CORE_SOURCES src/simulation.cpp src/body.cpp src/contact.cpp src/media.cpp src/control.cpp src/sensors.cpp src/api.cpp)
+set(CORE_SOURCES src/simulation.cpp src/body.cpp src/contact.cpp src/media.cpp src/control.cpp src/sensors.cpp src/probe.cpp src/api.cpp)
 
 if(EMSCRIPTEN)
   add_executable(airtime_sim ${CORE_SOURCES})
   set(EXPORTS
     _sim_abi_version _sim_io_ptr _sim_last_error _sim_build_ptr
-    _sim_begin _sim_add_body _sim_add_joint _sim_add_static _sim_add_contact_material _sim_set_contact_edge _sim_edge_ptr _sim_set_water _sim_set_air _sim_set_balance_config _sim_set_self_collision _sim_set_touchdown_sensor _sim_set_stabilizer _sim_set_run_end _sim_enable_stabilizer _sim_stabilizer_ptr _sim_sensor_ptr _sim_add_grip _sim_add_channel_drive _sim_set_channels _sim_channel_ptr
+    _sim_begin _sim_add_body _sim_add_joint _sim_add_static _sim_add_contact_material _sim_set_contact_edge _sim_edge_ptr _sim_set_water _sim_set_air _sim_set_balance_config _sim_set_self_collision _sim_set_touchdown_sensor _sim_set_stabilizer _sim_set_run_end _sim_enable_stabilizer _sim_stabilizer_ptr _sim_set_probe _sim_write_probe _sim_probe_ptr _sim_sensor_ptr _sim_add_grip _sim_add_channel_drive _sim_set_channels _sim_channel_ptr
     _sim_finalize _sim_reset _sim_set_targets _sim_set_balance _sim_set_gain_scale _sim_set_grips _sim_grip_count _sim_grip_engaged _sim_step
     _sim_status _sim_time _sim_step_count _sim_body_count _sim_dof_count
     _sim_frame_ptr _sim_write_frame _sim_state_ptr _sim_write_state _sim_touch_ptr _sim_touching_count _sim_touching_mask

@@ -18,7 +18,7 @@
 extern "C" {
 #endif
 
-#define SIM_ABI_VERSION 6
+#define SIM_ABI_VERSION 7
 #define SIM_IO_DOUBLES 512
 #define SIM_MAX_BODIES 24
 #define SIM_MAX_JOINTS 24
@@ -199,6 +199,26 @@ int sim_enable_stabilizer(int on);
 #define SIM_STABILIZER_ACTIVE 4    /* 1 in a step it acted (on, and for the lean kind the board touching) */
 #define SIM_STABILIZER_COUNT 6
 double* sim_stabilizer_ptr(void);
+
+// The probe: what the page's physics overlays draw, read after a step and never read by it, so a
+// run probed or not reaches the same states, bit for bit. Off by default; on, each contact of the
+// character with the surroundings carries ODE's joint feedback (its force), the first
+// SIM_PROBE_MAX_CONTACTS of a step in the step's contact order. Not in snapshots.
+int sim_set_probe(int on);
+// Fills sim_probe_ptr() from the last step: its contacts and the balance controller's target.
+void sim_write_probe(void);
+double* sim_probe_ptr(void);
+#define SIM_PROBE_MAX_CONTACTS 48
+#define SIM_PROBE_CONTACTS 0    /* contacts recorded in the last step (0 while the probe is off) */
+#define SIM_PROBE_BALANCE_ON 1  /* 1 while the balance controller acts */
+#define SIM_PROBE_COM 2         /* [2..4] the centre of mass */
+#define SIM_PROBE_SUPPORT 5     /* [5..7] the midpoint of the balance's two support bodies */
+#define SIM_PROBE_TARGET 8      /* [8..10] the point the controller holds the centre of mass over: the
+                                   support moved by its forward target along the heading */
+#define SIM_PROBE_HEADER 12
+#define SIM_PROBE_CONTACT_DOUBLES 7 /* contact k at SIM_PROBE_HEADER + 7k: body index, position x y z,
+                                       force of the surroundings on the body x y z (N, world) */
+#define SIM_PROBE_COUNT (SIM_PROBE_HEADER + SIM_PROBE_MAX_CONTACTS * SIM_PROBE_CONTACT_DOUBLES)
 
 // The run's end, decided inside the step: the step the rule is met on is the last one taken.
 // io: [0] rule: 0 none (the caller's duration), 1 the upper body all under water (the water

@@ -33,6 +33,9 @@ int sim_set_stabilizer(void) { return sim().setStabilizer(); }
 int sim_set_run_end(void) { return sim().setRunEnd(); }
 int sim_enable_stabilizer(int on) { return sim().enableStabilizer(on); }
 double* sim_stabilizer_ptr(void) { return sim().stabilizerOut(); }
+int sim_set_probe(int on) { return sim().setProbe(on); }
+void sim_write_probe(void) { sim().writeProbe(); }
+double* sim_probe_ptr(void) { return sim().probe(); }
 double* sim_sensor_ptr(void) { return sim().sensors(); }
 int sim_add_grip(void) { return sim().addGrip(); }
 int sim_add_channel_drive(void) { return sim().addChannelDrive(); }

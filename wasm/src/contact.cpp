@@ -192,6 +192,7 @@ Vec3 Simulation::edgeContact(const ContactMaterial& m, int body, const dContactG
 
 void Simulation::collide() {
   pairCount_ = 0;
+  probeContacts_ = 0;
   edgeSeen_ = false;
   edgeCaught_ = false;
   dSpaceCollide(space_, this, &Simulation::nearCallback);
@@ -267,6 +268,7 @@ void Simulation::collide() {
       c.geom = geoms[i];
       dJointID joint = dJointCreateContact(world_, contacts_, &c);
       dJointAttach(joint, bodyA, bodyB);
+      if (probeOn_ && !self) probeContact(pair.first, geoms[i], joint);
     }
   }
 }

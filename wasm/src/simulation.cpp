@@ -136,6 +136,9 @@ int Simulation::begin() {
   materials_.assign(SIM_MAX_MATERIALS * SIM_MAX_SURFACES, ContactMaterial{});
   build_.assign(SIM_BUILD_DOUBLES, 0.0);
   dRandSetSeed(0);
+  probeOn_ = false;
+  probeContacts_ = 0;
+  probe_[SIM_PROBE_CONTACTS] = 0;
   return 0;
 }
 
@@ -269,6 +272,7 @@ int Simulation::step(int count) {
     }
     if (solverIterations_ > 0) dWorldQuickStep(world_, dt_);
     else dWorldStep(world_, dt_);
+    if (probeOn_) readProbeForces();  // the feedback lives with the contact joints
     dJointGroupEmpty(contacts_);
     for (Dof& d : dofs_)
       if (d.elapsed < d.duration) d.elapsed = std::min(d.duration, d.elapsed + dt_);

@@ -230,6 +230,9 @@ class Simulation {
   bool runEnded() const;
   int enableStabilizer(int on);
   double* sensors() { return touchdownState_.out; }
+  int setProbe(int on);
+  void writeProbe();
+  double* probe() { return probe_; }
   int addGrip();
   int addChannelDrive();
   int setChannels();
@@ -368,6 +371,14 @@ class Simulation {
   EdgeState edgeState_;  // in snapshots once a contact material has an edge
   bool anyEdge_ = false;
   bool edgeSeen_ = false, edgeCaught_ = false;  // within one step's collide
+  // The probe (probe.cpp): off, nothing here is touched; on, collide() gives the step's first
+  // contacts with the surroundings a feedback slot, read back before the contact group is emptied.
+  bool probeOn_ = false;
+  int probeContacts_ = 0;
+  dJointFeedback probeFeedback_[SIM_PROBE_MAX_CONTACTS] = {};
+  double probe_[SIM_PROBE_COUNT] = {};
+  void probeContact(int body, const dContactGeom& g, dJointID joint);
+  void readProbeForces();
 };
 
 }  // namespace airtime

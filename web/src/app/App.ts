@@ -27,6 +27,9 @@ import { AppState } from './AppState';
 import { EditCommands } from './EditCommands';
 import { FrameInterpolator } from './FrameInterpolator';
 import { OptimizerPool } from './OptimizerPool';
+import { PhysicsProbe } from './PhysicsProbe';
+import { PlotPanel } from '../ui/PlotPanel';
+import { NO_PROBE_OVERLAYS, type ProbeFlags } from '../render/ProbeOverlays';
 import { option, PageView } from './PageView';
 import { MotionFiles } from './MotionFiles';
 import { Autosave, dropFragment, errText, startMotion } from './Persistence';
@@ -65,6 +68,11 @@ export class App {
   private readonly router: WorkerRouter;
   private readonly optimizer: TimingOptimizer;
   private readonly frames: FrameInterpolator;
+  private readonly plot: PlotPanel;
+  private readonly probe: PhysicsProbe;
+  private probeFlags: ProbeFlags = NO_PROBE_OVERLAYS;
+  private plotOn = false;
+  private readoutShown = NaN;
   private readonly autosave = new Autosave(() => localStorage, () => (this.state.ready && this.state.bundle ? this.state.currentMotion() : null));
   private index?: ModelIndex;
   /** The gamepad ride's devices and panel, while the scene's palette has channels. */
@@ -103,6 +111,18 @@ export class App {
     this.retiming = new RetimeCommands(s, screen, this.client, this.transport, this.editing, { playhead, cancelOptimize: () => this.optimizer.cancel() });
     this.router = new WorkerRouter(s, screen, this.frames, this.transport, this.editing, this.retiming, this.autosave);
     this.optimizer = new TimingOptimizer(this.optimizeHost(), s.modes, this.pool, this.client, this.timeline, this.page);
+    this.plot = new PlotPanel(el.plot, el.plotSeries);
+    this.timeline.followLayout((v0, v1, width) => this.plot.setView(v0, v1, width));
+    this.probe = new PhysicsProbe(this.pool, {
+      currentMotion: () => this.state.currentMotion(),
+      modelsBase: this.modelsBase,
+      show: (track) => {
+        this.view?.setProbeTrack(track);
+        this.plot.setTrack(track);
+      },
+      say: (message) => this.page.say(message),
+    });
+    screen.onMarks = (complete) => this.probe.takeChanged(complete);
     this.wire();
     requestAnimationFrame(this.loop);
   }
@@ -161,6 +181,7 @@ export class App {
         s.bundle = bundle;
         this.palette.build(bundle.palette);
         this.timeline.setPalette(bundle.palette);
+        this.plot.setDofs(bundle.character.dofs.map((d) => d.id));
         this.ride?.dispose();
         this.ride = RideMode.supports(bundle.palette)
           ? new RideMode(bundle.palette, this.el.viewport, this.el.palette.closest('.panel') ?? this.el.palette, {
@@ -257,7 +278,19 @@ export class App {
       this.view.render();
     }
     this.timeline.setTime(this.frames.shownTime(alpha));
+    if (this.plotOn) this.plot.setTime(this.frames.shownTime(alpha));
+    if (this.probeFlags.edge) this.showEdgeReadout(this.frames.shownTime(alpha));
     this.page.showTime(this.frames.time);
+  }
+
+  /** The overlay bar's edge angle at the playhead; the text is only written when it changes. */
+  private showEdgeReadout(t: number): void {
+    const deg = this.view?.edgeAt(t) ?? NaN;
+    // A number per state, so a frame that changes nothing builds no string.
+    const key = !this.probe.current ? -1e9 : Number.isNaN(deg) ? -2e9 : Math.round(deg);
+    if (key === this.readoutShown) return;
+    this.readoutShown = key;
+    this.el.overlayReadout.textContent = key === -1e9 ? 'edge …' : key === -2e9 ? 'no edge' : `edge ${key}°`;
   }
 
   // ------------------------------------------------------------------ optimize mode
@@ -429,6 +462,15 @@ export class App {
       b.setAttribute('aria-pressed', String(b.getAttribute('aria-pressed') !== 'true'));
       const on = (k: string) => overlayButtons.some((o) => o.dataset.overlay === k && o.getAttribute('aria-pressed') === 'true');
       this.view?.setOverlayFlags({ com: on('com'), parabola: on('parabola'), momentum: on('momentum'), onion: on('onion') });
+      this.probeFlags = { contacts: on('contacts'), balance: on('balance'), edge: on('edge') };
+      this.view?.setProbeFlags(this.probeFlags);
+      this.plotOn = on('plot');
+      el.plotPanel.hidden = !this.plotOn;
+      if (this.plotOn) this.timeline.relayout();
+      el.overlayReadout.hidden = !this.probeFlags.edge;
+      this.readoutShown = NaN;
+      const f = this.probeFlags;
+      this.probe.setWanted(f.contacts || f.balance || f.edge || this.plotOn);
     });
     el.help.addEventListener('click', () => this.showHelp(el.helpPanel.hidden !== false));
     this.page.onEventField = (fields) => this.editing.setFields(this.state.selected, fields);

@@ -151,7 +151,7 @@ export interface Display {
   /** The take's recorded controls on the timeline (state.controls; none clears them). */
   showControls(): void;
   /** The marks the take left: its tracks in the snow, its splash on the water; and its physics overlays. */
-  showMarks(tracks: EdgeTrack[], splash: Splash | null, overlay: OverlayTrack | null): void;
+  showMarks(tracks: EdgeTrack[], splash: Splash | null, overlay: OverlayTrack | null, complete: boolean): void;
   /** The sport's live readout (the gamepad mode's HUD); empty hides it. */
   showHud(items: readonly HudItem[]): void;
   /** The stabilizer's force as an arrow (null hides it). */

@@ -63,9 +63,13 @@ export class FindPanel {
       return;
     }
     const budget = Math.min(900, Math.max(5, Number(this.budget.value) || 60));
-    const start = this.fromTake.checked ? this.host.currentMotion() : target.seed(await this.host.presets(bundle.scene.id));
-    if (!start || start.events.length === 0) {
-      this.result.textContent = 'Nothing to start from: press a take first, or leave “from this take” off.';
+    // From the take on screen when asked, or when no preset of the scene is a start for this code.
+    const seed = this.fromTake.checked ? null : target.seed(await this.host.presets(bundle.scene.id));
+    const start = seed ?? this.host.currentMotion();
+    if (start.events.length === 0) {
+      this.result.textContent = this.fromTake.checked
+        ? 'Nothing to start from: press a take first, or leave “from this take” off.'
+        : `No preset of this scene is a start for ${target.code}: press a take (a run that reaches the wall) and search from it.`;
       return;
     }
     this.running = true;

@@ -4,6 +4,7 @@
 // hold up the rest. Cancelling terminates the workers (they are respawned for the next run).
 import type { Motion, MotionEvent } from '../model/motion';
 import type { TrajectoryDoc } from '../exports/trajectory';
+import type { ProbeTrack } from '../analysis/probeTrack';
 import type { FromPool, ToPool } from '../worker/protocol';
 
 export const MAX_POOL = 8;
@@ -185,6 +186,13 @@ export class OptimizerPool {
     return this.single((run) => ({ op: 'optimizeEvents', run, ...job, bytes }), bytes ? [bytes.buffer] : [], 'the optimization', (m, resolve) => {
       if (m.op === 'eventsProgress') onProgress(m.evaluations, m.best);
       else if (m.op === 'eventsDone') resolve(m);
+    });
+  }
+
+  /** A whole motion simulated with the core's probe on (analysis/probeTrack.ts): the overlays' and the plot's track. */
+  probe(sceneId: string, modelsBase: string, motion: Motion): Promise<ProbeTrack> {
+    return this.single((run) => ({ op: 'probe', run, sceneId, modelsBase, motion }), [], 'the physics probe', (m, resolve) => {
+      if (m.op === 'probe') resolve(m.track);
     });
   }
 

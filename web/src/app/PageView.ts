@@ -76,7 +76,8 @@ export class PageView {
     keys: document.querySelector<HTMLElement>('.panel-section.keys'),
     rideHud: $('ride-hud'),
     help: $<HTMLButtonElement>('btn-help'), helpPanel: $('help-panel'), helpClose: $<HTMLButtonElement>('help-close'), helpKeys: $('help-keys'),
-    cameraBar: $('camera-bar'), overlayBar: $('overlay-bar'), cameraFollow: $<HTMLButtonElement>('cam-follow'), cameraReset: $<HTMLButtonElement>('cam-reset'),
+    cameraBar: $('camera-bar'), overlayBar: $('overlay-bar'), overlayReadout: $('overlay-readout'),
+    plotPanel: $('plot-panel'), plot: $('plot'), plotSeries: $<HTMLSelectElement>('plot-series'), cameraFollow: $<HTMLButtonElement>('cam-follow'), cameraReset: $<HTMLButtonElement>('cam-reset'),
   };
   /** The HUD's value nodes, by line: written in place every frame, rebuilt only when the lines change. */
   private hudValues: Text[] = [];

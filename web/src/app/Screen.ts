@@ -120,7 +120,11 @@ export class Screen implements Display {
     this.timeline.setControls(s.controls, s.bundle?.palette.channels ?? []);
   }
 
-  showMarks(tracks: EdgeTrack[], splash: Splash | null, overlay: OverlayTrack | null): void {
+  /** Called with each take's marks: whether that take is finished (the physics probe follows takes). */
+  onMarks: ((complete: boolean) => void) | null = null;
+
+  showMarks(tracks: EdgeTrack[], splash: Splash | null, overlay: OverlayTrack | null, complete: boolean): void {
+    this.onMarks?.(complete);
     this.view()?.setTracks(tracks);
     this.view()?.setSplash(splash);
     this.view()?.setOverlayTrack(overlay);

@@ -44,7 +44,7 @@ export interface TestInfo {
   /** The take's splash on the water: whether it is drawn now, its drops in the air, its time (null: none). */
   readonly splash: { shown: boolean; drops: number; time: number | null };
   /** The physics overlays: which are on, and what they draw now. */
-  readonly overlays: { flags: object; comPoints: number; parabola: boolean; momentum: number; onions: number } | null;
+  readonly overlays: { flags: object; comPoints: number; parabola: boolean; momentum: number; onions: number; contacts: number; balance: boolean; stabilizer: number; probed: boolean } | null;
   readonly trackSegments: number;
   readonly trackSegmentsShown: number;
   /** A body's on-screen centre in page CSS pixels (null without a 3D view). */
@@ -67,7 +67,7 @@ export interface InspectableView {
   projectGhost(i: number): { x: number; y: number; visible: boolean };
   readonly view: string;
   readonly following: boolean;
-  readonly overlayState?: { flags: { readonly [k: string]: boolean } | object; comPoints: number; parabola: boolean; momentum: number; onions: number };
+  readonly overlayState?: { flags: { readonly [k: string]: boolean } | object; comPoints: number; parabola: boolean; momentum: number; onions: number; contacts: number; balance: boolean; stabilizer: number; probed: boolean };
   readonly camera: { position: { x: number; y: number; z: number } };
 }
 

@@ -181,7 +181,7 @@ export class WorkerRouter {
     s.ghostSteps = msg.ghostSteps;
     s.takeSteps = msg.steps;
     this.display.setTakeEnd(msg.steps * s.dt);
-    this.display.showMarks(msg.tracks, msg.splash, msg.overlay);
+    this.display.showMarks(msg.tracks, msg.splash, msg.overlay, msg.complete);
     // A paused press comes back here with the inserted event: select it.
     const sel = s.selected >= 0 && s.selected < msg.events.length ? s.selected : -1;
     const idx = firstDiff(before, msg.events);

@@ -4,6 +4,7 @@
 //   airtime optimize <motion.json> --event <i> [--range s] [--samples n] [--out <file>]
 //   airtime audit [motion.json ...]
 //   airtime bench
+import { benchOverlays } from './benchOverlays';
 import { readFile, writeFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
 import { parseArgs as parseNodeArgs } from 'node:util';
@@ -373,7 +374,8 @@ async function cmdBench(): Promise<number> {
     optimizationSamples: DEFAULT_SAMPLES,
     optimizationEvent: `${last} (${motion.events[last].action})`,
     optimizationWallTime: Number(optimizations[1].toFixed(4)),
-    targets: 'realtimeFactor >= 50; optimizationWallTime < 1 s',
+    targets: 'realtimeFactor >= 50; optimizationWallTime < 1 s; overlays.frameUpdateMicroseconds.p95 < 2000',
+    overlays: benchOverlays(core, motion),
     scenes: await benchScenes(),
   };
   process.stdout.write(JSON.stringify(out, null, 2) + '\n');

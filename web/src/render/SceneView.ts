@@ -18,6 +18,8 @@ import { Figure } from './Figure';
 import { WaterSplash } from './WaterSplash';
 import { NO_OVERLAYS, PhysicsOverlays, type OverlayFlags } from './PhysicsOverlays';
 import { OnionSkins } from './OnionSkins';
+import { ProbeOverlays, type ProbeFlags } from './ProbeOverlays';
+import type { ProbeTrack } from '../analysis/probeTrack';
 import type { OverlayTrack } from '../analysis/overlays';
 import type { Splash } from '../analysis/waterSplash';
 
@@ -108,6 +110,7 @@ export class SceneView {
   private overlayTrack: OverlayTrack | null = null;
   private overlayFlags: OverlayFlags = NO_OVERLAYS;
   private readonly onions = new OnionSkins();
+  private readonly probeOverlays = new ProbeOverlays();
   /** Called right after each draw, while the canvas still holds the picture (the video export). */
   afterRender: (() => void) | null = null;
   /** Scenes built so far, and whether the last one's shaders are still compiling (build). */
@@ -171,7 +174,7 @@ export class SceneView {
     this.scene.add(this.sun, this.sun.target, this.hemi);
 
     this.sky = makeSky();
-    this.scene.add(this.sky, this.splash.object, this.overlays.object);
+    this.scene.add(this.sky, this.splash.object, this.overlays.object, this.probeOverlays.object);
     this.scene.fog = this.airFog;
     this.scene.background = this.airBackground;
 
@@ -215,6 +218,7 @@ export class SceneView {
     this.setTracks([]);
     this.setSplash(null);
     this.setOverlayTrack(null);
+    this.setProbeTrack(null);
     const skins = this.onions.dispose();
     if (skins.length) this.scene.remove(...skins);
     const { scene, character } = bundle;
@@ -377,14 +381,32 @@ export class SceneView {
     this.markDirty();
   }
 
-  get overlayState(): { flags: OverlayFlags; comPoints: number; parabola: boolean; momentum: number; onions: number } {
-    return { flags: this.overlayFlags, ...this.overlays.state, onions: this.onions.shown };
+  /** The take's probe track (contacts, balance, edge, stabilizer; null: none yet). */
+  setProbeTrack(track: ProbeTrack | null): void {
+    this.probeOverlays.setTrack(track);
+    this.markDirty();
+  }
+
+  /** Which of the probe's overlays are on. Off, they cost nothing a frame. */
+  setProbeFlags(flags: ProbeFlags): void {
+    this.probeOverlays.setFlags(flags);
+    this.markDirty();
+  }
+
+  /** The edge angle at take time t (degrees; NaN: no edge model, or no probe track yet). */
+  edgeAt(t: number): number {
+    return this.probeOverlays.edgeAt(t);
+  }
+
+  get overlayState(): { flags: OverlayFlags; comPoints: number; parabola: boolean; momentum: number; onions: number; contacts: number; balance: boolean; stabilizer: number; probed: boolean } {
+    return { flags: this.overlayFlags, ...this.overlays.state, onions: this.onions.shown, ...this.probeOverlays.state, probed: this.probeOverlays.hasTrack };
   }
 
   /** Draws the take's marks as they are at simulated time t: the tracks laid down by then, the splash, the overlays. */
   showMarksAt(t: number): void {
     if (this.splash.showAt(t)) this.markDirty();
     if (this.overlays.showAt(t)) this.markDirty();
+    if (this.probeOverlays.showAt(t)) this.markDirty();
     if (this.overlayFlags.onion && this.overlayTrack && this.onions.showAt(this.overlayTrack, t)) this.markDirty();
     const times = this.trackTimes;
     let lo = 0, hi = times.length;

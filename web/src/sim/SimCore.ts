@@ -4,7 +4,7 @@
 import type { SceneBundle } from '../model/bundle';
 import type { ResolvedAction } from '../model/palette';
 import {
-  BLOWUP, CHANNEL_DRIVE, EDGE, FRAME_FLOATS_PER_BODY, SIM_MAX_CHANNELS, JOINT, METRIC, RUN_END, SENSOR, SHAPE, STABILIZER, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
+  BLOWUP, CHANNEL_DRIVE, EDGE, FRAME_FLOATS_PER_BODY, SIM_MAX_CHANNELS, JOINT, METRIC, PROBE, PROBE_COUNT, RUN_END, SENSOR, SHAPE, STABILIZER, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
   type AirtimeModule,
 } from './abi';
 
@@ -58,6 +58,19 @@ export class SimError extends Error {
 
 const RAD_TO_DEG = 180 / Math.PI;
 
+/** SimCore.probe(): the last step's contacts with the surroundings and the balance target, as the
+ *  core wrote them (a view of its memory: read it before the next step, copy what you keep). */
+export interface ProbeReading {
+  /** Contacts recorded: PROBE.contactDoubles numbers each in `contacts` (body, x y z, fx fy fz). */
+  count: number;
+  contacts: Float64Array;
+  balanceOn: boolean;
+  /** The centre of mass, the support midpoint and the balance target (x y z each, world). */
+  com: Float64Array;
+  support: Float64Array;
+  target: Float64Array;
+}
+
 /** SimCore.stabilizer(): the stabilizer in the last step. */
 export interface StabilizerReading {
   active: boolean;
@@ -79,6 +92,8 @@ export class SimCore {
   private readonly edgeView: Float64Array;
   private readonly stabilizerView: Float64Array;
   private readonly stabilizerReading: StabilizerReading = { active: false, leanDeg: 0, force: [0, 0, 0] };
+  private readonly probeView: Float64Array;
+  private readonly probeReading: ProbeReading;
   private readonly hasEdge: boolean;
   private readonly snapshotView: Uint8Array;
   private readonly angleView: Float64Array;
@@ -105,6 +120,12 @@ export class SimCore {
     this.sensorView = new Float64Array(heap, m._sim_sensor_ptr(), SENSOR.count);
     this.edgeView = new Float64Array(heap, m._sim_edge_ptr(), EDGE.count);
     this.stabilizerView = new Float64Array(heap, m._sim_stabilizer_ptr(), STABILIZER.count);
+    this.probeView = new Float64Array(heap, m._sim_probe_ptr(), PROBE_COUNT);
+    const at = (o: number, n: number) => this.probeView.subarray(o, o + n);
+    this.probeReading = {
+      count: 0, contacts: this.probeView.subarray(PROBE.header), balanceOn: false,
+      com: at(PROBE.com, 3), support: at(PROBE.support, 3), target: at(PROBE.target, 3),
+    };
     this.hasEdge = bundle.scene.contactMaterials.some((c) => c.edge);
     this.snapshotView = new Uint8Array(heap, m._sim_snapshot_ptr(), m._sim_snapshot_size());
     this.angleView = new Float64Array(heap, m._sim_dof_angle_ptr(), this.dofCount);
@@ -364,6 +385,21 @@ export class SimCore {
     r.force[0] = v[STABILIZER.force];
     r.force[1] = v[STABILIZER.force + 1];
     r.force[2] = v[STABILIZER.force + 2];
+    return r;
+  }
+
+  /** Turns the probe on or off: on, each step records its contacts' points and forces (the
+   *  overlays'); the states reached are the same either way. */
+  setProbe(on: boolean): void {
+    this.check(this.m._sim_set_probe(on ? 1 : 0), 'probe');
+  }
+
+  /** The last step's contacts (with the probe on) and the balance target. One object, reused. */
+  probe(): ProbeReading {
+    this.m._sim_write_probe();
+    const r = this.probeReading, v = this.probeView;
+    r.count = v[PROBE.contacts];
+    r.balanceOn = v[PROBE.balanceOn] === 1;
     return r;
   }
 

@@ -1,7 +1,7 @@
 // Mirrors wasm/include/airtime_sim.h: constants and the module's exported functions.
 // tests/abi.test.ts checks these against the built module.
 
-export const SIM_ABI_VERSION = 6;
+export const SIM_ABI_VERSION = 7;
 export const SIM_IO_DOUBLES = 512;
 export const SIM_BUILD_DOUBLES = 65536;
 export const SIM_MAX_MATERIALS = 8;
@@ -28,6 +28,9 @@ export const EDGE = { catchTime: 0, catchSide: 1, angle: 2, slip: 3, dug: 4, cou
 export const STABILIZER = { upright: 0, lean: 1, force: 0, leanAngle: 3, active: 4, count: 6 } as const;
 
 /** Why stepping stopped: sim_blowup_ptr()[0]. */
+/** The probe (sim_probe_ptr(), SIM_PROBE_* in airtime_sim.h): the last step's contacts and balance target. */
+export const PROBE = { contacts: 0, balanceOn: 1, com: 2, support: 5, target: 8, header: 12, contactDoubles: 7, maxContacts: 48 } as const;
+export const PROBE_COUNT = PROBE.header + PROBE.maxContacts * PROBE.contactDoubles;
 export const BLOWUP = { none: 0, notFinite: 1, speed: 2, spin: 3 } as const;
 
 export const METRIC = {
@@ -67,6 +70,9 @@ export interface AirtimeModule {
   _sim_set_run_end(): number;
   _sim_enable_stabilizer(on: number): number;
   _sim_stabilizer_ptr(): number;
+  _sim_set_probe(on: number): number;
+  _sim_write_probe(): void;
+  _sim_probe_ptr(): number;
   _sim_sensor_ptr(): number;
   _sim_add_grip(): number;
   _sim_add_channel_drive(): number;

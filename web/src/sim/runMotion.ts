@@ -33,7 +33,16 @@ export function durationSteps(core: SimCore, motion: Motion): number {
   return Math.round((motion.duration ?? core.bundle.scene.duration) / core.dt);
 }
 
-export function runMotion(core: SimCore, motion: Motion, options: { trajectory?: boolean; source?: string } = {}): RunResult {
+export interface RunOptions {
+  /** Record the trajectory (every TRAJECTORY_DT) and every step's contacts. */
+  trajectory?: boolean;
+  /** Called after every step (the run then goes one step at a time), as the probe run reads the core. */
+  onStep?: (core: SimCore) => void;
+  /** Names the motion in messages. */
+  source?: string;
+}
+
+export function runMotion(core: SimCore, motion: Motion, options: RunOptions = {}): RunResult {
   checkMotionActions(options.source ?? 'motion', motion, core.bundle.palette);
   const player = new MotionPlayer(core);
   player.setControls(controlTrackOf(options.source ?? 'motion', motion, core.bundle.palette));
@@ -51,11 +60,14 @@ export function runMotion(core: SimCore, motion: Motion, options: { trajectory?:
     touch.forEach((v, i) => v && touching.push(i));
     trajectory!.push({ t: Number((core.stepCount * core.dt).toFixed(6)), touching, bodies });
   };
-  // With a trajectory, the run goes one step at a time to record every step's contact.
+  // With a trajectory or a step hook, the run goes one step at a time (every step's contact).
   const touchMasks = trajectory ? new Int32Array(total + 1) : undefined;
+  const onStep = options.onStep;
+  const stepwise = trajectory !== undefined || onStep !== undefined;
   if (trajectory) sample();
   while (!player.finished(total)) {
-    player.advanceRun(trajectory ? 1 : 1000, total);
+    player.advanceRun(stepwise ? 1 : 1000, total);
+    onStep?.(core);
     if (!trajectory) continue;
     touchMasks![core.stepCount] = core.touchingMask;
     if (core.stepCount % sampleEvery === 0) sample();

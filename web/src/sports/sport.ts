@@ -68,6 +68,9 @@ export interface Sport<V extends Verdict = Verdict> {
   /** What the timing optimizer minimises, read from the core's sensors as the run goes; null
    *  until it is known (the optimizer steps on until then, or the run ends without one). */
   timingCost(core: SimCore): number | null;
+  /** The cost as it builds up through the run, for the plot panel (null until it starts); without
+   *  it the plot shows timingCost from when it is known. */
+  costSoFar?(core: SimCore): number | null;
   /** A run's score to race against (higher is better): the best run so far is the ghost when the
    *  rider rides again from an earlier point. Without it, the longer run is the better. */
   raceScore?(verdict: V): number;

@@ -22,8 +22,9 @@ import type { ChannelDef, PaletteDef } from '../model/palette';
 import { actionColor, shortLabel, svg, svgText } from './svg';
 
 const HEIGHT = 104;
-const PAD_L = 14;
-const PAD_R = 14;
+/** The time axis's margins (px): the plot panel under the timeline lines its times up with these. */
+export const PAD_L = 14;
+export const PAD_R = 14;
 const AXIS_Y = 82;
 const ROW_Y = [34, 54];
 const CURVE_TOP = 6;
@@ -55,6 +56,7 @@ export class Timeline {
   /** The time window shown (zoom: the wheel over the timeline, Shift+wheel pans, double-click fits). */
   private view0 = 0;
   private view1 = 5;
+  private onLayout: ((view0: number, view1: number, width: number) => void) | null = null;
   private events: MotionEvent[] = [];
   private selected = -1;
   private armed = false;
@@ -240,6 +242,18 @@ export class Timeline {
     return this.view0 + Math.min(1, Math.max(0, f)) * (this.view1 - this.view0);
   }
 
+  /** Calls `follow` now and after every layout with the time window shown and the width (the plot
+   *  panel under the timeline keeps to the same times). */
+  followLayout(follow: (view0: number, view1: number, width: number) => void): void {
+    this.onLayout = follow;
+    follow(this.view0, this.view1, this.width);
+  }
+
+  /** Lays the timeline out again at its host's width (a panel beside it opened or closed). */
+  relayout(): void {
+    this.layout();
+  }
+
   /** Zooms by `factor` (< 1: in) about take time `at`, or pans by `pan` s; never past the take's ends
    *  nor closer than 50 steps. */
   zoom(factor: number, at: number, pan = 0): void {
@@ -263,6 +277,7 @@ export class Timeline {
 
   private layout(): void {
     this.width = Math.max(200, this.host.clientWidth || 480);
+    this.onLayout?.(this.view0, this.view1, this.width);
     this.svg.setAttribute('viewBox', `0 0 ${this.width} ${HEIGHT}`);
     this.svg.setAttribute('width', String(this.width));
     this.drawAxis();

@@ -15,6 +15,7 @@ import { findStunt } from '../sports/find';
 import { optimizeEvents } from '../sim/optimizeEvents';
 import { runMotion } from '../sim/runMotion';
 import { trajectoryDocument } from '../exports/trajectory';
+import { probeTrack, trunkOf } from '../analysis/probeTrack';
 
 export interface PoolWorkerDeps {
   loadModule(onAbort: (what: unknown) => void): Promise<AirtimeModule>;
@@ -28,7 +29,7 @@ export function attachOptimizeWorker(endpoint: Endpoint, deps: PoolWorkerDeps): 
   let run: PoolBeginMsg | undefined;
   let events: MotionEvent[] = [];
   let aborted: string | undefined;
-  const post = (m: FromPool) => endpoint.postMessage(m, []);
+  const post = (m: FromPool, transfer: Transferable[] = []) => endpoint.postMessage(m, transfer);
 
   const coreFor = async (modelsBase: string, sceneId: string): Promise<SimCore> => {
     if (!module) module = await deps.loadModule((what) => (aborted = String(what ?? 'abort')));
@@ -60,6 +61,14 @@ export function attachOptimizeWorker(endpoint: Endpoint, deps: PoolWorkerDeps): 
           run = undefined; // the core's state is this run's now
           const result = runMotion(c, msg.motion, { trajectory: true, source: 'the take' });
           post({ op: 'trajectory', run: msg.run, doc: trajectoryDocument(c.bundle, result), stateHash: result.stateHash });
+        } else if (msg.op === 'probe') {
+          const c = await coreFor(msg.modelsBase, msg.sceneId);
+          run = undefined;
+          const sport = sportOf(c.bundle);
+          const cost = sport?.costSoFar ?? sport?.timingCost;
+          const track = probeTrack(c, msg.motion, trunkOf(c.bundle.character), cost && ((core) => cost(core)));
+          const arrays = [track.contactCount, track.contacts, track.balance, track.net, track.edgeDeg, track.stabilizer, track.dofAngles, track.dofTargets, track.cost, track.somersault, track.twist];
+          post({ op: 'probe', run: msg.run, track }, arrays.map((a) => a.buffer));
         } else if (msg.op === 'optimizeEvents') {
           const c = await coreFor(msg.modelsBase, msg.sceneId);
           run = undefined;

@@ -23,6 +23,7 @@ import type { EdgeTrack } from '../analysis/edgeTracks';
 import type { Splash } from '../analysis/waterSplash';
 import type { OverlayTrack } from '../analysis/overlays';
 import type { TrajectoryDoc } from '../exports/trajectory';
+import type { ProbeTrack } from '../analysis/probeTrack';
 
 export const PROTOCOL_VERSION = 2;
 
@@ -320,6 +321,17 @@ export interface PoolTrajectoryMsg {
   motion: Motion;
 }
 
+/** Page -> pool worker: simulate a whole motion with the core's probe on and send back its probe
+ *  track (analysis/probeTrack.ts: the overlays' contacts, balance, edge and stabilizer, and the
+ *  plot panel's series). */
+export interface PoolProbeMsg {
+  op: 'probe';
+  run: number;
+  sceneId: string;
+  modelsBase: string;
+  motion: Motion;
+}
+
 /** Page -> pool worker: search palette presses for a named stunt (sports/find.ts). */
 export interface PoolFindMsg {
   op: 'find';
@@ -347,12 +359,13 @@ export interface PoolEventsMsg {
   range: number;
 }
 
-export type ToPool = PoolBeginMsg | PoolSampleMsg | PoolTrajectoryMsg | PoolFindMsg | PoolEventsMsg;
+export type ToPool = PoolBeginMsg | PoolSampleMsg | PoolTrajectoryMsg | PoolProbeMsg | PoolFindMsg | PoolEventsMsg;
 
 export type FromPool =
   | { op: 'ready'; run: number }
   | { op: 'cost'; run: number; index: number; cost: number | null }
   | { op: 'trajectory'; run: number; doc: TrajectoryDoc; stateHash: string }
+  | { op: 'probe'; run: number; track: ProbeTrack }
   | { op: 'eventsProgress'; run: number; evaluations: number; best: number | null }
   | { op: 'eventsDone'; run: number; events: MotionEvent[]; cost: number | null; previous: number | null; evaluations: number }
   | { op: 'findBest'; run: number; evaluations: number; seconds: number; value: number; summary: string | null; motion: Motion }

@@ -42,6 +42,8 @@ export const diving: Sport<DiveVerdict> = {
   audit: { header: AUDIT_HEADER, line: (core, bundle, motion, name) => auditLine(name, auditMotion(core, bundle, motion)) },
   // The entry cost, once the upper body is under water.
   timingCost: (core) => (core.submergedTime >= 0 ? core.entryMetrics().cost : null),
+  // The entry cost's integral from the first touch of the water: it grows while the body is off vertical.
+  costSoFar: (core) => (core.entryMetrics().firstTouch !== undefined ? core.entryCost : null),
   toJson: (v) => ({
     code: v.code,
     name: v.name,

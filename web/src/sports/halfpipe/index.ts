@@ -4,6 +4,7 @@ import { touchdownLandingCost } from '../landingCost';
 import type { Sport } from '../sport';
 import { halfpipeName, parseHalfpipeCode, type HalfpipeVerdict } from './halfpipeJudge';
 import { judgeHalfpipeRecord } from './halfpipeRun';
+import { hitTarget } from './find';
 
 const round3 = (x: number) => Number(x.toFixed(3));
 
@@ -35,6 +36,7 @@ export const halfpipe: Sport<HalfpipeVerdict> = {
   // touchdown (rad), plus 1 when another body than the board touched the snow in the second after
   // it (a hand drag, a fall): the paper's wall landing, square to the transition.
   timingCost: touchdownLandingCost,
+  findTarget: hitTarget,
   toJson: (v) => ({
     code: v.code,
     name: v.name,
