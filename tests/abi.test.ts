@@ -1,7 +1,7 @@
 // The hand-written TypeScript view of the module (abi.ts) against the built .wasm.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { METRIC, PROBE, PROBE_COUNT, SIM_ABI_VERSION, STABILIZER, STATE_DOUBLES_PER_BODY, FRAME_FLOATS_PER_BODY } from '../web/src/sim/abi';
+import { METRIC, PROBE, PROBE_COUNT, PROFILE, SIM_ABI_VERSION, STABILIZER, STATE_DOUBLES_PER_BODY, FRAME_FLOATS_PER_BODY } from '../web/src/sim/abi';
 import { loadModuleNode } from '../web/src/sim/loadModuleNode';
 
 const header = readFileSync(new URL('../wasm/include/airtime_sim.h', import.meta.url), 'utf8');
@@ -27,6 +27,11 @@ describe('ABI', () => {
     expect(define('SIM_PROBE_SUPPORT')).toBe(PROBE.support);
     expect(define('SIM_PROBE_COM')).toBe(PROBE.com);
     expect(PROBE_COUNT).toBe(PROBE.header + PROBE.maxContacts * PROBE.contactDoubles);
+    expect(define('SIM_PROFILE_PHASES')).toBe(PROFILE.phases.length);
+    expect(define('SIM_PROFILE_PARTS')).toBe(PROFILE.parts);
+    expect(define('SIM_PROFILE_ROWS')).toBe(PROFILE.rows);
+    expect(define('SIM_PROFILE_ITERATIONS')).toBe(PROFILE.iterations);
+    expect(define('SIM_PROFILE_AFTER')).toBe(PROFILE.after);
     const declared = [...header.matchAll(/^\S[^()\n]*?\b(sim_\w+)\(/gm)].map((x) => x[1]);
     expect(declared.length).toBeGreaterThan(30);
     for (const name of declared) expect(typeof (m as unknown as Record<string, unknown>)['_' + name], name).toBe('function');

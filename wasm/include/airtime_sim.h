@@ -18,7 +18,7 @@
 extern "C" {
 #endif
 
-#define SIM_ABI_VERSION 7
+#define SIM_ABI_VERSION 8
 #define SIM_IO_DOUBLES 512
 #define SIM_MAX_BODIES 24
 #define SIM_MAX_JOINTS 24
@@ -219,6 +219,25 @@ double* sim_probe_ptr(void);
 #define SIM_PROBE_CONTACT_DOUBLES 7 /* contact k at SIM_PROBE_HEADER + 7k: body index, position x y z,
                                        force of the surroundings on the body x y z (N, world) */
 #define SIM_PROBE_COUNT (SIM_PROBE_HEADER + SIM_PROBE_MAX_CONTACTS * SIM_PROBE_CONTACT_DOUBLES)
+
+// The step's profile (airtime bench): wall time per part of the step, summed by phase, while on.
+// Off by default, so a step reads no clock. With `splitSolver`, each step's solve is run first
+// with one iteration on the same inputs and the bodies put back exactly, parting the solver's time
+// into building the rows (and one iteration) and the further iterations; the states reached are
+// the unprofiled run's, bit for bit, either way. Not in snapshots; reset by sim_set_profile.
+int sim_set_profile(int on, int splitSolver);
+double* sim_profile_ptr(void);
+#define SIM_PROFILE_PHASES 3 /* 0: touching the surroundings; 1: in the air; 2: in water (touching nothing, after its first touch) */
+#define SIM_PROFILE_PARTS 8  /* per phase, at SIM_PROFILE_PARTS * phase: */
+#define SIM_PROFILE_STEPS 0       /* steps taken in the phase */
+#define SIM_PROFILE_SERVOS 1      /* us: the joints' PD torques and limits */
+#define SIM_PROFILE_MEDIA 2       /* us: water and air forces */
+#define SIM_PROFILE_CONTROLLERS 3 /* us: stabilizer, grips, the apparent vertical */
+#define SIM_PROFILE_COLLISION 4   /* us: broad and narrow phase and the contact joints */
+#define SIM_PROFILE_ROWS 5        /* us: the solve with one iteration (rows built, island set up); 0 without the split */
+#define SIM_PROFILE_ITERATIONS 6  /* us: the rest of the solve (all of it without the split) */
+#define SIM_PROFILE_AFTER 7       /* us: after the solve: metrics, sensors, the blow-up check */
+#define SIM_PROFILE_COUNT (SIM_PROFILE_PHASES * SIM_PROFILE_PARTS)
 
 // The run's end, decided inside the step: the step the rule is met on is the last one taken.
 // io: [0] rule: 0 none (the caller's duration), 1 the upper body all under water (the water

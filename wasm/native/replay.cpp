@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 1;
   double stepSeconds = 0;
   long steps = 0;
-  for (int r = 0; r < repeats; ++r) {
+  for (int r = 0; r <= repeats; ++r) {
+    // The extra last pass is profiled part by part (sim_set_profile), untimed as a whole.
+    const bool profiling = r == repeats;
     std::ifstream in(argv[1]);
     std::string line;
     while (std::getline(in, line)) {
@@ -26,6 +28,7 @@ int main(int argc, char** argv) {
       ls >> name;
       if (name == "step") {
         int n; ls >> n;
+        if (profiling) { sim_step(n); continue; }
         const int before = sim_step_count();
         auto t0 = std::chrono::steady_clock::now();
         sim_step(n);
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
       std::memset(io, 0, SIM_IO_DOUBLES * sizeof(double));
       read(io);
       if (name == "enable_stabilizer") { sim_enable_stabilizer(static_cast<int>(io[0])); continue; }
+      if (name == "reset" && profiling) sim_set_profile(1, 1);
       static const std::map<std::string, int (*)(void)> kCalls = {
           {"begin", sim_begin}, {"add_body", sim_add_body}, {"set_contact_edge", sim_set_contact_edge}, {"add_joint", sim_add_joint},
           {"add_static", sim_add_static}, {"add_contact_material", sim_add_contact_material},
@@ -60,7 +64,25 @@ int main(int argc, char** argv) {
       if (rc < 0) { std::fprintf(stderr, "%s: %s\n", name.c_str(), sim_last_error()); return 1; }
     }
   }
-  std::printf("{\"steps\": %ld, \"microsecondsPerStep\": %.2f, \"simTime\": %.3f, \"stateHash\": \"%s\"}\n",
-              steps, 1e6 * stepSeconds / steps, sim_time(), sim_state_hash());
+  // The profile as `airtime bench` gives it: per phase with steps, µs per step and per part.
+  static const char* const kPhases[] = {"touching", "air", "water"};
+  static const char* const kParts[] = {"steps", "servos", "media", "controllers", "collision", "rows", "iterations", "after"};
+  std::string profile;
+  const double* p = sim_profile_ptr();
+  for (int ph = 0; ph < SIM_PROFILE_PHASES; ++ph) {
+    const double* q = p + ph * SIM_PROFILE_PARTS;
+    if (q[SIM_PROFILE_STEPS] == 0) continue;
+    char buf[512];
+    double total = 0;
+    for (int k = 1; k < SIM_PROFILE_PARTS; ++k) total += q[k] / q[SIM_PROFILE_STEPS];
+    int at = std::snprintf(buf, sizeof buf, "%s\"%s\": {\"steps\": %.0f, \"microsecondsPerStep\": %.1f", profile.empty() ? "" : ", ",
+                           kPhases[ph], q[SIM_PROFILE_STEPS], total);
+    for (int k = 1; k < SIM_PROFILE_PARTS; ++k)
+      at += std::snprintf(buf + at, sizeof buf - at, ", \"%s\": %.1f", kParts[k], q[k] / q[SIM_PROFILE_STEPS]);
+    std::snprintf(buf + at, sizeof buf - at, "}");
+    profile += buf;
+  }
+  std::printf("{\"steps\": %ld, \"microsecondsPerStep\": %.2f, \"simTime\": %.3f, \"stateHash\": \"%s\", \"profile\": {%s}}\n",
+              steps, 1e6 * stepSeconds / steps, sim_time(), sim_state_hash(), profile.c_str());
   return 0;
 }

@@ -36,6 +36,8 @@ double* sim_stabilizer_ptr(void) { return sim().stabilizerOut(); }
 int sim_set_probe(int on) { return sim().setProbe(on); }
 void sim_write_probe(void) { sim().writeProbe(); }
 double* sim_probe_ptr(void) { return sim().probe(); }
+int sim_set_profile(int on, int split) { return sim().setProfile(on, split); }
+double* sim_profile_ptr(void) { return sim().profile(); }
 double* sim_sensor_ptr(void) { return sim().sensors(); }
 int sim_add_grip(void) { return sim().addGrip(); }
 int sim_add_channel_drive(void) { return sim().addChannelDrive(); }

@@ -4,6 +4,10 @@
 #include "internal.h"
 
 #include <algorithm>
+#include <chrono>
+#ifdef __EMSCRIPTEN__
+#include <emscripten.h>
+#endif
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -21,6 +25,15 @@
 namespace airtime {
 using namespace internal;
 namespace {
+
+// The profile's clock (microseconds).
+double nowMicroseconds() {
+#ifdef __EMSCRIPTEN__
+  return emscripten_get_now() * 1000.0;
+#else
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();
+#endif
+}
 
 constexpr double kMaxSpin = 1000;          // rad/s: no body part spins that fast
 constexpr uint32_t kSnapshotMagic = 0x41495254;  // "AIRT"
@@ -253,26 +266,55 @@ bool Simulation::blowUp(int reason, size_t body, double value) {
 
 int Simulation::step(int count) {
   if (!finalized_) return SIM_STATUS_NOT_READY;
+  // The profile's clock, read only while profiling (a branch per part otherwise).
+  const bool timed = profileOn_;
+  double mark = timed ? nowMicroseconds() : 0;
+  double parts[SIM_PROFILE_PARTS] = {};
+  const auto lap = [&](int part) {
+    if (!timed) return;
+    const double t = nowMicroseconds();
+    parts[part] += t - mark;
+    mark = t;
+  };
   for (int s = 0; s < count && ctl_.status == SIM_STATUS_OK && !runEnded(); ++s) {
     for (Body& b : bodies_) b.touching = false;
     applyJointServos();
+    lap(SIM_PROFILE_SERVOS);
     if (water_.enabled) applyWater();
     if (air_.enabled) applyAir();
+    lap(SIM_PROFILE_MEDIA);
     // A dug-in edge (last step's, for the torque applied before collision) switches the stabilizer
     // off while it lasts, so the fall it throws is not propped up.
     const bool dug = anyEdge_ && edgeState_.out[SIM_EDGE_DUG] != 0;
     if (ctl_.stabilizerOn && stabilizer_.kind == SIM_STABILIZER_UPRIGHT && !dug) applyUprightTorque();
     updateGrips();
+    lap(SIM_PROFILE_CONTROLLERS);
     collide();
+    lap(SIM_PROFILE_COLLISION);
     if (stabilizer_.apparent) trackComAcceleration();
     if (ctl_.stabilizerOn && stabilizer_.kind == SIM_STABILIZER_LEAN) applyLeanForce();
     else if (!ctl_.stabilizerOn) {
       std::fill(std::begin(stabilizerOut_), std::end(stabilizerOut_), 0.0);
       std::fill(std::begin(ctl_.stabilizerForce), std::end(ctl_.stabilizerForce), 0.0);
     }
+    lap(SIM_PROFILE_CONTROLLERS);
+    if (timed && profileSplit_ && solverIterations_ > 0) {
+      solveOnceForProfile();
+      lap(SIM_PROFILE_ROWS);
+    }
     if (solverIterations_ > 0) dWorldQuickStep(world_, dt_);
     else dWorldStep(world_, dt_);
+    if (timed) {
+      const double t = nowMicroseconds(), solve = t - mark;
+      // With the split, the one-iteration solve stands for building the rows; the rest is iterating.
+      parts[SIM_PROFILE_ITERATIONS] += profileSplit_ ? std::max(0.0, solve - parts[SIM_PROFILE_ROWS]) : solve;
+      mark = t;
+    }
     if (probeOn_) readProbeForces();  // the feedback lives with the contact joints
+    // The step's phase, for the profile: touching, in the air, or in the water once it is entered.
+    int touching = 0;
+    if (timed)
+      for (const Body& b : bodies_) touching |= b.touching ? 1 : 0;
     dJointGroupEmpty(contacts_);
     for (Dof& d : dofs_)
       if (d.elapsed < d.duration) d.elapsed = std::min(d.duration, d.elapsed + dt_);
@@ -293,8 +335,62 @@ int Simulation::step(int count) {
       edgeState_.out[SIM_EDGE_DUG] = edgeCaught_ ? 1 : 0;
       if (edgeCaught_ && edgeState_.out[SIM_EDGE_CATCH_TIME] < 0) edgeState_.out[SIM_EDGE_CATCH_TIME] = ctl_.time;
     }
+    if (timed) {
+      lap(SIM_PROFILE_AFTER);
+      const int phase = touching ? 0 : ctl_.touchedWater ? 2 : 1;
+      double* out = profile_ + phase * SIM_PROFILE_PARTS;
+      out[SIM_PROFILE_STEPS] += 1;
+      for (int k = 1; k < SIM_PROFILE_PARTS; ++k) {
+        out[k] += parts[k];
+        parts[k] = 0;
+      }
+      mark = nowMicroseconds();  // the bookkeeping above is not the next step's
+    }
   }
   return status();
+}
+
+int Simulation::setProfile(int on, int split) {
+  profileOn_ = on != 0;
+  profileSplit_ = split != 0;
+  std::fill(std::begin(profile_), std::end(profile_), 0.0);
+  return 0;
+}
+
+// The profile's split: the solve run once with a single iteration on this step's inputs, then every
+// body put back as it was (position, both orientations, velocities and the forces accumulated for
+// this step, which a step clears), so the real solve that follows starts from the same bits.
+void Simulation::solveOnceForProfile() {
+  struct Saved {
+    dReal pos[4], R[12], q[4], lvel[4], avel[4], facc[4], tacc[4];
+  };
+  Saved saved[SIM_MAX_BODIES];
+  const size_t n = std::min(bodies_.size(), static_cast<size_t>(SIM_MAX_BODIES));
+  for (size_t i = 0; i < n; ++i) {
+    const dxBody* b = bodies_[i].id;
+    std::memcpy(saved[i].pos, b->posr.pos, sizeof saved[i].pos);
+    std::memcpy(saved[i].R, b->posr.R, sizeof saved[i].R);
+    std::memcpy(saved[i].q, b->q, sizeof saved[i].q);
+    std::memcpy(saved[i].lvel, b->lvel, sizeof saved[i].lvel);
+    std::memcpy(saved[i].avel, b->avel, sizeof saved[i].avel);
+    std::memcpy(saved[i].facc, b->facc, sizeof saved[i].facc);
+    std::memcpy(saved[i].tacc, b->tacc, sizeof saved[i].tacc);
+  }
+  dWorldSetQuickStepNumIterations(world_, 1);
+  dWorldQuickStep(world_, dt_);
+  dWorldSetQuickStepNumIterations(world_, solverIterations_);
+  for (size_t i = 0; i < n; ++i) {
+    dxBody* b = bodies_[i].id;
+    std::memcpy(b->posr.pos, saved[i].pos, sizeof saved[i].pos);
+    std::memcpy(b->posr.R, saved[i].R, sizeof saved[i].R);
+    std::memcpy(b->q, saved[i].q, sizeof saved[i].q);
+    std::memcpy(b->lvel, saved[i].lvel, sizeof saved[i].lvel);
+    std::memcpy(b->avel, saved[i].avel, sizeof saved[i].avel);
+    std::memcpy(b->facc, saved[i].facc, sizeof saved[i].facc);
+    std::memcpy(b->tacc, saved[i].tacc, sizeof saved[i].tacc);
+    // Geoms follow their bodies' moves lazily: mark them moved again, as the real step would.
+    dBodySetPosition(b, b->posr.pos[0], b->posr.pos[1], b->posr.pos[2]);
+  }
 }
 
 void Simulation::writeFrame() {

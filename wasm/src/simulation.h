@@ -231,6 +231,8 @@ class Simulation {
   int enableStabilizer(int on);
   double* sensors() { return touchdownState_.out; }
   int setProbe(int on);
+  int setProfile(int on, int split);
+  double* profile() { return profile_; }
   void writeProbe();
   double* probe() { return probe_; }
   int addGrip();
@@ -379,6 +381,10 @@ class Simulation {
   double probe_[SIM_PROBE_COUNT] = {};
   void probeContact(int body, const dContactGeom& g, dJointID joint);
   void readProbeForces();
+  // The profile (sim_set_profile): off, step() reads no clock.
+  bool profileOn_ = false, profileSplit_ = false;
+  double profile_[SIM_PROFILE_COUNT] = {};
+  void solveOnceForProfile();
 };
 
 }  // namespace airtime

@@ -4,6 +4,7 @@
 //   airtime optimize <motion.json> --event <i> [--range s] [--samples n] [--out <file>]
 //   airtime audit [motion.json ...]
 //   airtime bench
+import { PROFILE } from '../sim/abi';
 import { benchOverlays } from './benchOverlays';
 import { readFile, writeFile } from 'node:fs/promises';
 import { performance } from 'node:perf_hooks';
@@ -313,6 +314,21 @@ function benchOf(scene: ModelIndex['scenes'][number]) {
   return scene.bench;
 }
 
+/** µs per step, per phase the run has steps in and per part of the step (sim_set_profile's). */
+function stepProfile(phases: number[][]) {
+  const out: Record<string, Record<string, number>> = {};
+  const round = (x: number) => Number(x.toFixed(1));
+  PROFILE.phases.forEach((name, i) => {
+    const p = phases[i], steps = p[PROFILE.steps];
+    if (steps === 0) return;
+    const per = (k: number) => p[k] / steps;
+    const parts = { servos: per(PROFILE.servos), media: per(PROFILE.media), controllers: per(PROFILE.controllers), collision: per(PROFILE.collision),
+      rows: per(PROFILE.rows), iterations: per(PROFILE.iterations), after: per(PROFILE.after) };
+    out[name] = { steps, microsecondsPerStep: round(Object.values(parts).reduce((a, b) => a + b, 0)), ...Object.fromEntries(Object.entries(parts).map(([k, v]) => [k, round(v)])) };
+  });
+  return out;
+}
+
 async function benchScenes() {
   const index = await loadIndex(nodeReader);
   const rows = [];
@@ -329,6 +345,11 @@ async function benchScenes() {
       runs.push((performance.now() - t0) / 1000);
     }
     runs.sort((x, y) => x - y);
+    // The profile: one more run, its steps timed part by part (the clock's own cost included).
+    core.setProfile(true, true);
+    runMotion(core, motion);
+    const profile = stepProfile(core.profile());
+    core.setProfile(false);
     rows.push({
       scene: scene.id,
       motion: entry.motion,
@@ -337,6 +358,7 @@ async function benchScenes() {
       realtimeFactor: Number((simTime / runs[2]).toFixed(1)),
       microsecondsPerStep: Number(((runs[2] / (simTime / core.dt)) * 1e6).toFixed(2)),
       target: entry.realtimeTarget,
+      profile,
     });
   }
   return rows;

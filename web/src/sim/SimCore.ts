@@ -4,7 +4,7 @@
 import type { SceneBundle } from '../model/bundle';
 import type { ResolvedAction } from '../model/palette';
 import {
-  BLOWUP, CHANNEL_DRIVE, EDGE, FRAME_FLOATS_PER_BODY, SIM_MAX_CHANNELS, JOINT, METRIC, PROBE, PROBE_COUNT, RUN_END, SENSOR, SHAPE, STABILIZER, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
+  BLOWUP, CHANNEL_DRIVE, EDGE, FRAME_FLOATS_PER_BODY, SIM_MAX_CHANNELS, JOINT, METRIC, PROBE, PROBE_COUNT, PROFILE, RUN_END, SENSOR, SHAPE, STABILIZER, SIM_ABI_VERSION, STATE_DOUBLES_PER_BODY, STATUS,
   type AirtimeModule,
 } from './abi';
 
@@ -392,6 +392,18 @@ export class SimCore {
    *  overlays'); the states reached are the same either way. */
   setProbe(on: boolean): void {
     this.check(this.m._sim_set_probe(on ? 1 : 0), 'probe');
+  }
+
+  /** Profiles the steps from now on (airtime bench): wall time per part, summed by phase; with
+   *  `splitSolver` the solve is parted into building rows and iterating. Off: no clock is read. */
+  setProfile(on: boolean, splitSolver = false): void {
+    this.m._sim_set_profile(on ? 1 : 0, splitSolver ? 1 : 0);
+  }
+
+  /** The profile so far: per phase (PROFILE.phases), steps and µs per part (PROFILE's indices). */
+  profile(): number[][] {
+    const v = new Float64Array(this.m.HEAPF64.buffer, this.m._sim_profile_ptr(), PROFILE.phases.length * PROFILE.parts);
+    return PROFILE.phases.map((_, i) => Array.from(v.subarray(i * PROFILE.parts, (i + 1) * PROFILE.parts)));
   }
 
   /** The last step's contacts (with the probe on) and the balance target. One object, reused. */

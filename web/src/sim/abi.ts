@@ -1,7 +1,7 @@
 // Mirrors wasm/include/airtime_sim.h: constants and the module's exported functions.
 // tests/abi.test.ts checks these against the built module.
 
-export const SIM_ABI_VERSION = 7;
+export const SIM_ABI_VERSION = 8;
 export const SIM_IO_DOUBLES = 512;
 export const SIM_BUILD_DOUBLES = 65536;
 export const SIM_MAX_MATERIALS = 8;
@@ -31,6 +31,11 @@ export const STABILIZER = { upright: 0, lean: 1, force: 0, leanAngle: 3, active:
 /** The probe (sim_probe_ptr(), SIM_PROBE_* in airtime_sim.h): the last step's contacts and balance target. */
 export const PROBE = { contacts: 0, balanceOn: 1, com: 2, support: 5, target: 8, header: 12, contactDoubles: 7, maxContacts: 48 } as const;
 export const PROBE_COUNT = PROBE.header + PROBE.maxContacts * PROBE.contactDoubles;
+/** The step's profile (sim_profile_ptr(), SIM_PROFILE_* in airtime_sim.h): per phase, steps then µs per part. */
+export const PROFILE = {
+  phases: ['touching', 'air', 'water'], parts: 8,
+  steps: 0, servos: 1, media: 2, controllers: 3, collision: 4, rows: 5, iterations: 6, after: 7,
+} as const;
 export const BLOWUP = { none: 0, notFinite: 1, speed: 2, spin: 3 } as const;
 
 export const METRIC = {
@@ -71,6 +76,8 @@ export interface AirtimeModule {
   _sim_enable_stabilizer(on: number): number;
   _sim_stabilizer_ptr(): number;
   _sim_set_probe(on: number): number;
+  _sim_set_profile(on: number, splitSolver: number): number;
+  _sim_profile_ptr(): number;
   _sim_write_probe(): void;
   _sim_probe_ptr(): number;
   _sim_sensor_ptr(): number;
