@@ -29,7 +29,7 @@ import { FrameInterpolator } from './FrameInterpolator';
 import { OptimizerPool } from './OptimizerPool';
 import { PhysicsProbe } from './PhysicsProbe';
 import { PlotPanel } from '../ui/PlotPanel';
-import { NO_PROBE_OVERLAYS, type ProbeFlags } from '../render/ProbeOverlays';
+import type { ProbeFlags } from '../render/ProbeOverlays';
 import { option, PageView } from './PageView';
 import { MotionFiles } from './MotionFiles';
 import { Autosave, dropFragment, errText, startMotion } from './Persistence';
@@ -70,7 +70,7 @@ export class App {
   private readonly frames: FrameInterpolator;
   private readonly plot: PlotPanel;
   private readonly probe: PhysicsProbe;
-  private probeFlags: ProbeFlags = NO_PROBE_OVERLAYS;
+  private probeFlags: ProbeFlags = { contacts: false, balance: false, edge: false }; // (a value from render/ would pull three.js into this chunk)
   private plotOn = false;
   private readoutShown = NaN;
   private readonly autosave = new Autosave(() => localStorage, () => (this.state.ready && this.state.bundle ? this.state.currentMotion() : null));
