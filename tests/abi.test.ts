@@ -11,27 +11,17 @@ describe('ABI', () => {
   it('matches the header: version, layouts and every exported function', async () => {
     const m = await loadModuleNode();
     expect(m._sim_abi_version()).toBe(SIM_ABI_VERSION);
-    expect(define('SIM_ABI_VERSION')).toBe(SIM_ABI_VERSION);
-    expect(define('SIM_FRAME_FLOATS_PER_BODY')).toBe(FRAME_FLOATS_PER_BODY);
-    expect(define('SIM_STATE_DOUBLES_PER_BODY')).toBe(STATE_DOUBLES_PER_BODY);
-    expect(define('SIM_METRIC_COUNT')).toBe(METRIC.count);
-    expect(define('SIM_METRIC_ENTRY_COST')).toBe(METRIC.entryCost);
-    expect(define('SIM_STABILIZER_LEAN')).toBe(STABILIZER.lean);
-    expect(define('SIM_STABILIZER_LEAN_ANGLE')).toBe(STABILIZER.leanAngle);
-    expect(define('SIM_STABILIZER_ACTIVE')).toBe(STABILIZER.active);
-    expect(define('SIM_STABILIZER_COUNT')).toBe(STABILIZER.count);
-    expect(define('SIM_PROBE_MAX_CONTACTS')).toBe(PROBE.maxContacts);
-    expect(define('SIM_PROBE_HEADER')).toBe(PROBE.header);
-    expect(define('SIM_PROBE_CONTACT_DOUBLES')).toBe(PROBE.contactDoubles);
-    expect(define('SIM_PROBE_TARGET')).toBe(PROBE.target);
-    expect(define('SIM_PROBE_SUPPORT')).toBe(PROBE.support);
-    expect(define('SIM_PROBE_COM')).toBe(PROBE.com);
+    // Every layout constant TypeScript mirrors, against the header's #define.
+    const mirrored: [string, number][] = [
+      ['SIM_ABI_VERSION', SIM_ABI_VERSION], ['SIM_FRAME_FLOATS_PER_BODY', FRAME_FLOATS_PER_BODY], ['SIM_STATE_DOUBLES_PER_BODY', STATE_DOUBLES_PER_BODY],
+      ['SIM_METRIC_COUNT', METRIC.count], ['SIM_METRIC_ENTRY_COST', METRIC.entryCost],
+      ['SIM_STABILIZER_LEAN', STABILIZER.lean], ['SIM_STABILIZER_LEAN_ANGLE', STABILIZER.leanAngle], ['SIM_STABILIZER_ACTIVE', STABILIZER.active], ['SIM_STABILIZER_COUNT', STABILIZER.count],
+      ['SIM_PROBE_MAX_CONTACTS', PROBE.maxContacts], ['SIM_PROBE_HEADER', PROBE.header], ['SIM_PROBE_CONTACT_DOUBLES', PROBE.contactDoubles],
+      ['SIM_PROBE_TARGET', PROBE.target], ['SIM_PROBE_SUPPORT', PROBE.support], ['SIM_PROBE_COM', PROBE.com],
+      ['SIM_PROFILE_PHASES', PROFILE.phases.length], ['SIM_PROFILE_PARTS', PROFILE.parts], ['SIM_PROFILE_ROWS', PROFILE.rows], ['SIM_PROFILE_ITERATIONS', PROFILE.iterations], ['SIM_PROFILE_AFTER', PROFILE.after],
+    ];
+    for (const [name, value] of mirrored) expect(define(name), name).toBe(value);
     expect(PROBE_COUNT).toBe(PROBE.header + PROBE.maxContacts * PROBE.contactDoubles);
-    expect(define('SIM_PROFILE_PHASES')).toBe(PROFILE.phases.length);
-    expect(define('SIM_PROFILE_PARTS')).toBe(PROFILE.parts);
-    expect(define('SIM_PROFILE_ROWS')).toBe(PROFILE.rows);
-    expect(define('SIM_PROFILE_ITERATIONS')).toBe(PROFILE.iterations);
-    expect(define('SIM_PROFILE_AFTER')).toBe(PROFILE.after);
     const declared = [...header.matchAll(/^\S[^()\n]*?\b(sim_\w+)\(/gm)].map((x) => x[1]);
     expect(declared.length).toBeGreaterThan(30);
     for (const name of declared) expect(typeof (m as unknown as Record<string, unknown>)['_' + name], name).toBe('function');
