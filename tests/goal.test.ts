@@ -3,7 +3,8 @@
 import { describe, expect, it } from 'vitest';
 import { goalFromLink, parseGoal } from '../web/src/model/goal';
 import { motionToLink } from '../web/src/model/link';
-import { diveGoal, courseGoal } from '../web/src/sports/goals';
+import { diveGoal, courseGoal, hitGoal } from '../web/src/sports/goals';
+import type { HalfpipeVerdict } from '../web/src/sports/halfpipe/halfpipeJudge';
 import type { DiveVerdict } from '../web/src/sports/diving/diveJudge';
 import type { RideVerdict } from '../web/src/sports/ride/rideJudge';
 import { loadMotion } from './helpers';
@@ -24,6 +25,8 @@ describe('challenge goals', () => {
     expect(() => parseGoal('{}')).toThrow(/names nothing to do/);
     expect(() => parseGoal('{"stunt":')).toThrow(/goal: is not JSON/);
     expect(() => parseGoal('[1]')).toThrow(/goal: must be an object/);
+    expect(() => parseGoal('{"stunt":"bs360 indy"}')).toThrow(/goal\.stunt: must be a code/);
+    expect(parseGoal('{"stunt":"bs360-indy"}')).toEqual({ stunt: 'bs360-indy' });
   });
 
   it('are met only by what the judge says of the take', () => {
@@ -42,5 +45,13 @@ describe('challenge goals', () => {
     expect(courseGoal.check(c, ride([10, null, 45])).met).toBe(false);
     expect(courseGoal.fromVerdict(ride([10, 31.2]))).toEqual({ gates: 2, seconds: 32 });
     expect(courseGoal.describe(c)).toBe('pass 2 gates in under 40 s');
+    const hit = (code: string, landing: HalfpipeVerdict['landing']) => ({ code, landing }) as HalfpipeVerdict;
+    const h = { stunt: 'bs360-indy' };
+    expect(hitGoal.check(h, hit('bs360-indy', 'riding away')).met).toBe(true);
+    expect(hitGoal.check(h, hit('bs360-indy', 'fall'))).toMatchObject({ met: false, why: 'bs360-indy, but a fall' });
+    expect(hitGoal.check(h, hit('bs360', 'riding away')).met).toBe(false);
+    expect(hitGoal.fromVerdict(hit('bs0-melon', 'riding away'))).toEqual({ stunt: 'bs0-melon' });
+    expect(hitGoal.fromVerdict(hit('bs0-melon', 'hand drag'))).toBeNull();
+    expect(hitGoal.describe(h)).toBe('land a bs360-indy and ride away');
   });
 });

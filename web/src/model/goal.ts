@@ -5,7 +5,7 @@
 import { ModelError } from './check';
 
 export interface Goal {
-  /** The stunt to do, as the sport's judge names it (205C, bLTL). */
+  /** The stunt to do, as the sport's judge names it (205C, bLTL, bs360-indy). */
   stunt?: string;
   /** Degrees: the entry into water, or the landing, at most this far from vertical. */
   within?: number;
@@ -35,7 +35,7 @@ export function parseGoal(text: string): Goal {
     if (typeof v !== type || (type === 'number' && !Number.isFinite(v))) throw new ModelError(SOURCE, `goal.${k}`, `must be a ${type}`);
     (goal as Record<string, unknown>)[k] = v;
   }
-  if (goal.stunt !== undefined && !/^[A-Za-z0-9]{1,12}$/.test(goal.stunt)) throw new ModelError(SOURCE, 'goal.stunt', 'must be a code of letters and digits (205C, bLTL)');
+  if (goal.stunt !== undefined && !/^[A-Za-z0-9][A-Za-z0-9-]{0,23}$/.test(goal.stunt)) throw new ModelError(SOURCE, 'goal.stunt', 'must be a code of letters, digits and hyphens (205C, bLTL, bs360-indy)');
   if (goal.within !== undefined && !(goal.within > 0 && goal.within <= 90)) throw new ModelError(SOURCE, 'goal.within', 'must be degrees above 0, at most 90');
   if (goal.gates !== undefined && !(Number.isInteger(goal.gates) && goal.gates > 0 && goal.gates <= 1000)) throw new ModelError(SOURCE, 'goal.gates', 'must be a whole number of gates, 1 or more');
   if (goal.seconds !== undefined && !(goal.seconds > 0 && goal.seconds <= 3600)) throw new ModelError(SOURCE, 'goal.seconds', 'must be seconds above 0');

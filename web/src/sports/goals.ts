@@ -5,6 +5,7 @@ import type { Goal } from '../model/goal';
 import type { DiveVerdict } from './diving/diveJudge';
 import type { AerialsVerdict } from './aerials/aerialsJudge';
 import type { RideVerdict } from './ride/rideJudge';
+import type { HalfpipeVerdict } from './halfpipe/halfpipeJudge';
 import type { Verdict } from './sport';
 
 type Check = { met: boolean; why: string };
@@ -38,6 +39,17 @@ export const jumpGoal = {
     return { met: true, why: `${v.code}, landed` };
   },
   fromVerdict: (v: AerialsVerdict): Goal | null => (v.code && v.landing === 'landed' ? { stunt: v.code } : null),
+};
+
+export const hitGoal = {
+  describe: (g: Goal) => `land a ${g.stunt ?? 'hit'} and ride away`,
+  check(g: Goal, v: HalfpipeVerdict | null): Check {
+    const s = stunt(g, v) ?? { met: false, why: 'a half-pipe goal names a hit (bs360-indy)' };
+    if (!s.met || !v) return s;
+    if (v.landing !== 'riding away') return { met: false, why: `${v.code}, but ${v.landing === null ? 'not down yet' : v.landing === 'fall' ? 'a fall' : `a ${v.landing}`}` };
+    return { met: true, why: `${v.code}, riding away` };
+  },
+  fromVerdict: (v: HalfpipeVerdict): Goal | null => (v.code && v.landing === 'riding away' ? { stunt: v.code } : null),
 };
 
 export const courseGoal = {

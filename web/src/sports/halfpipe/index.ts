@@ -5,6 +5,7 @@ import type { Sport } from '../sport';
 import { halfpipeName, parseHalfpipeCode, type HalfpipeVerdict } from './halfpipeJudge';
 import { judgeHalfpipeRecord } from './halfpipeRun';
 import { hitTarget } from './find';
+import { hitGoal } from '../goals';
 
 const round3 = (x: number) => Number(x.toFixed(3));
 
@@ -37,6 +38,7 @@ export const halfpipe: Sport<HalfpipeVerdict> = {
   // it (a hand drag, a fall): the paper's wall landing, square to the transition.
   timingCost: touchdownLandingCost,
   findTarget: hitTarget,
+  goal: hitGoal,
   toJson: (v) => ({
     code: v.code,
     name: v.name,
