@@ -131,9 +131,13 @@ test('the keyboard moves the rider: A held leans to the heels and turns the boar
   await page.locator('#btn-play').click();
   await expect.poll(() => page.evaluate(() => window.__airtime!.time), { timeout: 20_000 }).toBeGreaterThan(6);
   const before = (await page.evaluate(() => window.__airtime!.bodyPosition('pelvis')))!;
+  // The Edge overlay while driving: the worker's reading at the live edge.
+  await page.locator('#overlay-bar [data-overlay="edge"]').click();
   await page.locator('#viewport').click({ position: { x: 5, y: 5 } });
   await page.keyboard.down('KeyA');
   await page.waitForTimeout(2500);
+  // Carving on the heel edge: the board is well off flat.
+  await expect.poll(async () => Math.abs(Number(/^edge (-?\d+)°$/.exec((await page.locator('#overlay-readout').textContent()) ?? '')?.[1] ?? 0))).toBeGreaterThan(5);
   await page.keyboard.up('KeyA');
   const after = (await page.evaluate(() => window.__airtime!.bodyPosition('pelvis')))!;
   // Heels (A) turn a regular rider toward +x: the rider moved well off the line it was on.

@@ -285,9 +285,11 @@ export class App {
 
   /** The overlay bar's edge angle at the playhead; the text is only written when it changes. */
   private showEdgeReadout(t: number): void {
-    const deg = this.view?.edgeAt(t) ?? NaN;
+    // The take's probe track where there is one; while driving a take, the worker's live reading.
+    const probed = this.probe.current !== null;
+    const deg = probed ? this.view?.edgeAt(t) ?? NaN : this.state.liveEdgeDeg;
     // A number per state, so a frame that changes nothing builds no string.
-    const key = !this.probe.current ? -1e9 : Number.isNaN(deg) ? -2e9 : Math.round(deg);
+    const key = !probed && Number.isNaN(deg) ? -1e9 : Number.isNaN(deg) ? -2e9 : Math.round(deg);
     if (key === this.readoutShown) return;
     this.readoutShown = key;
     this.el.overlayReadout.textContent = key === -1e9 ? 'edge …' : key === -2e9 ? 'no edge' : `edge ${key}°`;

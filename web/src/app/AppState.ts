@@ -53,6 +53,8 @@ export class AppState {
   runSeen = false;
   metrics: EntryMetrics | null = null;
   ghostSteps = 0;
+  /** The edge angle at the live edge, as the worker's last frame gave it (NaN: none there). */
+  liveEdgeDeg = NaN;
   takeName = 'untitled take';
   motionDuration: number | undefined;
   /** The take's recorded controls (a driven take: a gamepad ride), as the worker last sent them. */

@@ -81,6 +81,7 @@ export class WorkerRouter {
           d.updateButtons();
         }
         d.showStabilizer(msg.stabilizer ?? null);
+        s.liveEdgeDeg = msg.edgeDeg ?? NaN;
         if (msg.cause === 'seek') this.transport.seekArrived(msg.stepCount);
         const was = s.finished;
         s.finished = msg.finished;

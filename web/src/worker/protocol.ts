@@ -208,6 +208,9 @@ export interface FrameMsg {
   /** The stabilizer's force (N, world) in the step just taken, at the live edge while it acts;
    *  absent otherwise (a replay keeps no forces). */
   stabilizer?: [number, number, number];
+  /** The edge model's edge angle (degrees) in the step just taken, at the live edge; absent
+   *  otherwise and in scenes without an edge model (the Edge overlay's readout while driving). */
+  edgeDeg?: number;
 }
 
 export interface EventsMsg {

@@ -140,7 +140,7 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
       {
         op: 'frame', cause, poses, ghost: g, time: playhead * core.dt, stepCount: playhead,
         finished: take.finished && playhead >= take.length, replay: playhead < take.length,
-        takeSteps: take.length, metrics: changed ? { ...m } : undefined, hud: hudAt(), stabilizer: stabilizerAt(),
+        takeSteps: take.length, metrics: changed ? { ...m } : undefined, hud: hudAt(), stabilizer: stabilizerAt(), edgeDeg: edgeAt(),
         ghostSteps: g ? ghostSteps : undefined,
       },
       transfer,
@@ -154,6 +154,13 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
     if (!core.bundle.scene.stabilizer || playhead !== take.length || playhead !== core.stepCount) return undefined;
     const r = core.stabilizer();
     return r.active ? r.force : undefined;
+  };
+
+  /** The edge angle at the live edge (degrees), else nothing. */
+  const edgeAt = (): number | undefined => {
+    const { core, take } = sim!;
+    if (playhead !== take.length || playhead !== core.stepCount) return undefined;
+    return core.edge()?.angleDeg;
   };
 
   /** The sport's live readout at the playhead (none for sports without one). */
