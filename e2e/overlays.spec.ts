@@ -62,6 +62,10 @@ test('probe overlays and the plot: contacts and balance on the platform, none in
   expect(Number(await plot.getAttribute('data-points'))).toBeGreaterThan(100);
   // 101B turns about half a somersault before the water: the plot's top is near 180°.
   expect(Number(await plot.getAttribute('data-max'))).toBeGreaterThan(150);
+  // A press on the plot scrubs the playhead there, as on the timeline (the plot keeps its times).
+  const box = (await plot.boundingBox())!;
+  await page.mouse.click(box.x + 14 + 0.5 * (box.width - 28), box.y + box.height / 2);
+  await expect.poll(async () => Math.abs((await info(page)).time - 2.5), { timeout: 20_000 }).toBeLessThan(0.05);
   // A joint against its PD target.
   await page.locator('#plot-series').selectOption('dof:0');
   await expect(plot).toHaveAttribute('data-series', 'dof:0');

@@ -111,7 +111,7 @@ export class App {
     this.retiming = new RetimeCommands(s, screen, this.client, this.transport, this.editing, { playhead, cancelOptimize: () => this.optimizer.cancel() });
     this.router = new WorkerRouter(s, screen, this.frames, this.transport, this.editing, this.retiming, this.autosave);
     this.optimizer = new TimingOptimizer(this.optimizeHost(), s.modes, this.pool, this.client, this.timeline, this.page);
-    this.plot = new PlotPanel(el.plot, el.plotSeries);
+    this.plot = new PlotPanel(el.plot, el.plotSeries, (t, done) => this.transport.scrub(t, done));
     this.timeline.followLayout((v0, v1, width) => this.plot.setView(v0, v1, width));
     this.probe = new PhysicsProbe(this.pool, {
       currentMotion: () => this.state.currentMotion(),

@@ -3,7 +3,8 @@
 // - "Somersault and twist": degrees turned by the trunk since the start (solid, dashed);
 // - "Cost": the sport's cost as it builds up through the run;
 // - each dof: its angle (solid) against the PD target it is driven to (dashed), in degrees.
-// Curves are drawn once per track, series or zoom; playing moves the playhead line only.
+// Curves are drawn once per track, series or zoom; playing moves the playhead line only. A press or
+// drag on the plot scrubs the playhead, as on the timeline above it.
 // The plot carries data-series, data-points and (per curve) data-min / data-max for tools and tests.
 import type { ProbeTrack } from '../analysis/probeTrack';
 import { PAD_L, PAD_R } from './Timeline';
@@ -34,12 +35,31 @@ export class PlotPanel {
   private readonly note: SVGTextElement;
   private playheadX = NaN;
 
-  constructor(private readonly host: HTMLElement, private readonly picker: HTMLSelectElement) {
+  constructor(private readonly host: HTMLElement, private readonly picker: HTMLSelectElement,
+    scrub: (t: number, done: boolean) => void) {
     this.svg = svg('svg', { class: 'plot', height: HEIGHT, role: 'img', 'aria-label': 'Plot of the take' }, host);
     svg('rect', { class: 'plot-bg', x: 0, y: 0, width: '100%', height: HEIGHT }, this.svg);
     this.curves = svg('g', {}, this.svg);
     this.playhead = svg('line', { class: 'plot-playhead', x1: PAD_L, x2: PAD_L, y1: 2, y2: HEIGHT - 2 }, this.svg);
     this.note = svgText('', { class: 'plot-note', x: PAD_L + 4, y: HEIGHT / 2 }, this.svg);
+    const tAt = (ev: PointerEvent) => {
+      const r = this.svg.getBoundingClientRect();
+      const x = ((ev.clientX - r.left) / Math.max(1, r.width)) * this.width;
+      const f = Math.min(1, Math.max(0, (x - PAD_L) / (this.width - PAD_L - PAD_R)));
+      return this.view0 + f * (this.view1 - this.view0);
+    };
+    this.svg.addEventListener('pointerdown', (ev) => {
+      this.svg.setPointerCapture(ev.pointerId);
+      scrub(tAt(ev), false);
+    });
+    this.svg.addEventListener('pointermove', (ev) => {
+      if (this.svg.hasPointerCapture(ev.pointerId)) scrub(tAt(ev), false);
+    });
+    this.svg.addEventListener('pointerup', (ev) => {
+      if (!this.svg.hasPointerCapture(ev.pointerId)) return;
+      this.svg.releasePointerCapture(ev.pointerId);
+      scrub(tAt(ev), true);
+    });
     picker.addEventListener('change', () => {
       this.series = picker.value;
       this.draw();
