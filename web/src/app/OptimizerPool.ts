@@ -33,6 +33,8 @@ export class OptimizerPool {
   private workers: Worker[] = [];
   private runId = 0;
   private cancelRun: (() => void) | null = null;
+  /** The physics probe's own worker (spawned when first asked). */
+  private probeWorker: Worker | null = null;
   readonly size = poolSize();
 
   get running(): boolean {
@@ -128,12 +130,19 @@ export class OptimizerPool {
     if (this.cancelRun) return Promise.reject(new Error('the pool is busy with an optimization; try again when it has finished'));
     if (this.workers.length === 0) this.workers.push(this.spawn());
     const w = this.workers[0];
+    return this.job(w, message, transfer, what, handle, (cancel) => (this.cancelRun = cancel), () => this.replace(w));
+  }
+
+  /** `message` on worker `w` with a new run id, its replies to `handle` until it resolves or fails.
+   *  `onCancel` receives the job's cancel (single jobs only); `onCrash` replaces a worker that died. */
+  private job<R>(w: Worker, message: (run: number) => ToPool, transfer: Transferable[], what: string,
+    handle: (m: FromPool, resolve: (r: R) => void) => void, onCancel: ((cancel: (() => void) | null) => void) | null, onCrash: () => void): Promise<R> {
     const run = ++this.runId;
     return new Promise<R>((resolve, reject) => {
       const done = () => {
         w.removeEventListener('message', onMsg);
         w.removeEventListener('error', onErr);
-        this.cancelRun = null;
+        onCancel?.(null);
       };
       const onMsg = (ev: MessageEvent<FromPool>) => {
         const m = ev.data;
@@ -149,14 +158,14 @@ export class OptimizerPool {
       const onErr = (ev: ErrorEvent) => {
         ev.preventDefault();
         done();
-        this.replace(w);
+        onCrash();
         reject(new Error(`${what} failed: ${ev.message || 'its worker did not start'}`));
       };
-      this.cancelRun = () => {
+      onCancel?.(() => {
         done();
-        this.replace(w);
+        onCrash();
         reject(new CancelledError(`${what} cancelled`));
-      };
+      });
       w.addEventListener('message', onMsg);
       w.addEventListener('error', onErr);
       w.postMessage(message(run), transfer);
@@ -191,8 +200,13 @@ export class OptimizerPool {
 
   /** A whole motion simulated with the core's probe on (analysis/probeTrack.ts): the overlays' and the plot's track. */
   probe(sceneId: string, modelsBase: string, motion: Motion): Promise<ProbeTrack> {
-    return this.single((run) => ({ op: 'probe', run, sceneId, modelsBase, motion }), [], 'the physics probe', (m, resolve) => {
+    // A worker of its own: the overlays never wait for an optimization, nor hold one up.
+    const w = (this.probeWorker ??= this.spawn());
+    return this.job(w, (run) => ({ op: 'probe', run, sceneId, modelsBase, motion }), [], 'the physics probe', (m, resolve) => {
       if (m.op === 'probe') resolve(m.track);
+    }, null, () => {
+      w.terminate();
+      this.probeWorker = null;
     });
   }
 

@@ -1,8 +1,8 @@
 // Keeps the take's probe track (analysis/probeTrack.ts) for the overlays that need the core's own
 // readings and for the plot panel: while one of them is on, each finished take is simulated again
 // on a pool worker with the probe on; off, nothing runs. A take that changes while its probe runs
-// is probed again once that run ends (the older track is never shown for the newer take), and a
-// pool busy with an optimization is asked again when it is free.
+// is probed again once that run ends (the older track is never shown for the newer take). The
+// probe has a worker of its own (OptimizerPool.probe), so it never waits for an optimization.
 import type { ProbeTrack } from '../analysis/probeTrack';
 import type { Motion } from '../model/motion';
 import type { OptimizerPool } from './OptimizerPool';
@@ -16,8 +16,6 @@ export interface PhysicsProbeHost {
   say(message: string): void;
 }
 
-const RETRY_MS = 1500;
-
 export class PhysicsProbe {
   private wanted = false;
   /** The take on screen is finished (a driven take is probed once it is). */
@@ -27,7 +25,6 @@ export class PhysicsProbe {
   private again = false;
   /** Counts takes: a run's track is shown only if no newer take came while it ran. */
   private takeId = 0;
-  private retry: ReturnType<typeof setTimeout> | null = null;
 
   constructor(private readonly pool: OptimizerPool, private readonly host: PhysicsProbeHost) {}
 
@@ -56,8 +53,6 @@ export class PhysicsProbe {
       this.again = true;
       return;
     }
-    if (this.retry) clearTimeout(this.retry);
-    this.retry = null;
     this.running = true;
     const id = this.takeId;
     this.pool.probe(this.host.currentMotion().scene, this.host.modelsBase, this.host.currentMotion())
@@ -66,11 +61,7 @@ export class PhysicsProbe {
         this.track = track;
         this.host.show(track);
       })
-      .catch((err) => {
-        // Busy with an optimization or a search: ask again when it may be free.
-        if (/busy/.test(errText(err))) this.retry = setTimeout(() => this.wanted && !this.track && this.request(), RETRY_MS);
-        else this.host.say(`The overlays could not be computed: ${errText(err)}`);
-      })
+      .catch((err) => this.host.say(`The overlays could not be computed: ${errText(err)}`))
       .finally(() => {
         this.running = false;
         if (this.again) {
