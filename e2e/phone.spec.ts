@@ -8,11 +8,17 @@ import { choosePreset, info, openApp } from './helpers';
 
 test.use({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
 
-/** Elements whose right edge is beyond the viewport's width (nothing may clip sideways). */
+/** Elements whose left or right edge is beyond the viewport (nothing may clip sideways); what a
+ *  row that scrolls sideways holds may run past it (the row itself may not). */
 const overflowing = (page: Page) => page.evaluate(() => {
   const w = document.documentElement.clientWidth;
+  const inScroller = (e: Element) => {
+    for (let p = e.parentElement; p; p = p.parentElement) if (getComputedStyle(p).overflowX === 'auto') return true;
+    return false;
+  };
   return [...document.querySelectorAll('body *')]
-    .filter((e) => !e.closest('[hidden]') && e.getBoundingClientRect().width > 0 && e.getBoundingClientRect().right > w + 0.5)
+    .filter((e) => !e.closest('[hidden]') && e.getBoundingClientRect().width > 0 && !inScroller(e))
+    .filter((e) => e.getBoundingClientRect().right > w + 0.5 || e.getBoundingClientRect().left < -0.5)
     .map((e) => `${e.tagName.toLowerCase()}${e.id ? '#' + e.id : ''}.${e.getAttribute('class') ?? ''}`)
     .slice(0, 10);
 });
