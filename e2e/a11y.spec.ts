@@ -26,6 +26,10 @@ test('axe finds no violations on the empty take, a playing take, the gallery, th
   await page.locator('#btn-optimize').click();
   await expect(page.locator('.curve-point')).toHaveCount(5, { timeout: 60_000 });
   expect(await violations(page), 'optimizer').toEqual([]);
+  // Every overlay on, the plot panel open with its series.
+  for (const b of await page.locator('#overlay-bar [data-overlay]').all()) await b.click();
+  await expect(page.locator('#plot svg')).toHaveAttribute('data-points', /^[1-9]/, { timeout: 30_000 });
+  expect(await violations(page), 'overlays and plot').toEqual([]);
   await page.locator('#btn-help').click();
   expect(await violations(page), 'help').toEqual([]);
   await page.keyboard.press('Escape');
