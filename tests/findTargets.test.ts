@@ -68,4 +68,18 @@ describe('the half-pipe find target', () => {
     expect(half).toBeLessThan(straight);
     expect(t.score(hit({ code: 'bs180', spinDeg: 180, spinExactDeg: 175, landing: 'fall' }))).toBeGreaterThan(half);
   });
+
+  it('starts from the nearest preset, its grab made the code\'s: grab back for a melon, none for a straight air', () => {
+    const motion = (events: { t: number; action: string }[]) => ({ scene: 'halfpipe-18ft', name: 'p', events: events.map((e) => ({ ...e, x: 0.5, y: 0.5 })) }) as never;
+    const presets = [
+      { code: 'bs0-indy', motion: motion([{ t: 0.5, action: 'crouch-left' }, { t: 6, action: 'takeoff' }, { t: 6.4, action: 'grab-front' }, { t: 7.2, action: 'landing' }]) },
+      { code: 'bs360', motion: motion([{ t: 0.5, action: 'crouch-left' }, { t: 6, action: 'takeoff' }, { t: 7.2, action: 'landing' }]) },
+    ];
+    const actions = (code: string) => target(code).seed(presets)!.events.map((e) => e.action);
+    expect(actions('bs0-melon')).toEqual(['crouch-left', 'takeoff', 'grab-back', 'landing']);
+    expect(actions('bs0')).toEqual(['crouch-left', 'takeoff', 'landing']);
+    expect(actions('bs360-indy')).toEqual(['crouch-left', 'takeoff', 'grab-front', 'landing']);
+    expect(target('bs360').seed(presets)!.events).toEqual((presets[1].motion as { events: unknown[] }).events);
+    expect(target('bs0').seed([])).toBeNull();
+  });
 });

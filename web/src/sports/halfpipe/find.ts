@@ -2,10 +2,16 @@
 // the spin off the code's (90° either way still rounds to it), the wrong direction, the grab
 // missing, wrong or extra, and a landing that is not riding away; below 1 only when the judge calls
 // the hit the code and the rider rides away. The search starts from the preset nearest in
-// direction, spin and grab, or, with none, from the take on screen.
+// direction, spin and grab, its grab made the code's (the palette's grab front for an indy or a
+// frontside grab, grab back for a melon; none for a code without one), or, with no preset, from
+// the take on screen.
 import type { Motion } from '../../model/motion';
 import type { FindTarget } from '../sport';
-import { parseHalfpipeCode, type HalfpipeVerdict } from './halfpipeJudge';
+import { parseHalfpipeCode, type GrabName, type HalfpipeVerdict } from './halfpipeJudge';
+
+/** The palette's grab buttons (palettes/halfpipe.json) and the grabs they make. */
+const GRAB_BUTTONS = ['grab-front', 'grab-back'];
+const BUTTON_OF: Partial<Record<GrabName, string>> = { indy: 'grab-front', 'frontside grab': 'grab-front', melon: 'grab-back' };
 
 const LANDING_COST = { 'riding away': 0, 'hand drag': 2, fall: 4 } as const;
 
@@ -33,10 +39,20 @@ export function hitTarget(code: string): FindTarget<HalfpipeVerdict> | null {
       for (const p of presets) {
         const have = p.code ? parseHalfpipeCode(p.code) : undefined;
         if (!have) continue;
-        const distance = (have.direction === want.direction ? 0 : 2) + Math.abs(have.spinDeg - want.spinDeg) / 180 + (have.grab === want.grab ? 0 : 1);
+        // A grab can be swapped or dropped but not added (when would it be pressed?): a code with a
+        // grab starts from a grabbed preset if there is one.
+        const grab = have.grab === want.grab ? 0 : want.grab && !have.grab ? 3 : 0.5;
+        const distance = (have.direction === want.direction ? 0 : 2) + Math.abs(have.spinDeg - want.spinDeg) / 180 + grab;
         if (!best || distance < best.distance) best = { motion: p.motion, distance };
       }
-      return best && { ...best.motion, name: `${code} (found)` };
+      if (!best) return null;
+      const button = want.grab ? BUTTON_OF[want.grab] : undefined;
+      const events = best.motion.events.flatMap((e) => {
+        if (!GRAB_BUTTONS.includes(e.action)) return [e];
+        if (!want.grab) return [];
+        return [{ ...e, action: button ?? e.action }];
+      });
+      return { ...best.motion, name: `${code} (found)`, events };
     },
   };
 }
