@@ -8,8 +8,8 @@ import { info, playPreset } from './helpers';
 
 const overlays = (page: import('@playwright/test').Page) => page.evaluate(() => window.__airtime!.overlays!);
 
-test('overlays: centre-of-mass path, parabola, angular momentum and onion skins, each a toggle', async ({ page }) => {
-  test.setTimeout(120_000);
+test('overlays: centre-of-mass path, parabola, angular momentum and onion skins, each a toggle; then contacts and balance on the platform and none in flight, and the plot', async ({ page }) => {
+  test.setTimeout(180_000);
   await playPreset(page);
   expect(await overlays(page)).toMatchObject({ comPoints: 0, parabola: false, momentum: 0, onions: 0 });
   for (const k of ['com', 'parabola', 'momentum', 'onion']) {
@@ -38,11 +38,8 @@ test('overlays: centre-of-mass path, parabola, angular momentum and onion skins,
   // All off: nothing drawn.
   for (const k of ['com', 'parabola', 'momentum', 'onion']) await page.locator(`#overlay-bar [data-overlay="${k}"]`).click();
   await expect.poll(async () => await overlays(page)).toMatchObject({ comPoints: 0, parabola: false, momentum: 0, onions: 0 });
-});
 
-test('probe overlays and the plot: contacts and balance on the platform, none in flight, a joint against its target', async ({ page }) => {
-  test.setTimeout(120_000);
-  await playPreset(page);
+  // The probe's overlays and the plot (on the same take: one page, one dive played).
   expect(await overlays(page)).toMatchObject({ contacts: 0, balance: false, probed: false });
   for (const k of ['contacts', 'balance', 'plot']) await page.locator(`#overlay-bar [data-overlay="${k}"]`).click();
   await expect(page.locator('#plot-panel')).toBeVisible();
