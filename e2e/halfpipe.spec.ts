@@ -1,11 +1,13 @@
 // Half-pipe snowboarding in the page: choose the 18 ft pipe, see the snowboarder on its board, the
 // pipe's lips and the 6 buttons of Table 3; author a run with the palette and see the page's take
-// match the CLI's replay of the same events, its edge track in the snow, and the judge's note.
+// match the CLI's replay of the same events, its edge track in the snow, and the judge's note; play
+// a stunt preset from the gallery and see it named (spin, grab, amplitude, landing).
 import { expect, test } from '@playwright/test';
+import { execFileSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { cliSim, info, openApp, takeHash } from './helpers';
+import { cliSim, info, openApp, takeHash, waitForHash } from './helpers';
 
 test('choosing the half-pipe shows the rider on a board, the lips and the 6 buttons of Table 3', async ({ page }) => {
   await openApp(page);
@@ -59,4 +61,22 @@ test('a run authored with the palette: the page\'s take is the CLI\'s, and the j
   await scrub(6);
   await expect(page.locator('#overlay-readout')).toHaveText(/^edge -?\d+°$/);
   expect((await info(page)).lastError).toBeNull();
+});
+
+test('the back grab preset from the gallery plays to the CLI\'s hash, named a backside melon and ridden away', async ({ page }) => {
+  test.setTimeout(180_000);
+  const file = 'public/models/motions/halfpipe-back-grab.json';
+  const cli = JSON.parse(execFileSync(process.execPath, ['bin/airtime.mjs', 'sim', file], { encoding: 'utf8' }).trim());
+  expect(cli.judge.code).toBe('bs0-melon');
+  await openApp(page);
+  await page.keyboard.press('g');
+  const item = page.locator('.gallery-item[data-code="bs0-melon"]');
+  await expect(item).toContainText('backside melon');
+  await item.click();
+  const verdict = page.locator('#judge-verdict');
+  await expect(verdict).toHaveAttribute('data-code', 'bs0-melon', { timeout: 150_000 });
+  expect(await waitForHash(page)).toBe(cli.stateHash);
+  await expect(verdict).toContainText('melon: front hand on the heel');
+  await expect(verdict).toContainText('above the coping');
+  await expect(verdict).toContainText('riding away');
 });
