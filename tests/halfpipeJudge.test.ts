@@ -261,6 +261,16 @@ describe('the half-pipe judge', () => {
     expect(judge({ wall: 'left', landingTouches: [{ bodies: ['pelvis'], from: 95, to: 120 }] }).landing).toBe('fall');
   });
 
+  it('does not call a touchdown riding away before its window has passed: the run must go on 1 s', () => {
+    expect(judge({ wall: 'left', after: 100 }).landing).toBe('riding away');
+    const late = judge({ wall: 'left', after: 40 });
+    expect(late.touchdownTime).not.toBeNull();
+    expect(late.landing).toBeNull();
+    expect(late.summary).toMatch(/down too late to judge the landing/);
+    // A fault inside the part that was seen is a fall all the same.
+    expect(judge({ wall: 'left', after: 40, torsoTilt: 70 }).landing).toBe('fall');
+  });
+
   it('calls a landing that tumbles off the wall with the board a fall, not riding away', () => {
     const samples = hit({ wall: 'left' });
     const v = judgeHalfpipe(samples, info('regular'))!;

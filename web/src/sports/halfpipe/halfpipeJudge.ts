@@ -34,9 +34,10 @@
 //   each sample in it counts for the time to the next sample.
 // - Amplitude: the highest height of the board's centre above copingY at its x, z, take-off to
 //   touchdown; airtime: touchdown's time less take-off's.
-// - Landing, from the second after touchdown (or to the end of the record): only the board
-//   touches and the torso stays within 50° of upright: riding away; a forearm or upper arm touches
-//   too but nothing else and the torso stays within 50°: hand drag; anything else: fall.
+// - Landing, from the second after touchdown: only the board touches and the torso stays within
+//   50° of upright: riding away; a forearm or upper arm touches too but nothing else and the torso
+//   stays within 50°: hand drag; anything else: fall. A record that ends inside that second with
+//   nothing wrong yet has no landing (null): a touchdown on the last sample is not a ride-away.
 //   "Upright" is the torso's long axis (local +Y) against the BOARD'S NORMAL at the same sample,
 //   not world up: a rider riding away down a steep wall stands square to the wall. A fall that
 //   follows the board tipping over one edge says which: the board's roll about its own long axis
@@ -123,7 +124,8 @@ export interface HalfpipeVerdict extends Verdict {
   /** A spin against the wall's direction. */
   alleyOop: boolean;
   grab: HalfpipeGrab | null;
-  /** Null when the record ends in the air. */
+  /** Null when the record ends in the air, or less than the landing window after touchdown with
+   *  nothing wrong yet (not yet judged). */
   landing: HalfpipeLanding | null;
   /** The edge the board tipped over before a fall; null otherwise. */
   caughtEdge: 'toe' | 'heel' | null;
@@ -325,7 +327,10 @@ export function judgeHalfpipe(samples: RecordSample[], info: HalfpipeInfo): Half
     let roll = 0;
     for (let j = td + 1; j <= end; j++) roll += twistBetween(quat(j - 1, B.board), quat(j, B.board), longAxis(j - 1), longAxis(j));
     landingRollDeg = roll * DEG;
-    landing = wrong >= 0 ? 'fall' : armTouch ? 'hand drag' : 'riding away';
+    // A record that ends inside the window, with nothing wrong so far, has not shown a landing yet:
+    // a touchdown on the run's last sample is not a ride-away.
+    const windowSeen = samples[samples.length - 1].t >= samples[td].t + R.landingWindow - 1e-9;
+    landing = wrong >= 0 ? 'fall' : !windowSeen ? null : armTouch ? 'hand drag' : 'riding away';
     if (landing === 'fall' && Math.abs(landingRollDeg) >= R.edgeRoll) caughtEdge = landingRollDeg > 0 ? 'toe' : 'heel';
   }
 
@@ -339,7 +344,7 @@ export function judgeHalfpipe(samples: RecordSample[], info: HalfpipeInfo): Half
     `${amplitude.toFixed(2)} m above the coping`,
     `${airtime.toFixed(2)} s in the air`,
     ...(g ? [`${g.name} held ${g.holdTime.toFixed(2)} s`] : []),
-    landing === null ? 'still in the air' : landing === 'fall' && caughtEdge ? `fall over the ${caughtEdge} edge` : landing,
+    landing === null ? (touchdown === null ? 'still in the air' : 'down too late to judge the landing') : landing === 'fall' && caughtEdge ? `fall over the ${caughtEdge} edge` : landing,
   ].join(', ');
   return {
     code, name, summary,

@@ -17,7 +17,8 @@ export const halfpipe: Sport<HalfpipeVerdict> = {
       `${v.spinDeg}° ${v.direction}${v.alleyOop ? ' (alley-oop)' : ''} off the ${v.wall} wall`,
       v.grab ? `${v.grab.name}: ${v.grab.hand} hand on the ${v.grab.zone}, held ${v.grab.holdTime.toFixed(2)} s` : 'no grab',
       `${v.amplitude.toFixed(1)} m above the coping, ${v.airtime.toFixed(2)} s in the air`,
-      v.landing ? (v.landing === 'fall' && v.caughtEdge ? `fall: caught the ${v.caughtEdge} edge` : v.landing) : 'still in the air',
+      v.landing ? (v.landing === 'fall' && v.caughtEdge ? `fall: caught the ${v.caughtEdge} edge` : v.landing)
+        : v.touchdownTime === null ? 'still in the air' : 'down too late to judge the landing (less than 1 s of the run after it)',
     ];
     return { good: v.landing === 'riding away', details };
   },
