@@ -8,9 +8,9 @@
 import type { CharacterDef } from '../model/character';
 import type { Motion } from '../model/motion';
 import { PROBE } from '../sim/abi';
-import { runMotion } from '../sim/runMotion';
-import type { SimCore } from '../sim/SimCore';
-import { dot, rotate, twistBetween, type V3 } from './geometry';
+import { durationSteps, runMotion } from '../sim/runMotion';
+import type { ProbeReading, SimCore } from '../sim/SimCore';
+import { cross, dot, rotate, twistBetween, type V3 } from './geometry';
 
 const EVERY_S = 0.01;
 /** Numbers per contact in ProbeTrack.contacts: x y z, then the force on the body fx fy fz (N). */
@@ -70,8 +70,7 @@ export function trunkOf(character: CharacterDef): number {
 export function probeTrack(core: SimCore, motion: Motion, turnBody: number, cost?: (core: SimCore) => number | null): ProbeTrack {
   const dt = core.dt;
   const every = Math.max(1, Math.round(EVERY_S / dt));
-  const total = Math.round((motion.duration ?? core.bundle.scene.duration) / dt);
-  const cap = Math.floor(total / every) + 1;
+  const cap = Math.floor(durationSteps(core, motion) / every) + 1;
   const maxContacts = PROBE.maxContacts;
   const nd = core.dofCount;
   const t: ProbeTrack = {
@@ -88,8 +87,7 @@ export function probeTrack(core: SimCore, motion: Motion, turnBody: number, cost
   const at = turnBody * 13;
   // The steps since the last sample: summed force, and the force-weighted point (normal part).
   let fx = 0, fy = 0, fz = 0, px = 0, py = 0, pz = 0, pw = 0, stepsIn = 0;
-  const accumulate = () => {
-    const p = core.probe();
+  const accumulate = (p: ProbeReading) => {
     const n = Math.min(p.count, maxContacts);
     for (let k = 0; k < n; k++) {
       const o = k * PROBE.contactDoubles, c = p.contacts;
@@ -105,11 +103,10 @@ export function probeTrack(core: SimCore, motion: Motion, turnBody: number, cost
     stepsIn++;
   };
   let prevAxis: V3 | null = null, prevQ: number[] = [], somersault = 0, twist = 0;
-  const sample = () => {
+  const sample = (p: ProbeReading) => {
     const j = t.samples;
     if (j >= cap) return;
     t.samples++;
-    const p = core.probe();
     const n = Math.min(p.count, maxContacts);
     t.contactCount[j] = n;
     for (let k = 0; k < n; k++) {
@@ -143,8 +140,7 @@ export function probeTrack(core: SimCore, motion: Motion, turnBody: number, cost
     const axis = rotate(q, 0, [0, 1, 0]);
     if (prevAxis) {
       const side = rotate(q, 0, [1, 0, 0]);
-      const c: V3 = [prevAxis[1] * axis[2] - prevAxis[2] * axis[1], prevAxis[2] * axis[0] - prevAxis[0] * axis[2], prevAxis[0] * axis[1] - prevAxis[1] * axis[0]];
-      somersault += Math.atan2(dot(c, side), dot(prevAxis, axis));
+      somersault += Math.atan2(dot(cross(prevAxis, axis), side), dot(prevAxis, axis));
       twist += twistBetween(prevQ, q, prevAxis, axis);
     }
     prevAxis = axis;
@@ -155,12 +151,13 @@ export function probeTrack(core: SimCore, motion: Motion, turnBody: number, cost
   core.reset();
   core.setProbe(true);
   try {
-    sample();
+    sample(core.probe());
     const run = runMotion(core, motion, {
       source: 'the take',
       onStep: (c) => {
-        accumulate();
-        if (c.stepCount % every === 0) sample();
+        const p = c.probe(); // one reading a step, for the 10 ms mean and the sample
+        accumulate(p);
+        if (c.stepCount % every === 0) sample(p);
       },
     });
     t.stateHash = run.stateHash;

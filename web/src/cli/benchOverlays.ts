@@ -14,7 +14,7 @@ import { ProbeOverlays } from '../render/ProbeOverlays';
 import { durationSteps } from '../sim/runMotion';
 import type { SimCore } from '../sim/SimCore';
 import { Take } from '../sim/Take';
-import { sportOf } from '../sports';
+import { costSoFarOf } from '../sports';
 
 export function benchOverlays(core: SimCore, motion: Motion) {
   const bundle = core.bundle;
@@ -23,14 +23,13 @@ export function benchOverlays(core: SimCore, motion: Motion) {
   let t0 = performance.now();
   const track = overlayTrack(bundle, take.record());
   const overlayTrackMs = performance.now() - t0;
-  const sport = sportOf(bundle);
-  const cost = sport?.costSoFar ?? sport?.timingCost;
-  probeTrack(core, motion, trunkOf(bundle.character), cost); // warm-up
+  const trunk = trunkOf(bundle.character);
+  probeTrack(core, motion, trunk, costSoFarOf); // warm-up
   const probeMs: number[] = [];
-  let probe = probeTrack(core, motion, trunkOf(bundle.character), cost);
+  let probe = probeTrack(core, motion, trunk, costSoFarOf);
   for (let i = 0; i < 3; i++) {
     t0 = performance.now();
-    probe = probeTrack(core, motion, trunkOf(bundle.character), cost);
+    probe = probeTrack(core, motion, trunk, costSoFarOf);
     probeMs.push(performance.now() - t0);
   }
   probeMs.sort((a, b) => a - b);

@@ -45,6 +45,13 @@ export function raceScoreOf(take: Take): number {
   return v ? sport.raceScore(v) : -Infinity;
 }
 
+/** The scene's sport's cost as it builds up through a run (Sport.costSoFar, else its timing cost):
+ *  the plot panel's series, read by the probe run. */
+export function costSoFarOf(core: SimCore): number | null {
+  const sport = sportOf(core.bundle);
+  return (sport?.costSoFar ? sport.costSoFar(core) : sport?.timingCost(core)) ?? null;
+}
+
 /** The scene's sport's timing cost of the run on `core` so far (null while unknown, or without a sport). */
 export function timingCostOf(core: SimCore): number | null {
   return sportOf(core.bundle)?.timingCost(core) ?? null;

@@ -7,7 +7,7 @@
 // drag on the plot scrubs the playhead, as on the timeline above it.
 // The plot carries data-series, data-points and (per curve) data-min / data-max for tools and tests.
 import type { ProbeTrack } from '../analysis/probeTrack';
-import { PAD_L, PAD_R } from './Timeline';
+import { clientXToTime, PAD_L, PAD_R, timeToX } from './Timeline';
 import { svg, svgText } from './svg';
 
 const HEIGHT = 96;
@@ -42,12 +42,7 @@ export class PlotPanel {
     this.curves = svg('g', {}, this.svg);
     this.playhead = svg('line', { class: 'plot-playhead', x1: PAD_L, x2: PAD_L, y1: 2, y2: HEIGHT - 2 }, this.svg);
     this.note = svgText('', { class: 'plot-note', x: PAD_L + 4, y: HEIGHT / 2 }, this.svg);
-    const tAt = (ev: PointerEvent) => {
-      const r = this.svg.getBoundingClientRect();
-      const x = ((ev.clientX - r.left) / Math.max(1, r.width)) * this.width;
-      const f = Math.min(1, Math.max(0, (x - PAD_L) / (this.width - PAD_L - PAD_R)));
-      return this.view0 + f * (this.view1 - this.view0);
-    };
+    const tAt = (ev: PointerEvent) => clientXToTime(this.svg, ev.clientX, this.view0, this.view1, this.width);
     this.svg.addEventListener('pointerdown', (ev) => {
       this.svg.setPointerCapture(ev.pointerId);
       scrub(tAt(ev), false);
@@ -106,8 +101,7 @@ export class PlotPanel {
   }
 
   private xOf(t: number): number {
-    const f = Math.min(1, Math.max(0, (t - this.view0) / (this.view1 - this.view0 || 1)));
-    return PAD_L + f * (this.width - PAD_L - PAD_R);
+    return timeToX(t, this.view0, this.view1, this.width);
   }
 
   private curvesOf(track: ProbeTrack): Curve[] {

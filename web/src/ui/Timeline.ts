@@ -25,6 +25,20 @@ const HEIGHT = 104;
 /** The time axis's margins (px): the plot panel under the timeline lines its times up with these. */
 export const PAD_L = 14;
 export const PAD_R = 14;
+
+/** The x (in the svg's own units, `width` wide) of time t on an axis showing [view0, view1]. */
+export function timeToX(t: number, view0: number, view1: number, width: number): number {
+  const f = Math.min(1, Math.max(0, (t - view0) / (view1 - view0 || 1)));
+  return PAD_L + f * (width - PAD_L - PAD_R);
+}
+
+/** The time under a pointer at clientX over `svg`, on that axis (clamped to the window). */
+export function clientXToTime(svg: SVGSVGElement, clientX: number, view0: number, view1: number, width: number): number {
+  const r = svg.getBoundingClientRect();
+  const x = ((clientX - r.left) / Math.max(1, r.width)) * width;
+  const f = (x - PAD_L) / (width - PAD_L - PAD_R);
+  return view0 + Math.min(1, Math.max(0, f)) * (view1 - view0);
+}
 const AXIS_Y = 82;
 const ROW_Y = [34, 54];
 const CURVE_TOP = 6;
@@ -226,8 +240,7 @@ export class Timeline {
   }
 
   private xOf(t: number): number {
-    const f = Math.min(1, Math.max(0, (t - this.view0) / (this.view1 - this.view0)));
-    return PAD_L + f * (this.width - PAD_L - PAD_R);
+    return timeToX(t, this.view0, this.view1, this.width);
   }
 
   /** Inside the window shown (a marker outside it is not drawn). */
@@ -236,10 +249,7 @@ export class Timeline {
   }
 
   private tOf(clientX: number): number {
-    const r = this.svg.getBoundingClientRect();
-    const x = ((clientX - r.left) / Math.max(1, r.width)) * this.width;
-    const f = (x - PAD_L) / (this.width - PAD_L - PAD_R);
-    return this.view0 + Math.min(1, Math.max(0, f)) * (this.view1 - this.view0);
+    return clientXToTime(this.svg, clientX, this.view0, this.view1, this.width);
   }
 
   /** Calls `follow` now and after every layout with the time window shown and the width (the plot

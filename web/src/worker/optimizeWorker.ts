@@ -10,7 +10,7 @@ import type { AirtimeModule } from '../sim/abi';
 import { evaluateTiming } from '../sim/optimizeTiming';
 import { SimCore } from '../sim/SimCore';
 import type { Endpoint, FromPool, PoolBeginMsg, ToPool } from './protocol';
-import { sportOf, timingCostOf } from '../sports';
+import { costSoFarOf, sportOf, timingCostOf } from '../sports';
 import { findStunt } from '../sports/find';
 import { optimizeEvents } from '../sim/optimizeEvents';
 import { runMotion } from '../sim/runMotion';
@@ -64,9 +64,7 @@ export function attachOptimizeWorker(endpoint: Endpoint, deps: PoolWorkerDeps): 
         } else if (msg.op === 'probe') {
           const c = await coreFor(msg.modelsBase, msg.sceneId);
           run = undefined;
-          const sport = sportOf(c.bundle);
-          const cost = sport?.costSoFar ?? sport?.timingCost;
-          const track = probeTrack(c, msg.motion, trunkOf(c.bundle.character), cost && ((core) => cost(core)));
+          const track = probeTrack(c, msg.motion, trunkOf(c.bundle.character), costSoFarOf);
           const arrays = [track.contactCount, track.contacts, track.balance, track.net, track.edgeDeg, track.stabilizer, track.dofAngles, track.dofTargets, track.cost, track.somersault, track.twist];
           post({ op: 'probe', run: msg.run, track }, arrays.map((a) => a.buffer));
         } else if (msg.op === 'optimizeEvents') {

@@ -150,18 +150,17 @@ export function attachSimWorker(endpoint: Endpoint, deps: SimWorkerDeps): void {
   /** The stabilizer's force at the live edge while it acts (for the arrow), else nothing. */
   // (The reading's own array: postMessage copies it.)
   const stabilizerAt = (): [number, number, number] | undefined => {
-    const { core, take } = sim!;
-    if (!core.bundle.scene.stabilizer || playhead !== take.length || playhead !== core.stepCount) return undefined;
+    const { core } = sim!;
+    if (!core.bundle.scene.stabilizer || !atLiveEdge()) return undefined;
     const r = core.stabilizer();
     return r.active ? r.force : undefined;
   };
 
   /** The edge angle at the live edge (degrees), else nothing. */
-  const edgeAt = (): number | undefined => {
-    const { core, take } = sim!;
-    if (playhead !== take.length || playhead !== core.stepCount) return undefined;
-    return core.edge()?.angleDeg;
-  };
+  const edgeAt = (): number | undefined => (atLiveEdge() ? sim!.core.edge()?.angleDeg : undefined);
+
+  /** The playhead is the take's last step and the core stands there: its readings are the playhead's. */
+  const atLiveEdge = (): boolean => playhead === sim!.take.length && playhead === sim!.core.stepCount;
 
   /** The sport's live readout at the playhead (none for sports without one). */
   const hudAt = (): HudItem[] | undefined => {
