@@ -168,6 +168,20 @@ describe('airtime link and optimize', () => {
     expect(unknown.stderr).toMatch(/XYZ is not a stunt the diving judge can name/);
   }, 120_000);
 
+  it('find: asked for a half-pipe hit no pipe preset holds (a bs0 straight air, no grab), it writes a run the judge, through sim, calls a bs0 ridden away', async () => {
+    const index = JSON.parse(readFileSync(MODELS_DIR + 'index.json', 'utf8')) as { motions: { code?: string; scene: string }[] };
+    expect(index.motions.filter((m) => m.scene.startsWith('halfpipe')).map((m) => m.code)).not.toContain('bs0');
+    const out = join(mkdtempSync(join(tmpdir(), 'airtime-')), 'found.json');
+    const r = await airtime('find', 'halfpipe-18ft', 'bs0', '--budget', '90', '--out', out);
+    expect(r.code).toBe(0);
+    expect(JSON.parse(r.stdout)).toMatchObject({ found: true, judge: { code: 'bs0', landing: 'riding away' } });
+    const found = JSON.parse(readFileSync(out, 'utf8')) as { events: { action: string }[] };
+    expect(found.events.map((e) => e.action)).not.toContain('grab-front');
+    expect(found.events.map((e) => e.action)).not.toContain('grab-back');
+    const sim = JSON.parse((await airtime('sim', out)).stdout);
+    expect(sim.judge).toMatchObject({ code: 'bs0', grab: null, landing: 'riding away' });
+  }, 120_000);
+
   it('check: a challenge link is judged by simulating its motion; a forged goal is refused', async () => {
     const link = (await airtime('link', MODELS_DIR + 'motions/dive-205c.json', '--goal', '{"stunt":"205C","within":5}')).stdout.trim();
     const met = await airtime('check', link);

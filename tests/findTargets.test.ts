@@ -31,14 +31,16 @@ describe('find targets', async () => {
   it('start from the nearest preset: a dive of the same group and somersaults, its tucks made pikes', async () => {
     const presets = await presetsOf('platform-5m');
     const bundle = await loadSceneBundle(nodeReader, 'platform-5m', index);
-    const seed = sportOf(bundle)!.findTarget!('205B')!.seed(presets)!;
+    const [seed, ...others] = sportOf(bundle)!.findTarget!('205B')!.seed(presets);
+    expect(others).toEqual([]);
     const from205C = presets.find((p) => p.code === '205C')!.motion;
     expect(seed.events.map((e) => e.t)).toEqual(from205C.events.map((e) => e.t));
     expect(seed.events.map((e) => e.action)).toEqual(from205C.events.map((e) => (e.action === 'tuck' ? 'pike' : e.action)));
     const jumps = await presetsOf('aerials-site');
     const aerials = sportOf(await loadSceneBundle(nodeReader, 'aerials-site', index))!;
-    const jumpSeed = aerials.findTarget!('bTTT')!.seed(jumps)!;
-    expect(jumpSeed.events).toEqual(jumps.find((p) => p.code === 'bTT')!.motion.events);
+    const jumpSeeds = aerials.findTarget!('bTTT')!.seed(jumps);
+    expect(jumpSeeds).toHaveLength(1);
+    expect(jumpSeeds[0].events).toEqual(jumps.find((p) => p.code === 'bTT')!.motion.events);
   });
 });
 
@@ -69,17 +71,20 @@ describe('the half-pipe find target', () => {
     expect(t.score(hit({ code: 'bs180', spinDeg: 180, spinExactDeg: 175, landing: 'fall' }))).toBeGreaterThan(half);
   });
 
-  it('starts from the nearest preset, its grab made the code\'s: grab back for a melon, none for a straight air', () => {
+  it('starts from the nearest preset, its grab made the code\'s: grab back for a melon, a landing press for a straight air', () => {
     const motion = (events: { t: number; action: string }[]) => ({ scene: 'halfpipe-18ft', name: 'p', events: events.map((e) => ({ ...e, x: 0.5, y: 0.5 })) }) as never;
     const presets = [
       { code: 'bs0-indy', motion: motion([{ t: 0.5, action: 'crouch-left' }, { t: 6, action: 'takeoff' }, { t: 6.4, action: 'grab-front' }, { t: 7.2, action: 'landing' }]) },
       { code: 'bs360', motion: motion([{ t: 0.5, action: 'crouch-left' }, { t: 6, action: 'takeoff' }, { t: 7.2, action: 'landing' }]) },
     ];
-    const actions = (code: string) => target(code).seed(presets)!.events.map((e) => e.action);
-    expect(actions('bs0-melon')).toEqual(['crouch-left', 'takeoff', 'grab-back', 'landing']);
-    expect(actions('bs0')).toEqual(['crouch-left', 'takeoff', 'landing']);
-    expect(actions('bs360-indy')).toEqual(['crouch-left', 'takeoff', 'grab-front', 'landing']);
-    expect(target('bs360').seed(presets)!.events).toEqual((presets[1].motion as { events: unknown[] }).events);
-    expect(target('bs0').seed([])).toBeNull();
+    const actions = (code: string) => target(code).seed(presets).map((m) => m.events.map((e) => e.action));
+    expect(actions('bs0-melon')).toEqual([['crouch-left', 'takeoff', 'grab-back', 'landing']]);
+    expect(actions('bs0')).toEqual([['crouch-left', 'takeoff', 'landing', 'landing']]);
+    expect(actions('bs360-indy')).toEqual([['crouch-left', 'takeoff', 'grab-front', 'landing']]);
+    expect(target('bs360').seed(presets).map((m) => m.events)).toEqual([(presets[1].motion as { events: unknown[] }).events]);
+    expect(target('bs0').seed([])).toEqual([]);
+    // Two presets as near (a straight air from either grab): both are starts, in the presets' order.
+    const melon = { code: 'bs0-melon', motion: motion([{ t: 0.5, action: 'crouch-right' }, { t: 6, action: 'takeoff' }, { t: 6.4, action: 'grab-back' }, { t: 7.2, action: 'landing' }]) };
+    expect(target('bs0').seed([...presets, melon]).map((m) => m.events[0].action)).toEqual(['crouch-left', 'crouch-right']);
   });
 });

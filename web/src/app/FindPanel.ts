@@ -64,9 +64,9 @@ export class FindPanel {
     }
     const budget = Math.min(900, Math.max(5, Number(this.budget.value) || 60));
     // From the take on screen when asked, or when no preset of the scene is a start for this code.
-    const seed = this.fromTake.checked ? null : target.seed(await this.host.presets(bundle.scene.id));
-    const start = seed ?? this.host.currentMotion();
-    if (start.events.length === 0) {
+    const seeds = this.fromTake.checked ? [] : target.seed(await this.host.presets(bundle.scene.id));
+    const starts = seeds.length ? seeds : [this.host.currentMotion()];
+    if (starts[0].events.length === 0) {
       this.result.textContent = this.fromTake.checked
         ? 'Nothing to start from: press a take first, or leave “from this take” off.'
         : `No preset of this scene is a start for ${target.code}: press a take (a run that reaches the wall) and search from it.`;
@@ -81,7 +81,7 @@ export class FindPanel {
     const began = performance.now();
     const clock = setInterval(() => (this.bar.value = Math.min(1, (performance.now() - began) / 1000 / budget)), 250);
     try {
-      const r = await this.pool.find({ sceneId: bundle.scene.id, modelsBase: this.host.modelsBase, code: target.code, start, budget, seed: 1 }, (p) => {
+      const r = await this.pool.find({ sceneId: bundle.scene.id, modelsBase: this.host.modelsBase, code: target.code, starts, budget, seed: 1 }, (p) => {
         this.text.textContent = `${p.evaluations} runs, ${p.seconds.toFixed(0)} s`;
         this.result.textContent = `Best so far: ${p.summary ?? 'no verdict'}`;
       });

@@ -179,7 +179,7 @@ export class OptimizerPool {
   }
 
   /** "Find me a …" (sports/find.ts): `onBest` with each improvement, then the result (found or the budget spent). */
-  find(job: { sceneId: string; modelsBase: string; code: string; start: Motion; budget: number; seed: number },
+  find(job: { sceneId: string; modelsBase: string; code: string; starts: Motion[]; budget: number; seed: number },
     onBest: (p: { evaluations: number; seconds: number; value: number; summary: string | null }, motion: Motion) => void,
   ): Promise<{ found: boolean; evaluations: number; seconds: number; summary: string | null; motion: Motion }> {
     return this.single((run) => ({ op: 'find', run, ...job }), [], 'the search', (m, resolve) => {

@@ -261,14 +261,14 @@ async function cmdFind(args: string[]): Promise<number> {
   const sport = sportOf(bundle);
   const target = sport?.findTarget?.(code);
   if (!target) throw new UsageError(`${code} is not a stunt the ${bundle.scene.sport} judge can name`);
-  const start = flags.has('from')
-    ? (await readMotionArg(flags.get('from')!)).motion
+  const starts = flags.has('from')
+    ? [(await readMotionArg(flags.get('from')!)).motion]
     : target.seed(await scenePresets(nodeReader, index, sceneId));
-  if (!start) throw new UsageError(`no preset of ${sceneId} to start from: give one with --from`);
+  if (!starts.length) throw new UsageError(`no preset of ${sceneId} to start from: give one with --from`);
   const budget = Number(flags.get('budget') ?? 120);
   if (!(budget > 0)) throw new UsageError('--budget is seconds, above 0');
   const core = new SimCore(await loadModuleNode(), bundle);
-  const result = findStunt(core, bundle, target, start, { budget, seed: Number(flags.get('seed') ?? 1) });
+  const result = findStunt(core, bundle, target, starts, { budget, seed: Number(flags.get('seed') ?? 1) });
   const out = flags.get('out') ?? `${target.code.toLowerCase()}.found.json`;
   await writeFile(out, serializeMotion({ ...result.motion, name: `${target.code} (found)` }));
   process.stdout.write(JSON.stringify({

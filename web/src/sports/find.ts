@@ -41,7 +41,10 @@ export interface FindOptions {
   now?(): number;
 }
 
-export function findStunt(core: SimCore, bundle: SceneBundle, target: FindTarget, start: Motion, options: FindOptions): FindResult {
+/** Searches from the nearest of `starts` (each judged once first; the CLI's and the page's "from
+ *  this take" give one, a find target's seed may give several). */
+export function findStunt(core: SimCore, bundle: SceneBundle, target: FindTarget, starts: readonly Motion[], options: FindOptions): FindResult {
+  if (starts.length === 0) throw new Error('the search needs a motion to start from');
   const now = options.now ?? (() => performance.now());
   const t0 = now();
   const spread = options.spread ?? 0.3;
@@ -49,24 +52,32 @@ export function findStunt(core: SimCore, bundle: SceneBundle, target: FindTarget
   const random = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
   const dt = core.dt;
   const onStep = (t: number) => Number((Math.round(t / dt) * dt).toFixed(6));
-  const base = start.events.map((e) => ({ t: e.t, action: e.action, x: e.x, y: e.y }));
-  const range = (k: number, key: 't' | 'x' | 'y'): [number, number] | null =>
-    key === 't' ? (base[k].t === 0 ? null : [Math.max(0.02, base[k].t - spread), base[k].t + spread]) : [0, 1];
-  const evaluate = (events: MotionEvent[]) => {
-    const result = runMotion(core, { ...start, events }, { trajectory: true, source: 'the search' });
+  const evaluate = (motion: Motion, events: MotionEvent[]) => {
+    const result = runMotion(core, { ...motion, events }, { trajectory: true, source: 'the search' });
     const verdict = judgeRun(bundle, result);
     return { value: target.score(verdict), verdict };
   };
-  let best = base;
-  let { value, verdict } = evaluate(best);
+  const pressesOf = (m: Motion) => m.events.map((e) => ({ t: e.t, action: e.action, x: e.x, y: e.y }));
+  let start = starts[0];
+  let best = pressesOf(start);
+  let { value, verdict } = evaluate(start, best);
   let evaluations = 1;
+  for (const other of starts.slice(1)) {
+    const presses = pressesOf(other);
+    const s = evaluate(other, presses);
+    evaluations++;
+    if (s.value < value) [start, best, { value, verdict }] = [other, presses, s];
+  }
+  const base = best;
+  const range = (k: number, key: 't' | 'x' | 'y'): [number, number] | null =>
+    key === 't' ? (base[k].t === 0 ? null : [Math.max(0.02, base[k].t - spread), base[k].t + spread]) : [0, 1];
   const progress = (): FindProgress => ({ evaluations, seconds: (now() - t0) / 1000, value, verdict });
   options.onBest?.(progress(), { ...start, events: best });
   let scale = 1;
   while (value >= 1 && (now() - t0) / 1000 < options.budget && !options.stop?.()) {
     if (evaluations % 100 === 99) scale *= 0.6;
     const trial = perturbPresses(best, scale, { range, keep: 0.5, random, onStep });
-    const s = evaluate(trial);
+    const s = evaluate(start, trial);
     evaluations++;
     if (s.value < value) {
       best = trial;

@@ -48,8 +48,10 @@ export interface FindTarget<V extends Verdict = Verdict> {
   code: string;
   /** Lower is nearer; below 1 only when the judge calls the run the target, cleanly. */
   score(verdict: V | null): number;
-  /** The motion to start from, made from the nearest of the sport's presets (null: none fits). */
-  seed(presets: readonly { code?: string; motion: Motion }[]): Motion | null;
+  /** The motions to start from, made from the nearest of the sport's presets: every one of them
+   *  when several are as near (the search begins from whichever the judge scores nearest); empty
+   *  when none fits. */
+  seed(presets: readonly { code?: string; motion: Motion }[]): Motion[];
 }
 
 export interface Sport<V extends Verdict = Verdict> {

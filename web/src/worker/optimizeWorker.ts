@@ -81,7 +81,7 @@ export function attachOptimizeWorker(endpoint: Endpoint, deps: PoolWorkerDeps): 
           const target = sportOf(c.bundle)?.findTarget?.(msg.code);
           if (!target) throw new Error(`${msg.code} is not a stunt the ${c.bundle.scene.sport} judge can name`);
           // The page cancels by terminating the worker: the search runs to its end or its budget.
-          const r = findStunt(c, c.bundle, target, msg.start, {
+          const r = findStunt(c, c.bundle, target, msg.starts, {
             budget: msg.budget, seed: msg.seed,
             onBest: (p, motion) => post({ op: 'findBest', run: msg.run, evaluations: p.evaluations, seconds: p.seconds, value: p.value, summary: p.verdict?.summary ?? null, motion }),
           });

@@ -342,7 +342,8 @@ export interface PoolFindMsg {
   sceneId: string;
   modelsBase: string;
   code: string;
-  start: Motion;
+  /** The search begins from the nearest of these (sports/find.ts). */
+  starts: Motion[];
   budget: number;
   seed: number;
 }

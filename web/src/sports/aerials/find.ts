@@ -5,6 +5,7 @@
 // preset nearest in direction, flips and letters.
 import type { Motion } from '../../model/motion';
 import type { FindTarget } from '../sport';
+import { nearestPresets } from '../nearestPresets';
 import { AERIALS_RULES, parseJumpCode, type AerialsVerdict } from './aerialsJudge';
 
 const LANDING_COST = { landed: 0, 'hand drag': 2, 'back slap': 3, fall: 5 } as const;
@@ -44,15 +45,12 @@ export function jumpTarget(code: string): FindTarget<AerialsVerdict> | null {
       return v.code === wanted && v.landing === 'landed' ? Math.min(0.99, (v.touchdownTiltDeg ?? 0) / 100) : 1 + d;
     },
     seed(presets) {
-      let best: { motion: Motion; distance: number } | null = null;
-      for (const p of presets) {
-        const have = p.code ? parseJumpCode(p.code) : undefined;
-        if (!have) continue;
-        const distance = (have.direction === want.direction ? 0 : 8) + 2 * Math.abs(have.letters.length - want.letters.length) +
+      const nearest = nearestPresets(presets, (code) => {
+        const have = parseJumpCode(code);
+        return have && (have.direction === want.direction ? 0 : 8) + 2 * Math.abs(have.letters.length - want.letters.length) +
           want.letters.filter((l, i) => have.letters[i] !== l).length;
-        if (!best || distance < best.distance) best = { motion: p.motion, distance };
-      }
-      return best && { ...best.motion, name: `${wanted} (found)` };
+      });
+      return nearest.map((m) => ({ ...m, name: `${wanted} (found)` }));
     },
   };
 }

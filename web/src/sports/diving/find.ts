@@ -5,6 +5,7 @@
 // position differs.
 import type { Motion } from '../../model/motion';
 import type { FindTarget } from '../sport';
+import { nearestPresets } from '../nearestPresets';
 import { parseDiveCode, type DiveCodeParts } from './difficulty';
 import type { DiveVerdict } from './diveJudge';
 
@@ -41,18 +42,14 @@ export function diveTarget(code: string): FindTarget<DiveVerdict> | null {
       return v.code === wanted && clean ? Math.min(0.99, v.entry!.angleDeg / 100) : 1 + d;
     },
     seed(presets) {
-      let best: { motion: Motion; distance: number } | null = null;
-      for (const p of presets) {
-        const have = p.code ? parseDiveCode(p.code) : undefined;
-        if (!have) continue;
-        const distance = (have.group === want.group ? 0 : 8) + Math.abs(have.halfSomersaults - want.halfSomersaults) +
+      const nearest = nearestPresets(presets, (code) => {
+        const have = parseDiveCode(code);
+        return have && (have.group === want.group ? 0 : 8) + Math.abs(have.halfSomersaults - want.halfSomersaults) +
           Math.abs(have.halfTwists - want.halfTwists) * 2 + (have.position === want.position ? 0 : 1);
-        if (!best || distance < best.distance) best = { motion: p.motion, distance };
-      }
-      if (!best) return null;
+      });
       // The position's action: a tuck for C, a pike for B (the events' times and parameters kept).
       const swap: Record<string, string> = want.position === 'B' ? { tuck: 'pike' } : want.position === 'C' ? { pike: 'tuck', 'open-pike': 'tuck' } : {};
-      return { ...best.motion, name: `${wanted} (found)`, events: best.motion.events.map((e) => ({ ...e, action: swap[e.action] ?? e.action })) };
+      return nearest.map((m) => ({ ...m, name: `${wanted} (found)`, events: m.events.map((e) => ({ ...e, action: swap[e.action] ?? e.action })) }));
     },
   };
 }
