@@ -91,6 +91,14 @@ describe('the aerials judge', () => {
     expect(judge({ direction: 1, flips: [{ twistDeg: 360 }] }).code).toBe('fF');
   });
 
+  it('rounds a flip\'s twist to the nearest half: 1½ twists (landing facing up the hill) is a rudy, not a full', () => {
+    const rudy = judge({ direction: 1, flips: [{ twistDeg: 560 }] });
+    expect(rudy.code).toBe('fRu');
+    expect(rudy.name).toBe('front rudy');
+    expect(judge({ direction: 1, flips: [{ twistDeg: 420 }] }).code).toBe('fF');
+    expect(judge({ direction: -1, flips: [{ twistDeg: 540 }, {}] }).dd).toBeUndefined();
+  });
+
   it('calls a touchdown far off the skis\' normal, or one that somersaults on over the skis, a fall', () => {
     const clean = judge({ direction: -1, flips: [{}] });
     expect(clean.landing).toBe('landed');

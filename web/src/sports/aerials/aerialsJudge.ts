@@ -73,12 +73,12 @@ export interface AerialsVerdict {
 }
 
 export const AERIALS_RULES = {
-  bent: 90, pikeKnee: 35, hold: 0.15, half: 90, full: 270, doubleFull: 630, upright: 45, landingWindow: 1,
+  bent: 90, pikeKnee: 35, hold: 0.15, half: 90, full: 270, rudy: 450, doubleFull: 630, upright: 45, landingWindow: 1,
   waterUpright: 30, waterSlap: 75, landingOffSkis: 45, landingTurn: 90,
 } as const;
 const DEG = 180 / Math.PI;
 /** The word for each letter of the code. */
-export const FLIP_WORDS: Record<string, string> = { L: 'layout', T: 'tuck', P: 'pike', H: 'half', F: 'full', dF: 'double full' };
+export const FLIP_WORDS: Record<string, string> = { L: 'layout', T: 'tuck', P: 'pike', H: 'half', F: 'full', Ru: 'rudy', dF: 'double full' };
 
 /** "back layout-tuck-layout" for b + [L, T, L]. */
 export function jumpName(direction: 'b' | 'f', letters: readonly string[]): string {
@@ -87,14 +87,14 @@ export function jumpName(direction: 'b' | 'f', letters: readonly string[]): stri
 
 /** A jump code read back: "bLTL" is b and [L, T, L]; undefined when it is not one (1 to 3 flips). */
 export function parseJumpCode(code: string): { direction: 'b' | 'f'; letters: string[] } | undefined {
-  const m = /^([bf])((?:dF|[LTPFH]){1,3})$/.exec(code);
-  return m ? { direction: m[1] as 'b' | 'f', letters: m[2].match(/dF|[LTPFH]/g)! } : undefined;
+  const m = /^([bf])((?:dF|Ru|[LTPFH]){1,3})$/.exec(code);
+  return m ? { direction: m[1] as 'b' | 'f', letters: m[2].match(/dF|Ru|[LTPFH]/g)! } : undefined;
 }
 
 /** The DD of a back jump by the additive rule; undefined where no value is published. */
 export function aerialsDD(direction: 'b' | 'f', letters: readonly string[]): number | undefined {
   if (direction !== 'b' || letters.length < 1 || letters.length > 3) return undefined;
-  if (letters.some((l) => l === 'P' || l === 'H')) return undefined;
+  if (letters.some((l) => l === 'P' || l === 'H' || l === 'Ru')) return undefined;
   let dd = [2.05, 2.65, 3.3][letters.length - 1];
   for (const l of letters) dd += l === 'T' ? -0.05 : l === 'F' ? 0.25 : l === 'dF' ? 0.65 : 0;
   return Math.round(dd * 100) / 100;
@@ -186,7 +186,9 @@ export function judgeAerials(input: {
     }
     const position: FlipPosition = tuck >= R.hold ? 'T' : pike >= R.hold ? 'P' : 'L';
     const t = Math.abs(twist) * DEG;
-    const letter = t >= R.doubleFull ? 'dF' : t >= R.full ? 'F' : t >= R.half ? 'H' : position;
+    // The twist rounded to the nearest half: a full lands facing the way it took off, a half or a
+    // rudy (1½) facing back up the hill.
+    const letter = t >= R.doubleFull ? 'dF' : t >= R.rudy ? 'Ru' : t >= R.full ? 'F' : t >= R.half ? 'H' : position;
     flips.push({ letter, position, twistDeg: twist * DEG });
   }
   const letters = flips.map((f) => f.letter);

@@ -43,7 +43,7 @@ const bundle = await loadSceneBundle(nodeReader, motion.scene);
 const core = new SimCore(await loadModuleNode(), bundle);
 const C = bundle.character;
 const parsed = parseJumpCode(code);
-if (!parsed) throw new Error(`"${code}" is not a jump code (b or f, then 1 to 3 of L, T, P, H, F, dF)`);
+if (!parsed) throw new Error(`"${code}" is not a jump code (b or f, then 1 to 3 of L, T, P, H, F, Ru, dF)`);
 const jump = parsed;
 const onStep = (t: number) => Number((Math.round(t / core.dt) * core.dt).toFixed(6));
 const torso = C.bodyIndex('torso');
