@@ -154,6 +154,15 @@ describe('the ride judge', () => {
     expect(ride.view(v).good).toBe(false);
   });
 
+  it('does not call a touchdown less than a second before the record ends riding away: it is down too late to judge', () => {
+    const late = judge({ seconds: 3.5, flights: [{ from: 2, to: 3 }] });
+    expect(late.jumps.map((j) => [j.code, j.landing])).toEqual([['bs0', null]]);
+    expect(ride.view(late).details.some((d) => d.endsWith('down too late to judge the landing'))).toBe(true);
+    // A fall in what there is of the second is still a fall; a full second ridden is riding away.
+    expect(judge({ seconds: 3.5, flights: [{ from: 2, to: 3 }], touches: [{ body: 'torso', from: 3.2, to: 3.5 }] }).jumps[0].landing).toBe('fall');
+    expect(judge({ seconds: 4.1, flights: [{ from: 2, to: 3 }] }).jumps[0].landing).toBe('riding away');
+  });
+
   it('finds a fall: the first body but the board on the snow after the first second', () => {
     const v = judge({ seconds: 3.5, touches: [{ body: 'pelvis', from: 0.5, to: 0.6 }, { body: 'torso', from: 2.5, to: 3.5 }], tilt: { from: 2.5, deg: 90 } });
     expect(v).toMatchObject({ code: 'ride', fall: { t: 2.5, body: 'torso' }, summary: '3/3 gates, no jumps; fell at 2.5 s' });

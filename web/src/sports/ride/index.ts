@@ -12,7 +12,7 @@ const round3 = (x: number) => Number(x.toFixed(3));
 function jumpLine(j: RideJump): string {
   const grab = j.grab ? `${j.grab.name} (${j.grab.hand} hand on the ${j.grab.zone}) ${j.grab.holdTime.toFixed(2)} s` : 'no grab';
   const spin = `${Math.abs(j.spinExactDeg).toFixed(0)}° ${j.direction}`;
-  return `${j.takeoffTime.toFixed(1)} s: ${j.name}, ${j.airtime.toFixed(2)} s, ${j.height.toFixed(2)} m, ${spin}, ${grab}, ${j.landing ?? 'still in the air'}`;
+  return `${j.takeoffTime.toFixed(1)} s: ${j.name}, ${j.airtime.toFixed(2)} s, ${j.height.toFixed(2)} m, ${spin}, ${grab}, ${j.landing ?? (j.touchdownTime === null ? 'still in the air' : 'down too late to judge the landing')}`;
 }
 
 export const ride: Sport<RideVerdict> = {

@@ -332,8 +332,10 @@ function jumpOf(samples: RecordSample[], info: RideInfo, f: RideFlight): RideJum
 
 
 /** The second after touchdown: only the board touching and the torso within 50° of the board's
- *  normal, riding away; an arm touching too, hand drag; anything else, fall. */
-function landingOf(samples: RecordSample[], B: RideBodies, td: number): HalfpipeLanding {
+ *  normal, riding away; an arm touching too, hand drag; anything else, fall. Null when the record
+ *  ends before that second has passed with nothing wrong yet (a take cut right after a touchdown
+ *  is not judged riding away on what little of the second there is, as on the half-pipe). */
+function landingOf(samples: RecordSample[], B: RideBodies, td: number): HalfpipeLanding | null {
   const R = HALFPIPE_RULES, S = SAMPLE_STRIDE;
   const arms = [B.forearmL, B.forearmR, B.upperArmL, B.upperArmR].reduce((m, a) => m | (1 << a), 0);
   const tilt = (k: number) => angleBetween(rotate(samples[k].bodies, B.torso * S + 3, UP), rotate(samples[k].bodies, B.board * S + 3, UP)) * DEG;
@@ -346,6 +348,7 @@ function landingOf(samples: RecordSample[], B: RideBodies, td: number): Halfpipe
     const offSnow = ((samples[k].touching >>> B.board) & 1) === 0;
     if (offSnow && angleBetween(rotate(samples[k].bodies, B.torso * S + 3, UP), UP) * DEG > R.tumble) return 'fall';
   }
+  if (samples[samples.length - 1].t < samples[td].t + R.landingWindow - 1e-9) return null;
   return armTouch ? 'hand drag' : 'riding away';
 }
 
