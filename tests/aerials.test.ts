@@ -11,6 +11,7 @@ import { nodeReader } from '../web/src/model/nodeReader';
 import { optimizeMotion } from '../web/src/cli/main';
 import { durationSteps, runMotion } from '../web/src/sim/runMotion';
 import { Take } from '../web/src/sim/Take';
+import { resolveAction } from '../web/src/model/palette';
 import { judgeRun, judgeTake } from '../web/src/sports';
 import type { AerialsVerdict } from '../web/src/sports/aerials/aerialsJudge';
 import { loadMotion, newCore } from './helpers';
@@ -37,6 +38,29 @@ describe('the aerials site', async () => {
       'start big', 'start small', 'crouch forward', 'crouch backward', 'take-off forward', 'take-off backward',
       'take-off twist forward', 'take-off twist backward', 'pike', 'tuck', 'layout', 'twist', 'landing', 'finish',
     ]);
+  });
+
+  it('untwists the waist with landing and finish: a twisting take-off\'s waist twist is undone before the skis come down', async () => {
+    const waist = c.dofIndex('waist.twist');
+    const twistAt = (id: string, x: number) => resolveAction(bundle.palette.action(id)!, x, 0.5, c).targets[waist] * 180 / Math.PI;
+    expect(Math.abs(twistAt('takeoff-twist-forward', 0.9))).toBeGreaterThan(30);
+    for (const id of ['landing', 'finish']) for (const x of [0, 0.5, 1]) expect(twistAt(id, x)).toBe(0);
+    // In the core: a twisting front take-off, then landing; by touchdown the waist is back near 0.
+    const core = await newCore(bundle);
+    const presses: Motion['events'] = [
+      { t: 0, action: 'start-big', x: 0.99, y: 0.06 }, { t: 6.388, action: 'crouch-forward', x: 1, y: 0.6 },
+      { t: 7.134, action: 'takeoff-twist-forward', x: 0.9, y: 0.42 }, { t: 9.4, action: 'landing', x: 0.35, y: 0.1 },
+    ];
+    const v = judgeRun(bundle, runMotion(core, motion(presses, 11), { trajectory: true })) as AerialsVerdict;
+    expect(v.touchdownTime! - v.takeoffTime).toBeGreaterThan(2);
+    const angles = new Float64Array(c.dofs.length);
+    const waistAt = (t: number) => {
+      runMotion(core, motion(presses, t));
+      core.readDofs(angles);
+      return (angles[waist] * 180) / Math.PI;
+    };
+    expect(Math.abs(waistAt(9.3))).toBeGreaterThan(20); // in the air, still twisted
+    expect(Math.abs(waistAt(v.touchdownTime! - 0.01))).toBeLessThan(5);
   });
 
   it('runs the skier down the in-run standing, at the speed friction and its own air drag allow', async () => {
