@@ -30,13 +30,16 @@ set(ODE_WITH_GIMPACT OFF CACHE BOOL "" FORCE)
 set(ODE_NO_TRIMESH OFF CACHE BOOL "" FORCE)
 add_subdirectory(${ODE_DIR} ode EXCLUDE_FROM_ALL)
 
+# Every allocation passes through api.cpp's counter (sim_allocation_count).
+set(COUNT_ALLOCATIONS -Wl,--wrap=malloc -Wl,--wrap=realloc)
+
 set(CORE_SOURCES src/simulation.cpp src/body.cpp src/contact.cpp src/media.cpp src/control.cpp src/sensors.cpp src/probe.cpp src/api.cpp)
 
 if(EMSCRIPTEN)
   add_executable(airtime_sim ${CORE_SOURCES})
   set(EXPORTS
     _sim_abi_version _sim_io_ptr _sim_last_error _sim_build_ptr
-    _sim_begin _sim_add_body _sim_add_joint _sim_add_static _sim_add_contact_material _sim_set_contact_edge _sim_edge_ptr _sim_set_water _sim_set_air _sim_set_balance_config _sim_set_self_collision _sim_set_touchdown_sensor _sim_set_stabilizer _sim_set_run_end _sim_enable_stabilizer _sim_stabilizer_ptr _sim_set_probe _sim_write_probe _sim_probe_ptr _sim_set_profile _sim_profile_ptr _sim_sensor_ptr _sim_add_grip _sim_add_channel_drive _sim_set_channels _sim_channel_ptr
+    _sim_begin _sim_add_body _sim_add_joint _sim_add_static _sim_add_contact_material _sim_set_contact_edge _sim_edge_ptr _sim_set_water _sim_set_air _sim_set_balance_config _sim_set_self_collision _sim_set_touchdown_sensor _sim_set_stabilizer _sim_set_run_end _sim_enable_stabilizer _sim_stabilizer_ptr _sim_set_probe _sim_write_probe _sim_probe_ptr _sim_set_profile _sim_profile_ptr _sim_allocation_count _sim_sensor_ptr _sim_add_grip _sim_add_channel_drive _sim_set_channels _sim_channel_ptr
     _sim_finalize _sim_reset _sim_set_targets _sim_set_balance _sim_set_gain_scale _sim_set_grips _sim_grip_count _sim_grip_engaged _sim_step
     _sim_status _sim_time _sim_step_count _sim_body_count _sim_dof_count
     _sim_frame_ptr _sim_write_frame _sim_state_ptr _sim_write_state _sim_touch_ptr _sim_touching_count _sim_touching_mask
@@ -56,15 +59,18 @@ if(EMSCRIPTEN)
     -sFILESYSTEM=0
     -sEXPORTED_FUNCTIONS=${EXPORTS_CSV}
     -sEXPORTED_RUNTIME_METHODS=HEAPF64,HEAPF32,HEAP32,HEAPU8,UTF8ToString
-    -sINCOMING_MODULE_JS_API=wasmBinary,locateFile,onAbort,print,printErr)
+    -sINCOMING_MODULE_JS_API=wasmBinary,locateFile,onAbort,print,printErr
+    ${COUNT_ALLOCATIONS})
 else()
   add_library(airtime_core STATIC ${CORE_SOURCES})
   target_link_libraries(airtime_core PUBLIC ODE)
   target_include_directories(airtime_core PUBLIC include PRIVATE ${ODE_DIR}/ode/src ${CMAKE_CURRENT_BINARY_DIR}/ode/ode/src)
   add_executable(airtime_native_check native/native_check.cpp)
   target_link_libraries(airtime_native_check PRIVATE airtime_core)
+  target_link_options(airtime_native_check PRIVATE ${COUNT_ALLOCATIONS})
   add_executable(airtime_replay native/replay.cpp)
   target_link_libraries(airtime_replay PRIVATE airtime_core)
+  target_link_options(airtime_replay PRIVATE ${COUNT_ALLOCATIONS})
 endif()
 
 if(EMSCRIPTEN)

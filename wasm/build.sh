@@ -16,6 +16,26 @@ if ! grep -q '__EMSCRIPTEN__' "$cfg"; then
   sed -i 's/^#elif defined(__linux__)$/#elif defined(__linux__) || defined(__EMSCRIPTEN__)/' "$cfg"
 fi
 
+# ODE's height-field collider allocates in the step, which the core must not (two patches, the
+# contacts the same bit for bit, idempotent):
+# - each call that tests the triangles' vertices builds a temporary ray geom on the stack, and a
+#   geom's constructor allocates its position record: one ray, made once, is reused instead (its
+#   length, position and direction are set before each use; the build has no threads);
+# - its scratch grid is reallocated whenever a zone is wider or deeper than the last, at the new
+#   zone's size, so zones of other shapes reallocate it back and forth: it now only grows;
+# - each plane's triangle list is reserved for the triangles left in the zone, so every slot grows
+#   again and again: each is reserved for the whole plane buffer, which only grows.
+hf="$here/third_party/ode-0.16.2/ode/src/heightfield.cpp"
+if grep -q '^        dxRay tempRay(0, 1); $' "$hf"; then
+  sed -i 's|^        dxRay tempRay(0, 1); $|        static dxRay tempRay(0, 1); // Airtime: made once, not a malloc per collision|' "$hf"
+fi
+if grep -q '^            allocateHeightBuffer(numX, numZ);$' "$hf"; then
+  sed -i 's|^            allocateHeightBuffer(numX, numZ);$|            allocateHeightBuffer(dMAX((sizeint)numX, tempHeightBufferSizeX), dMAX((sizeint)numZ, tempHeightBufferSizeZ)); // Airtime: grows only|' "$hf"
+fi
+if grep -q '^            currPlane->resetTriangleListSize(numTri - k);$' "$hf"; then
+  sed -i 's|^            currPlane->resetTriangleListSize(numTri - k);$|            currPlane->resetTriangleListSize(tempPlaneBufferSize); // Airtime: reserved once per buffer size|' "$hf"
+fi
+
 if [ "${1:-wasm}" = "native" ]; then
   cmake -S "$here" -B "$here/build/native" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$here/build/native" -j "$jobs" --target airtime_native_check airtime_replay

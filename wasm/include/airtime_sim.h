@@ -18,7 +18,7 @@
 extern "C" {
 #endif
 
-#define SIM_ABI_VERSION 8
+#define SIM_ABI_VERSION 9
 #define SIM_IO_DOUBLES 512
 #define SIM_MAX_BODIES 24
 #define SIM_MAX_JOINTS 24
@@ -227,6 +227,11 @@ double* sim_probe_ptr(void);
 // the unprofiled run's, bit for bit, either way. Not in snapshots; reset by sim_set_profile.
 int sim_set_profile(int on, int splitSolver);
 double* sim_profile_ptr(void);
+
+// Heap allocations (malloc, operator new, realloc) the module has made since it started: the
+// link wraps malloc and realloc to count them. A step must make none once the scene's buffers have
+// grown to the run's needs (tests/allocations.test.ts); the bench reports them per step.
+double sim_allocation_count(void);
 #define SIM_PROFILE_PHASES 3 /* 0: touching the surroundings; 1: in the air; 2: in water (touching nothing, after its first touch) */
 #define SIM_PROFILE_PARTS 8  /* per phase, at SIM_PROFILE_PARTS * phase: */
 #define SIM_PROFILE_STEPS 0       /* steps taken in the phase */

@@ -1,6 +1,8 @@
 // The C ABI (airtime_sim.h) over one Simulation per module instance.
 #include "airtime_sim.h"
 
+#include <cstddef>
+
 #include "simulation.h"
 
 namespace {
@@ -10,7 +12,23 @@ airtime::Simulation& sim() {
 }
 }  // namespace
 
+// The allocation counter (sim_allocation_count): the link wraps malloc and realloc (CMakeLists.txt),
+// so every allocation, ODE's and the C++ runtime's included, passes here.
+namespace {
+double allocations = 0;
+}
 extern "C" {
+void* __real_malloc(size_t size);
+void* __real_realloc(void* p, size_t size);
+void* __wrap_malloc(size_t size) {
+  allocations += 1;
+  return __real_malloc(size);
+}
+void* __wrap_realloc(void* p, size_t size) {
+  allocations += 1;
+  return __real_realloc(p, size);
+}
+double sim_allocation_count(void) { return allocations; }
 
 int sim_abi_version(void) { return SIM_ABI_VERSION; }
 double* sim_io_ptr(void) { return sim().io; }

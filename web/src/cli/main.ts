@@ -336,15 +336,20 @@ async function benchScenes() {
     const entry = benchOf(scene);
     const motion = parseMotion(entry.motion, await nodeReader(entry.motion));
     const core = new SimCore(await loadModuleNode(), await loadSceneBundle(nodeReader, scene.id, index));
-    runMotion(core, motion); // warm-up
+    // Warm-up; what it allocates is ODE's buffers growing to the run's needs, once.
+    const before = core.allocationCount();
+    runMotion(core, motion);
+    const warmUpAllocations = core.allocationCount() - before;
     const runs: number[] = [];
     let simTime = 0;
+    const timedFrom = core.allocationCount();
     for (let i = 0; i < 5; i++) {
       const t0 = performance.now();
       simTime = runMotion(core, motion).simTime;
       runs.push((performance.now() - t0) / 1000);
     }
     runs.sort((x, y) => x - y);
+    const timedAllocations = core.allocationCount() - timedFrom;
     // The profile: one more run, its steps timed part by part (the clock's own cost included).
     core.setProfile(true, true);
     runMotion(core, motion);
@@ -358,6 +363,8 @@ async function benchScenes() {
       realtimeFactor: Number((simTime / runs[2]).toFixed(1)),
       microsecondsPerStep: Number(((runs[2] / (simTime / core.dt)) * 1e6).toFixed(2)),
       target: entry.realtimeTarget,
+      // Heap allocations in the core: in the warm-up run, and in the five timed runs after it.
+      allocations: { warmUp: warmUpAllocations, timedRuns: timedAllocations },
       profile,
     });
   }

@@ -406,6 +406,12 @@ export class SimCore {
     return PROFILE.phases.map((_, i) => Array.from(v.subarray(i * PROFILE.parts, (i + 1) * PROFILE.parts)));
   }
 
+  /** Heap allocations the module has made since it was loaded (malloc and realloc, counted by the
+   *  link's wrap): what a run of steps allocates is the difference across it. */
+  allocationCount(): number {
+    return this.m._sim_allocation_count();
+  }
+
   /** The last step's contacts (with the probe on) and the balance target. One object, reused. */
   probe(): ProbeReading {
     this.m._sim_write_probe();

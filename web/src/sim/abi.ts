@@ -1,7 +1,7 @@
 // Mirrors wasm/include/airtime_sim.h: constants and the module's exported functions.
 // tests/abi.test.ts checks these against the built module.
 
-export const SIM_ABI_VERSION = 8;
+export const SIM_ABI_VERSION = 9;
 export const SIM_IO_DOUBLES = 512;
 export const SIM_BUILD_DOUBLES = 65536;
 export const SIM_MAX_MATERIALS = 8;
@@ -78,6 +78,7 @@ export interface AirtimeModule {
   _sim_set_probe(on: number): number;
   _sim_set_profile(on: number, splitSolver: number): number;
   _sim_profile_ptr(): number;
+  _sim_allocation_count(): number;
   _sim_write_probe(): void;
   _sim_probe_ptr(): number;
   _sim_sensor_ptr(): number;
