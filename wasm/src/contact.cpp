@@ -61,6 +61,7 @@ int Simulation::addStatic() {
                                 3 * sizeof(dTriIndex));
     s.geom = dCreateTriMesh(space_, s.mesh, nullptr, nullptr, nullptr);
     dGeomSetPosition(s.geom, io[5], io[6], io[7]);
+    s.tops.build(s.vertices, s.triangles, &io[5]);
   } else {
     return fail("static shape must be a box, a plane, a height field or a mesh");
   }
@@ -190,6 +191,49 @@ Vec3 Simulation::edgeContact(const ContactMaterial& m, int body, const dContactG
   return alongInPlane * std::cos(turn) + low * std::sin(turn);
 }
 
+void TopGrid::build(const std::vector<double>& vertices, const std::vector<dTriIndex>& triangles, const double offset[3]) {
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (size_t v = 0; v < vertices.size(); v += 3)
+    for (int k = 0; k < 2; ++k) {
+      const double c = vertices[v + 2 * k] + offset[2 * k];  // x, then z
+      lo[k] = std::min(lo[k], c);
+      hi[k] = std::max(hi[k], c);
+    }
+  x0 = lo[0];
+  z0 = lo[1];
+  nx = static_cast<int>(std::floor((hi[0] - lo[0]) / kCell)) + 1;
+  nz = static_cast<int>(std::floor((hi[1] - lo[1]) / kCell)) + 1;
+  top.assign(static_cast<size_t>(nx) * nz, -INFINITY);
+  for (size_t t = 0; t < triangles.size(); t += 3) {
+    double tlo[2] = {INFINITY, INFINITY}, thi[2] = {-INFINITY, -INFINITY}, y = -INFINITY;
+    for (int corner = 0; corner < 3; ++corner) {
+      const double* p = &vertices[3 * static_cast<size_t>(triangles[t + corner])];
+      y = std::max(y, p[1] + offset[1]);
+      for (int k = 0; k < 2; ++k) {
+        tlo[k] = std::min(tlo[k], p[2 * k] + offset[2 * k]);
+        thi[k] = std::max(thi[k], p[2 * k] + offset[2 * k]);
+      }
+    }
+    const int i0 = static_cast<int>(std::floor((tlo[0] - x0) / kCell)), i1 = static_cast<int>(std::floor((thi[0] - x0) / kCell));
+    const int j0 = static_cast<int>(std::floor((tlo[1] - z0) / kCell)), j1 = static_cast<int>(std::floor((thi[1] - z0) / kCell));
+    for (int i = std::max(0, i0); i <= std::min(nx - 1, i1); ++i)
+      for (int j = std::max(0, j0); j <= std::min(nz - 1, j1); ++j) top[static_cast<size_t>(i) * nz + j] = std::max(top[static_cast<size_t>(i) * nz + j], y);
+  }
+}
+
+bool TopGrid::below(const dReal aabb[6]) const {
+  if (!std::isfinite(aabb[0] + aabb[1] + aabb[2] + aabb[4] + aabb[5])) return false;  // a blow-up: let ODE see it
+  // Cells past the grid hold no triangle; a box reaching past it is tested over the cells it covers.
+  const int i0 = std::max(0, static_cast<int>(std::floor((aabb[0] - x0) / kCell)));
+  const int i1 = std::min(nx - 1, static_cast<int>(std::floor((aabb[1] - x0) / kCell)));
+  const int j0 = std::max(0, static_cast<int>(std::floor((aabb[4] - z0) / kCell)));
+  const int j1 = std::min(nz - 1, static_cast<int>(std::floor((aabb[5] - z0) / kCell)));
+  for (int i = i0; i <= i1; ++i)
+    for (int j = j0; j <= j1; ++j)
+      if (top[static_cast<size_t>(i) * nz + j] >= aabb[2]) return false;
+  return true;
+}
+
 void Simulation::collide() {
   pairCount_ = 0;
   probeContacts_ = 0;
@@ -200,10 +244,16 @@ void Simulation::collide() {
             [](const Pair& x, const Pair& y) { return x.first != y.first ? x.first < y.first : x.second < y.second; });
   for (size_t p = 0; p < pairCount_; ++p) {
     const Pair& pair = pairs_[p];
+    const bool self = pair.second < SIM_MAX_BODIES;  // the first is always a body
+    if (!self) {
+      const TopGrid& tops = statics_[pair.second - SIM_MAX_BODIES].tops;
+      dReal aabb[6];
+      dGeomGetAABB(pair.geomA, aabb);
+      if (tops.nx > 0 && tops.below(aabb)) continue;
+    }
     dContactGeom geoms[kMaxContactsPerPair];
     const int n = dCollide(pair.geomA, pair.geomB, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
     if (n <= 0) continue;
-    const bool self = pair.second < SIM_MAX_BODIES;  // the first is always a body
     const dBodyID bodyA = bodies_[pair.first].id;
     const dBodyID bodyB = self ? bodies_[pair.second].id : nullptr;
     double mu, erp, cfm;

@@ -66,12 +66,25 @@ struct Joint {
   dJointID motor = nullptr;  // user-mode AMotor: one row per dof, the PD servo
 };
 
+// A mesh's highest point over each cell of a grid on x and z (world): a body whose bounding box
+// lies above every cell it spans cannot touch the mesh, so collide() skips that pair's narrow phase
+// (which would find nothing: the contacts are the same, only the call is saved).
+struct TopGrid {
+  static constexpr double kCell = 0.5;  // m
+  double x0 = 0, z0 = 0;
+  int nx = 0, nz = 0;                   // 0: no grid
+  std::vector<double> top;              // nx * nz, -infinity where no triangle reaches
+  void build(const std::vector<double>& vertices, const std::vector<dTriIndex>& triangles, const double offset[3]);
+  bool below(const dReal aabb[6]) const;  // every cell the box spans tops out under its bottom
+};
+
 struct Static {
   dGeomID geom = nullptr;
   dHeightfieldDataID heights = nullptr;  // owned; height fields only
   dTriMeshDataID mesh = nullptr;         // owned; meshes only
   std::vector<double> vertices;          // a mesh's data: ODE reads these in place
   std::vector<dTriIndex> triangles;
+  TopGrid tops;                          // meshes only
   double mu = 1;
   int surface = -1;  // contact material column, -1 none
 };
