@@ -41,6 +41,22 @@ int Simulation::addStatic() {
     dGeomHeightfieldDataSetBounds(s.heights, lo - thickness, hi);
     s.geom = dCreateHeightfield(space_, s.heights, 1);
     dGeomSetPosition(s.geom, io[5], io[6], io[7]);
+    // The grid of tops from the field's own triangles (two a cell of samples, as ODE draws them).
+    std::vector<double> corners(3 * static_cast<size_t>(columns) * rows);
+    std::vector<dTriIndex> cells;
+    cells.reserve(6 * static_cast<size_t>(columns - 1) * (rows - 1));
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < columns; ++c) {
+        double* v = &corners[3 * (static_cast<size_t>(r) * columns + c)];
+        v[0] = -width / 2 + c * width / (columns - 1);
+        v[1] = build_[static_cast<size_t>(r) * columns + c];
+        v[2] = -depth / 2 + r * depth / (rows - 1);
+        if (r > 0 && c > 0) {
+          const dTriIndex a = static_cast<dTriIndex>((r - 1) * columns + c - 1), b = a + 1, d = static_cast<dTriIndex>(r * columns + c - 1), e = d + 1;
+          cells.insert(cells.end(), {a, b, d, b, e, d});
+        }
+      }
+    s.tops.build(corners, cells, &io[5]);
   } else if (kind == SIM_STATIC_MESH) {
     const int nv = static_cast<int>(io[1]), nt = static_cast<int>(io[2]);
     if (nv < 3 || nt < 1 || 3 * static_cast<size_t>(nv + nt) > build_.size())

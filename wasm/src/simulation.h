@@ -66,9 +66,9 @@ struct Joint {
   dJointID motor = nullptr;  // user-mode AMotor: one row per dof, the PD servo
 };
 
-// A mesh's highest point over each cell of a grid on x and z (world): a body whose bounding box
-// lies above every cell it spans cannot touch the mesh, so collide() skips that pair's narrow phase
-// (which would find nothing: the contacts are the same, only the call is saved).
+// A mesh's or a height field's highest point over each cell of a grid on x and z (world): a body
+// whose bounding box lies above every cell it spans cannot touch it, so collide() skips that pair's
+// narrow phase (which would find nothing: the contacts are the same, only the call is saved).
 struct TopGrid {
   static constexpr double kCell = 0.5;  // m
   double x0 = 0, z0 = 0;
@@ -84,7 +84,7 @@ struct Static {
   dTriMeshDataID mesh = nullptr;         // owned; meshes only
   std::vector<double> vertices;          // a mesh's data: ODE reads these in place
   std::vector<dTriIndex> triangles;
-  TopGrid tops;                          // meshes only
+  TopGrid tops;                          // meshes and height fields
   double mu = 1;
   int surface = -1;  // contact material column, -1 none
 };
