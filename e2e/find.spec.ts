@@ -1,6 +1,6 @@
 // "Find me a …" in the page (issue 12, item 2): a dive no preset holds is searched for on the worker
 // pool, shown as it goes, and loaded as a normal take that the judge names; a search can be cancelled
-// and leaves the take as it was.
+// and leaves the take as it was; on the half-pipe, a hit no pipe preset holds is found the same way.
 import { expect, test } from '@playwright/test';
 import { info, openApp } from './helpers';
 
@@ -30,4 +30,19 @@ test('a search can be cancelled; a code the judge cannot name is refused', async
   await expect(page.locator('#find-result')).toContainText('cancelled');
   await expect(page.locator('#find-progress-row')).toBeHidden();
   expect((await info(page)).events).toEqual([]);
+});
+
+test('find bs0 on the 18 ft pipe: a straight air no pipe preset holds, found from the presets and ridden away', async ({ page }) => {
+  test.setTimeout(180_000);
+  await openApp(page);
+  await page.locator('#scene-select').selectOption('halfpipe-18ft');
+  await expect(page.locator('.pbutton')).toHaveCount(6);
+  await page.locator('#find-code').fill('bs0');
+  await page.locator('#btn-find').click();
+  await expect(page.locator('#find-result')).toContainText('Found bs0', { timeout: 120_000 });
+  await expect(page.locator('#find-result')).toContainText('riding away');
+  await expect.poll(() => page.evaluate(() => window.__airtime!.verdictCode), { timeout: 60_000 }).toBe('bs0');
+  const actions = (await info(page)).events.map((e) => e.action);
+  expect(actions).toContain('takeoff');
+  expect(actions.filter((a) => a.startsWith('grab'))).toEqual([]);
 });
