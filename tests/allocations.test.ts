@@ -2,8 +2,8 @@
 // counted by the link's wrap of malloc and realloc (sim_allocation_count), over each scene's bench
 // motion. The first runs may grow ODE's scratch buffers to the run's needs (a height field's zones,
 // the step's arena); after that a whole run allocates nothing. ODE's height-field collider had
-// allocated about twice a step (a temporary ray geom, a scratch grid reallocated back and forth);
-// wasm/build.sh patches both (the contacts the same bit for bit).
+// allocated 0.64 times a step on the aerials site, every run alike (a temporary ray geom, scratch
+// buffers reallocated back and forth); wasm/build.sh patches it (the contacts the same bit for bit).
 import { describe, expect, it } from 'vitest';
 import { loadIndex, loadSceneBundle } from '../web/src/model/bundle';
 import { parseMotion } from '../web/src/model/motion';
