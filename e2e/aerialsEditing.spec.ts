@@ -66,7 +66,7 @@ test('retiming a jump: each Space press gives the next event the time on screen;
   const pressed: number[] = [];
   for (let k = 0; k < queue.length; k++) {
     const target = queue[k].t + 0.04;
-    await expect.poll(async () => (await info(page)).time, { timeout: 60_000 }).toBeGreaterThanOrEqual(target);
+    await expect.poll(async () => (await info(page)).time, { timeout: 60_000, intervals: [10] }).toBeGreaterThanOrEqual(target); // as in authoring.spec
     pressed.push((await info(page)).time);
     await page.keyboard.press('Space');
     if (k < queue.length - 1) await expect(page.locator('#retime-status')).toContainText(`(${k + 2}/${queue.length})`);

@@ -59,7 +59,9 @@ test('retiming: each Space press sets the next event\'s time, in order, and the 
   const targets = [0.42, 1.30, 1.62, 1.86];
   const pressed: number[] = [];
   for (let k = 0; k < targets.length; k++) {
-    await expect.poll(async () => (await info(page)).time, { timeout: 30_000 }).toBeGreaterThanOrEqual(targets[k]);
+    // Polled every 10 ms: expect.poll's own intervals grow to 1 s, a quarter second of the take at
+    // this speed, which once carried the last press past the preset's own time.
+    await expect.poll(async () => (await info(page)).time, { timeout: 30_000, intervals: [10] }).toBeGreaterThanOrEqual(targets[k]);
     const t = (await info(page)).time;
     await page.keyboard.press('Space');
     pressed.push(t);
