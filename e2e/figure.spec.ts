@@ -17,6 +17,8 @@ test('the splash appears where and when the diver went in, and scrubbing back ta
   test.setTimeout(150_000);
   await playPreset(page);
   const splash = () => page.evaluate(() => window.__airtime!.splash);
+  // The splash is placed once the finished take's track is in (it can trail the end of play).
+  await expect.poll(async () => (await splash()).time, { timeout: 30_000 }).not.toBeNull();
   const entry = (await splash()).time!;
   // 101B goes in about 2.7 s into the take.
   expect(entry).toBeGreaterThan(2);
