@@ -230,22 +230,17 @@ void TopGrid::build(const std::vector<double>& vertices, const std::vector<dTriI
         thi[k] = std::max(thi[k], p[2 * k] + offset[2 * k]);
       }
     }
-    const int i0 = static_cast<int>(std::floor((tlo[0] - x0) / kCell)), i1 = static_cast<int>(std::floor((thi[0] - x0) / kCell));
-    const int j0 = static_cast<int>(std::floor((tlo[1] - z0) / kCell)), j1 = static_cast<int>(std::floor((thi[1] - z0) / kCell));
-    for (int i = std::max(0, i0); i <= std::min(nx - 1, i1); ++i)
-      for (int j = std::max(0, j0); j <= std::min(nz - 1, j1); ++j) top[static_cast<size_t>(i) * nz + j] = std::max(top[static_cast<size_t>(i) * nz + j], y);
+    for (int i = firstCell(tlo[0], x0), i1 = lastCell(thi[0], x0, nx); i <= i1; ++i)
+      for (int j = firstCell(tlo[1], z0), j1 = lastCell(thi[1], z0, nz); j <= j1; ++j)
+        top[static_cast<size_t>(i) * nz + j] = std::max(top[static_cast<size_t>(i) * nz + j], y);
   }
 }
 
 bool TopGrid::below(const dReal aabb[6]) const {
   if (!std::isfinite(aabb[0] + aabb[1] + aabb[2] + aabb[4] + aabb[5])) return false;  // a blow-up: let ODE see it
   // Cells past the grid hold no triangle; a box reaching past it is tested over the cells it covers.
-  const int i0 = std::max(0, static_cast<int>(std::floor((aabb[0] - x0) / kCell)));
-  const int i1 = std::min(nx - 1, static_cast<int>(std::floor((aabb[1] - x0) / kCell)));
-  const int j0 = std::max(0, static_cast<int>(std::floor((aabb[4] - z0) / kCell)));
-  const int j1 = std::min(nz - 1, static_cast<int>(std::floor((aabb[5] - z0) / kCell)));
-  for (int i = i0; i <= i1; ++i)
-    for (int j = j0; j <= j1; ++j)
+  for (int i = firstCell(aabb[0], x0), i1 = lastCell(aabb[1], x0, nx); i <= i1; ++i)
+    for (int j = firstCell(aabb[4], z0), j1 = lastCell(aabb[5], z0, nz); j <= j1; ++j)
       if (top[static_cast<size_t>(i) * nz + j] >= aabb[2]) return false;
   return true;
 }
@@ -261,11 +256,10 @@ void Simulation::collide() {
   for (size_t p = 0; p < pairCount_; ++p) {
     const Pair& pair = pairs_[p];
     const bool self = pair.second < SIM_MAX_BODIES;  // the first is always a body
-    if (!self) {
-      const TopGrid& tops = statics_[pair.second - SIM_MAX_BODIES].tops;
+    if (!self && statics_[pair.second - SIM_MAX_BODIES].tops.nx > 0) {
       dReal aabb[6];
       dGeomGetAABB(pair.geomA, aabb);
-      if (tops.nx > 0 && tops.below(aabb)) continue;
+      if (statics_[pair.second - SIM_MAX_BODIES].tops.below(aabb)) continue;
     }
     dContactGeom geoms[kMaxContactsPerPair];
     const int n = dCollide(pair.geomA, pair.geomB, kMaxContactsPerPair, geoms, sizeof(dContactGeom));

@@ -5,6 +5,8 @@
 #pragma once
 #include <ode/ode.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -76,6 +78,10 @@ struct TopGrid {
   std::vector<double> top;              // nx * nz, -infinity where no triangle reaches
   void build(const std::vector<double>& vertices, const std::vector<dTriIndex>& triangles, const double offset[3]);
   bool below(const dReal aabb[6]) const;  // every cell the box spans tops out under its bottom
+  // The first and the last cell a span [lo, hi] from `origin` covers, within the grid's `count`
+  // cells (a span past the grid covers only the cells it overlaps; none when wholly outside).
+  static int firstCell(double lo, double origin) { return std::max(0, static_cast<int>(std::floor((lo - origin) / kCell))); }
+  static int lastCell(double hi, double origin, int count) { return std::min(count - 1, static_cast<int>(std::floor((hi - origin) / kCell))); }
 };
 
 struct Static {
