@@ -25,7 +25,8 @@ test('the splash appears where and when the diver went in, and scrubbing back ta
   expect(entry).toBeLessThan(3.5);
   await page.locator('body').press('Home');
   await expect.poll(async () => (await info(page)).time).toBe(0);
-  expect((await splash()).shown).toBe(false);
+  // The playhead moves when the seek's frame arrives; the splash goes at the next drawn frame.
+  await expect.poll(async () => (await splash()).shown).toBe(false);
   // Ten frames at a time (1/6 s) to a quarter of a second after the entry.
   const steps = Math.ceil((entry + 0.25) * 6);
   for (let i = 0; i < steps; i++) await page.keyboard.press('Shift+ArrowRight');

@@ -100,6 +100,20 @@ describe('a retiming run', () => {
     expect(r.result().events.map((e) => e.t)).toEqual([0, 0.4, 0.406, 0.414]);
   });
 
+  it('two presses at the same step (the clock on screen stood still) get two steps, in order', () => {
+    const r = run();
+    expect(r.press(265)!.step).toBe(265);
+    expect(r.press(265)).toBeNull(); // queued behind the first
+    expect(r.press(260)).toBeNull(); // read from an older frame: still after the one before
+    const second = r.pressed([TAKE[0], { ...TAKE[1], t: 0.53 }])!;
+    expect(second.step).toBe(266);
+    expect(r.pressed([TAKE[0], { ...TAKE[1], t: 0.53 }, { ...TAKE[2], t: 0.532 }])!.step).toBe(267);
+  });
+
+  it('a press at t = 0 goes one step after the fixed events', () => {
+    expect(run().press(0)!.step).toBe(1);
+  });
+
   it('when the run ends early the rest keep their order after the last placed event', () => {
     const r = run();
     const e = r.press(850)!.event;

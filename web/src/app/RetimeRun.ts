@@ -26,6 +26,8 @@ export class RetimeRun {
   private readonly backlog: RetimePress[] = [];
   /** The run ended or all events were pressed: commit once the last press came back. */
   private ending = false;
+  /** The step the last press was given (0 before the first: the fixed events sit there). */
+  private lastStep = 0;
   /** The events as the worker holds them: the fixed ones, then those retimed so far. */
   private retimed: MotionEvent[];
   /** What the timeline shows: the retimed events, then the rest at their old times. */
@@ -64,9 +66,15 @@ export class RetimeRun {
     return this.ending || this.nextIndex >= this.queue.length;
   }
 
-  /** Space at `step`: the press to send now, or null (queued behind the one in flight, or none left). */
+  /**
+   * Space at `step`: the press to send now, or null (queued behind the one in flight, or none left).
+   * Two presses are two instants, so each lands at least one step after the one before (and after
+   * t = 0), even when the clock on screen stood still between them (a stalled frame, a jump).
+   */
   press(step: number): RetimePress | null {
     if (this.ending || this.nextIndex >= this.queue.length) return null;
+    step = Math.max(step, this.lastStep + 1);
+    this.lastStep = step;
     const p = { event: this.queue[this.nextIndex++], step };
     if (this.nextIndex >= this.queue.length) this.ending = true;
     if (this.waiting) {
