@@ -60,7 +60,7 @@
 // bindings (the board's front side is its toe side): an indy on a backside hit, a frontside grab
 // on a frontside one. "Grab back" is the FRONT hand on the HEEL edge: a melon.
 import { angleBetween, dot, rotate, rotateInverse, twistBetween, type V3 } from '../../analysis/geometry';
-import type { RecordSample } from '../record';
+import { SAMPLE_STRIDE, type RecordSample } from '../record';
 import type { Verdict } from '../sport';
 
 export type Stance = 'regular' | 'goofy';
@@ -312,25 +312,11 @@ export function judgeHalfpipe(samples: RecordSample[], info: HalfpipeInfo): Half
     const p1 = pos(td, B.board), p0 = pos(td - 1, B.board);
     const velocity: V3 = [p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]];
     misalignment = landingMisalignmentDeg(longAxis(td), velocity, boardNormal(td));
-    const arms = [B.forearmL, B.forearmR, B.upperArmL, B.upperArmR];
-    const tilt = (k: number) => angleBetween(inWorld(k, B.torso, UP), boardNormal(k)) * DEG;
-    let armTouch = false, wrong = -1, k = td;
-    for (; k < samples.length && samples[k].t <= samples[td].t + R.landingWindow + 1e-9; k++) {
-      const others = samples[k].touching & ~(1 << B.board);
-      const offSnow = ((samples[k].touching >>> B.board) & 1) === 0;
-      if (wrong < 0 && offSnow && angleBetween(inWorld(k, B.torso, UP), UP) * DEG > R.tumble) wrong = k;
-      if (arms.some((a) => (others >>> a) & 1)) armTouch = true;
-      const foreign = arms.reduce((m, a) => m & ~(1 << a), others);
-      if (wrong < 0 && (foreign !== 0 || tilt(k) > R.upright)) wrong = k;
-    }
-    const end = wrong >= 0 ? wrong : k - 1;
+    const read = boardLanding(samples, B, td);
+    landing = read.landing;
     let roll = 0;
-    for (let j = td + 1; j <= end; j++) roll += twistBetween(quat(j - 1, B.board), quat(j, B.board), longAxis(j - 1), longAxis(j));
+    for (let j = td + 1; j <= read.end; j++) roll += twistBetween(quat(j - 1, B.board), quat(j, B.board), longAxis(j - 1), longAxis(j));
     landingRollDeg = roll * DEG;
-    // A record that ends inside the window, with nothing wrong so far, has not shown a landing yet:
-    // a touchdown on the run's last sample is not a ride-away.
-    const windowSeen = samples[samples.length - 1].t >= samples[td].t + R.landingWindow - 1e-9;
-    landing = wrong >= 0 ? 'fall' : !windowSeen ? null : armTouch ? 'hand drag' : 'riding away';
     if (landing === 'fall' && Math.abs(landingRollDeg) >= R.edgeRoll) caughtEdge = landingRollDeg > 0 ? 'toe' : 'heel';
   }
 
@@ -352,6 +338,34 @@ export function judgeHalfpipe(samples: RecordSample[], info: HalfpipeInfo): Half
     airtime, amplitude, wall, spinDeg, spinExactDeg, direction, alleyOop, grab: g,
     landing, caughtEdge, landingRollDeg, touchdownMisalignmentDeg: misalignment,
   };
+}
+
+/** The bodies a board landing is read from. */
+export type LandingBodies = Pick<HalfpipeBodies, 'board' | 'torso' | 'forearmL' | 'forearmR' | 'upperArmL' | 'upperArmR'>;
+
+/**
+ * The second after the touchdown at sample `td`, as the half-pipe and the ride judges read it: only
+ * the board touching and the torso within HALFPIPE_RULES.upright of the board's normal, riding away;
+ * an arm touching too, hand drag; any other body touching, the torso past that, or the torso upside
+ * down with the board off the snow (a tumble), fall. Null when the record ends before the second
+ * has passed with nothing wrong yet: a touchdown on a run's last sample is not a ride-away.
+ * `end`: the sample where it went wrong, else the window's last sample.
+ */
+export function boardLanding(samples: RecordSample[], B: LandingBodies, td: number): { landing: HalfpipeLanding | null; end: number } {
+  const R = HALFPIPE_RULES;
+  const up = (k: number, b: number) => rotate(samples[k].bodies, b * SAMPLE_STRIDE + 3, UP);
+  const arms = [B.forearmL, B.forearmR, B.upperArmL, B.upperArmR].reduce((m, a) => m | (1 << a), 0);
+  let armTouch = false, k = td;
+  for (; k < samples.length && samples[k].t <= samples[td].t + R.landingWindow + 1e-9; k++) {
+    const others = samples[k].touching & ~(1 << B.board);
+    const offSnow = ((samples[k].touching >>> B.board) & 1) === 0;
+    const torsoUp = up(k, B.torso);
+    if ((others & ~arms) !== 0 || angleBetween(torsoUp, up(k, B.board)) * DEG > R.upright
+      || (offSnow && angleBetween(torsoUp, UP) * DEG > R.tumble)) return { landing: 'fall', end: k };
+    if (others & arms) armTouch = true;
+  }
+  const windowSeen = samples[samples.length - 1].t >= samples[td].t + R.landingWindow - 1e-9;
+  return { landing: !windowSeen ? null : armTouch ? 'hand drag' : 'riding away', end: k - 1 };
 }
 
 /** An angle step brought into (-pi, pi]. */

@@ -20,11 +20,10 @@
 // The same RideTracker, fed one sample at a time, gives the verdict and the live readout
 // (liveReadout.ts), so the HUD and the verdict agree by construction.
 import type { SceneBundle } from '../../model/bundle';
-import { angleBetween, rotate, type V3 } from '../../analysis/geometry';
 import { sampleRecord, SAMPLE_STRIDE, type RecordSample, type RunRecord } from '../record';
 import type { Verdict } from '../sport';
 import {
-  HALFPIPE_RULES, halfpipeCode, halfpipeName, longestGrab,
+  boardLanding, HALFPIPE_RULES, halfpipeCode, halfpipeName, longestGrab,
   type HalfpipeGrab, type HalfpipeLanding, type Side, type Stance,
 } from '../halfpipe/halfpipeJudge';
 
@@ -114,7 +113,6 @@ export const RIDE_RULES = {
 } as const;
 
 const DEG = 180 / Math.PI;
-const UP: V3 = [0, 1, 0];
 
 /** The run read one sample at a time, allocation-free but for a flight's record when one ends. */
 export class RideTracker {
@@ -319,37 +317,12 @@ function jumpOf(samples: RecordSample[], info: RideInfo, f: RideFlight): RideJum
   const { spinDeg, direction } = spinOf(f.spinExactDeg, info.stance);
   const airEnd = f.touchdown ?? samples.length;
   const grab = longestGrab(samples, info.body, info.stance, f.takeoff + 1, airEnd, direction);
-  const landing = f.touchdown === null ? null : landingOf(samples, info.body, f.touchdown);
+  const landing = f.touchdown === null ? null : boardLanding(samples, info.body, f.touchdown).landing;
   return {
     takeoffTime: f.takeoffTime, touchdownTime: f.touchdown === null ? null : samples[f.touchdown].t,
     airtime: f.airtime, height: f.height, spinDeg, spinExactDeg: f.spinExactDeg, direction, grab, landing,
     code: halfpipeCode(direction, spinDeg, grab?.name ?? null), name: halfpipeName(direction, spinDeg, grab?.name ?? null),
   };
-}
-
-// The landing reading below is the half-pipe judge's (judgeHalfpipe's), without its caught edge;
-// the grab reading is shared (halfpipeJudge's longestGrab).
-
-
-/** The second after touchdown: only the board touching and the torso within 50° of the board's
- *  normal, riding away; an arm touching too, hand drag; anything else, fall. Null when the record
- *  ends before that second has passed with nothing wrong yet (a take cut right after a touchdown
- *  is not judged riding away on what little of the second there is, as on the half-pipe). */
-function landingOf(samples: RecordSample[], B: RideBodies, td: number): HalfpipeLanding | null {
-  const R = HALFPIPE_RULES, S = SAMPLE_STRIDE;
-  const arms = [B.forearmL, B.forearmR, B.upperArmL, B.upperArmR].reduce((m, a) => m | (1 << a), 0);
-  const tilt = (k: number) => angleBetween(rotate(samples[k].bodies, B.torso * S + 3, UP), rotate(samples[k].bodies, B.board * S + 3, UP)) * DEG;
-  let armTouch = false;
-  for (let k = td; k < samples.length && samples[k].t <= samples[td].t + R.landingWindow + 1e-9; k++) {
-    const others = samples[k].touching & ~(1 << B.board);
-    if (others & arms) armTouch = true;
-    if ((others & ~arms) !== 0 || tilt(k) > R.upright) return 'fall';
-    // Upside down with the board off the snow: a tumble, as the half-pipe judge reads it.
-    const offSnow = ((samples[k].touching >>> B.board) & 1) === 0;
-    if (offSnow && angleBetween(rotate(samples[k].bodies, B.torso * S + 3, UP), UP) * DEG > R.tumble) return 'fall';
-  }
-  if (samples[samples.length - 1].t < samples[td].t + R.landingWindow - 1e-9) return null;
-  return armTouch ? 'hand drag' : 'riding away';
 }
 
 /** An angle step brought into (-pi, pi]. */
