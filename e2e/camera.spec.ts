@@ -57,15 +57,23 @@ test('the default view holds the whole dive: the camera barely moves while the d
   expect((await camera(page)).view).toBe('default');
   await choosePreset(page);
   const seen: { cam: number[]; visible: boolean; y: number }[] = [];
-  await expect.poll(async () => {
+  const sample = async () => {
     const c = (await camera(page)).position;
     const p = await page.evaluate(() => window.__airtime!.project('pelvis'));
     seen.push({ cam: c, visible: p?.visible ?? false, y: (await pelvis(page))[1] });
+  };
+  await expect.poll(async () => {
+    await sample();
     return (await info(page)).playing === false && (await info(page)).time > 2;
   }, { timeout: 60_000, intervals: [150] }).toBe(true);
+  // The run's end stops play as its last frame arrives; the view draws its way to that frame over
+  // the next few frames (a slow renderer lags), so the sampling goes on until the drawn diver is in.
+  await expect.poll(async () => {
+    await sample();
+    return seen[seen.length - 1].y;
+  }, { timeout: 10_000, intervals: [150] }).toBeLessThan(0);
   // The diver went from the platform (5 m up) into the water, in view all the way...
   expect(Math.max(...seen.map((s) => s.y))).toBeGreaterThan(4.5);
-  expect(Math.min(...seen.map((s) => s.y))).toBeLessThan(0);
   expect(seen.filter((s) => !s.visible)).toEqual([]);
   // ...while the camera moved a quarter of the way with it, not the whole 5 m (the scene does not swing).
   const ys = seen.map((s) => s.cam[1]);
