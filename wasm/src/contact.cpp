@@ -256,10 +256,11 @@ void Simulation::collide() {
   for (size_t p = 0; p < pairCount_; ++p) {
     const Pair& pair = pairs_[p];
     const bool self = pair.second < SIM_MAX_BODIES;  // the first is always a body
-    if (!self && statics_[pair.second - SIM_MAX_BODIES].tops.nx > 0) {
+    const Static* st = self ? nullptr : &statics_[pair.second - SIM_MAX_BODIES];
+    if (st && st->tops.nx > 0) {
       dReal aabb[6];
       dGeomGetAABB(pair.geomA, aabb);
-      if (statics_[pair.second - SIM_MAX_BODIES].tops.below(aabb)) continue;
+      if (st->tops.below(aabb)) continue;
     }
     dContactGeom geoms[kMaxContactsPerPair];
     const int n = dCollide(pair.geomA, pair.geomB, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
@@ -275,11 +276,10 @@ void Simulation::collide() {
     } else {
       // Touch flags record contact with the surroundings only (the judges read them).
       bodies_[pair.first].touching = true;
-      const Static& st = statics_[pair.second - SIM_MAX_BODIES];
       const int row = bodies_[pair.first].def.material;
-      if (row >= 0 && st.surface >= 0 && materials_[row * SIM_MAX_SURFACES + st.surface].set)
-        material = &materials_[row * SIM_MAX_SURFACES + st.surface];
-      mu = material ? material->muAcross : st.mu;
+      if (row >= 0 && st->surface >= 0 && materials_[row * SIM_MAX_SURFACES + st->surface].set)
+        material = &materials_[row * SIM_MAX_SURFACES + st->surface];
+      mu = material ? material->muAcross : st->mu;
       if (touchdown_.enabled && (touchdown_.landing >> pair.first & 1u))
         for (int i = 0; i < n; ++i) {
           // ODE's normal points from the second geom (the static) into the first: up, out of the ground.

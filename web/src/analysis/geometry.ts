@@ -91,6 +91,11 @@ function clamp01(v: number): number {
   return v < 0 ? 0 : v > 1 ? 1 : v;
 }
 
+/** An angle step brought into (-pi, pi]: the turn between two samples of an unwrapped angle. */
+export function wrapAngle(d: number): number {
+  return d > Math.PI ? d - 2 * Math.PI : d <= -Math.PI ? d + 2 * Math.PI : d;
+}
+
 /** The rotation from orientation q0 to q1 (x, y, z, w), projected on the mean of the body's long
  *  axes a0 and a1 at the two poses (radians, signed): the twist turned between two samples. */
 export function twistBetween(q0: number[], q1: number[], a0: V3, a1: V3): number {

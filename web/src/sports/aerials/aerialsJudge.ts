@@ -21,7 +21,7 @@
 //   Into water (summer training), from the entry alone, since everything goes under in that
 //   second: the skis in first with the torso within 30° of upright, landed; within 75°, a back
 //   slap (the body meets the water flat); beyond, or head first, a fall.
-import { angleBetween, dot, rotate, twistBetween, type V3 } from '../../analysis/geometry';
+import { angleBetween, dot, rotate, twistBetween, wrapAngle, type V3 } from '../../analysis/geometry';
 
 export interface AerialsSample {
   t: number;
@@ -243,11 +243,6 @@ export function judgeAerials(input: {
     takeoffTime: samples[takeoff].t, touchdownTime: touchdown === null ? null : samples[touchdown].t,
     airtime, landing, touchdownTiltDeg: touchdownTilt, landingTurnDeg: landingTurn, summary,
   };
-}
-
-/** An angle step brought into (-pi, pi]. */
-function wrapAngle(d: number): number {
-  return d > Math.PI ? d - 2 * Math.PI : d < -Math.PI ? d + 2 * Math.PI : d;
 }
 
 function quat(b: ArrayLike<number>, at: number): [number, number, number, number] {

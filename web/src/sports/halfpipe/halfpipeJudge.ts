@@ -59,7 +59,7 @@
 // The paper's palette (HALFPIPE_STUNTS): "grab front" is the REAR hand on the TOE edge between the
 // bindings (the board's front side is its toe side): an indy on a backside hit, a frontside grab
 // on a frontside one. "Grab back" is the FRONT hand on the HEEL edge: a melon.
-import { angleBetween, dot, rotate, rotateInverse, twistBetween, type V3 } from '../../analysis/geometry';
+import { angleBetween, dot, rotate, rotateInverse, twistBetween, wrapAngle, type V3 } from '../../analysis/geometry';
 import { SAMPLE_STRIDE, type RecordSample } from '../record';
 import type { Verdict } from '../sport';
 
@@ -244,10 +244,10 @@ export function judgeHalfpipe(samples: RecordSample[], info: HalfpipeInfo): Half
   const R = HALFPIPE_RULES;
   const B = info.body;
   const boardBit = (k: number) => ((samples[k].touching >>> B.board) & 1) === 1;
-  const at = (b: number) => b * 7 + 3;
+  const at = (b: number) => b * SAMPLE_STRIDE + 3;
   const pos = (k: number, b: number): V3 => {
     const p = samples[k].bodies;
-    return [p[b * 7], p[b * 7 + 1], p[b * 7 + 2]];
+    return [p[b * SAMPLE_STRIDE], p[b * SAMPLE_STRIDE + 1], p[b * SAMPLE_STRIDE + 2]];
   };
   const quat = (k: number, b: number) => Array.from(samples[k].bodies.subarray(at(b), at(b) + 4));
   const inWorld = (k: number, b: number, v: V3) => rotate(samples[k].bodies, at(b), v);
@@ -368,11 +368,6 @@ export function boardLanding(samples: RecordSample[], B: LandingBodies, td: numb
   return { landing: !windowSeen ? null : armTouch ? 'hand drag' : 'riding away', end: k - 1 };
 }
 
-/** An angle step brought into (-pi, pi]. */
-function wrapAngle(d: number): number {
-  return d > Math.PI ? d - 2 * Math.PI : d <= -Math.PI ? d + 2 * Math.PI : d;
-}
-
 function reject(v: V3, n: V3): V3 {
   const d = dot(v, n);
   return [v[0] - d * n[0], v[1] - d * n[1], v[2] - d * n[2]];
@@ -395,7 +390,7 @@ export function longestGrab(
 ): HalfpipeGrab | null {
   const R = HALFPIPE_RULES;
   const regular = stance === 'regular';
-  const at = (b: number) => b * 7 + 3;
+  const at = (b: number) => b * SAMPLE_STRIDE + 3;
   const halfL = (board?.length ?? R.boardLength) / 2, halfW = (board?.width ?? R.boardWidth) / 2;
   const noseSign = regular ? 1 : -1;
   const zoneDistance = (p: V3, zone: BoardZone): number => {

@@ -20,6 +20,7 @@
 // The same RideTracker, fed one sample at a time, gives the verdict and the live readout
 // (liveReadout.ts), so the HUD and the verdict agree by construction.
 import type { SceneBundle } from '../../model/bundle';
+import { wrapAngle } from '../../analysis/geometry';
 import { sampleRecord, SAMPLE_STRIDE, type RecordSample, type RunRecord } from '../record';
 import type { Verdict } from '../sport';
 import {
@@ -323,11 +324,6 @@ function jumpOf(samples: RecordSample[], info: RideInfo, f: RideFlight): RideJum
     airtime: f.airtime, height: f.height, spinDeg, spinExactDeg: f.spinExactDeg, direction, grab, landing,
     code: halfpipeCode(direction, spinDeg, grab?.name ?? null), name: halfpipeName(direction, spinDeg, grab?.name ?? null),
   };
-}
-
-/** An angle step brought into (-pi, pi]. */
-function wrapAngle(d: number): number {
-  return d > Math.PI ? d - 2 * Math.PI : d <= -Math.PI ? d + 2 * Math.PI : d;
 }
 
 /**
