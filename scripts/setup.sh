@@ -25,6 +25,7 @@ command -v emcmake >/dev/null || missing+=(emscripten)
 command -v cmake >/dev/null || missing+=(cmake)
 command -v g++ >/dev/null || missing+=(g++)
 command -v make >/dev/null || missing+=(make)
+command -v patch >/dev/null || missing+=(patch)
 if [ -n "${AIRTIME_PRIVATE_NODE:-}" ] || ! node_ok; then
   command -v python3 >/dev/null || missing+=(python3)
   python3 -c 'import ensurepip, venv' 2>/dev/null || missing+=(python3-venv)
@@ -50,7 +51,7 @@ if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.j
   npm ci --no-audit --no-fund >/dev/null
 fi
 
-if [ ! -f web/src/sim/generated/airtime_sim.wasm ] || [ -n "$(find wasm/src wasm/include wasm/CMakeLists.txt -newer web/src/sim/generated/airtime_sim.wasm 2>/dev/null)" ]; then
+if [ ! -f web/src/sim/generated/airtime_sim.wasm ] || [ -n "$(find wasm/src wasm/include wasm/patches wasm/CMakeLists.txt wasm/build.sh -newer web/src/sim/generated/airtime_sim.wasm 2>/dev/null)" ]; then
   echo "setup: building the simulation core (ODE + Airtime) for WebAssembly"
   # apt-get source needs root to add a deb-src entry the first time
   if [ "$(id -u)" -ne 0 ] && [ ! -f wasm/third_party/ode-0.16.2/CMakeLists.txt ]; then sudo true; fi

@@ -29,6 +29,11 @@ set(ODE_WITH_OPCODE ON CACHE BOOL "" FORCE)
 set(ODE_WITH_GIMPACT OFF CACHE BOOL "" FORCE)
 set(ODE_NO_TRIMESH OFF CACHE BOOL "" FORCE)
 add_subdirectory(${ODE_DIR} ode EXCLUDE_FROM_ALL)
+if(EMSCRIPTEN)
+  # Wasm SIMD (Chromium 91, Firefox 89, Safari 16.4 and later) for the SOR row update's pairs of
+  # doubles (patches/ode-quickstep-row-pairs.patch). Natively the pairs are SSE2, x86-64's baseline.
+  target_compile_options(ODE PRIVATE -msimd128)
+endif()
 
 # Every allocation passes through api.cpp's counter (sim_allocation_count).
 set(COUNT_ALLOCATIONS -Wl,--wrap=malloc -Wl,--wrap=realloc)

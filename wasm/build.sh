@@ -36,6 +36,15 @@ if grep -q '^            currPlane->resetTriangleListSize(numTri - k);$' "$hf"; 
   sed -i 's|^            currPlane->resetTriangleListSize(numTri - k);$|            currPlane->resetTriangleListSize(tempPlaneBufferSize); // Airtime: reserved once per buffer size|' "$hf"
 fi
 
+# The SOR solver's row update, the step's hot loop, in pairs of doubles: the same operations in the
+# same order, so the same bits as ODE's scalar loop, in about two thirds of the instructions
+# (patches/ode-quickstep-row-pairs.patch; idempotent).
+qs="$here/third_party/ode-0.16.2/ode/src/quickstep.cpp"
+if ! grep -q 'airtime_row_dot' "$qs"; then
+  command -v patch >/dev/null || { echo "build.sh: patch not found (apt-get install patch)" >&2; exit 1; }
+  patch -s -p1 -N -d "$here/third_party/ode-0.16.2" < "$here/patches/ode-quickstep-row-pairs.patch"
+fi
+
 if [ "${1:-wasm}" = "native" ]; then
   cmake -S "$here" -B "$here/build/native" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$here/build/native" -j "$jobs" --target airtime_native_check airtime_replay
