@@ -7,15 +7,13 @@ import { describe, expect, it } from 'vitest';
 import { loadIndex, loadSceneBundle } from '../web/src/model/bundle';
 import { nodeReader } from '../web/src/model/nodeReader';
 import { runMotion } from '../web/src/sim/runMotion';
-import { SimCore } from '../web/src/sim/SimCore';
-import { loadModuleNode } from '../web/src/sim/loadModuleNode';
-import { loadMotion } from './helpers';
+import type { SimCore } from '../web/src/sim/SimCore';
+import { loadMotion, newCore } from './helpers';
 
 const recorded: Record<string, string> = JSON.parse(readFileSync(new URL('./presetHashes.json', import.meta.url), 'utf8'));
 
 describe('every preset, simulated in Node on the real .wasm', async () => {
   const index = await loadIndex(nodeReader);
-  const module = await loadModuleNode();
 
   it('has a recorded hash, and every recorded hash is a preset', () => {
     expect(Object.keys(recorded).sort()).toEqual(index.motions.map((m) => m.file).sort());
@@ -25,7 +23,7 @@ describe('every preset, simulated in Node on the real .wasm', async () => {
   for (const preset of index.motions) {
     it(`${preset.file} ends on its recorded state hash`, async () => {
       const motion = loadMotion(preset.file);
-      if (!cores.has(motion.scene)) cores.set(motion.scene, new SimCore(module, await loadSceneBundle(nodeReader, motion.scene)));
+      if (!cores.has(motion.scene)) cores.set(motion.scene, await newCore(await loadSceneBundle(nodeReader, motion.scene)));
       expect(runMotion(cores.get(motion.scene)!, motion).stateHash).toBe(recorded[preset.file]);
     });
   }

@@ -403,7 +403,7 @@ async function cmdBench(): Promise<number> {
     optimizationSamples: DEFAULT_SAMPLES,
     optimizationEvent: `${last} (${motion.events[last].action})`,
     optimizationWallTime: Number(optimizations[1].toFixed(4)),
-    targets: 'realtimeFactor >= 100; optimizationWallTime < 1 s; overlays.frameUpdateMicroseconds.p95 < 2000',
+    targets: `realtimeFactor >= ${first.realtimeTarget}; optimizationWallTime < 1 s; overlays.frameUpdateMicroseconds.p95 < 2000`,
     overlays: benchOverlays(core, motion),
     scenes: await benchScenes(),
   };
