@@ -197,3 +197,29 @@ describe('airtime link and optimize', () => {
     expect(forged.stderr).toMatch(/goal\.met: is not a goal field/);
   }, 60_000);
 });
+
+describe('airtime converge', () => {
+  const rows = (stdout: string) =>
+    stdout.split('\n').filter((l) => /^\| \d+ \|/.test(l)).map((l) => {
+      const c = l.split('|').slice(1, -1).map((s) => s.trim());
+      return { iterations: Number(c[0]), judged: c[2], touching: Number(c[3]), free: Number(c[4]), takeoff: parseFloat(c[6]), hash: c[8] };
+    });
+
+  it('replays the motion at each count: the authored count is the motion as sim runs it, and fewer sweeps open the joints and weaken the push', async () => {
+    const sim = JSON.parse((await airtime('sim', PRESET)).stdout);
+    const { code, stdout } = await airtime('converge', PRESET, '--iterations', '20,8');
+    expect(code).toBe(0);
+    const [at20, at8] = rows(stdout);
+    expect(at20).toMatchObject({ iterations: 20, judged: '101B', hash: sim.stateHash });
+    expect(at8.iterations).toBe(8);
+    expect(at8.hash).not.toBe(sim.stateHash);
+    expect(at8.touching).toBeGreaterThan(at20.touching);
+    expect(at8.takeoff).toBeLessThan(at20.takeoff);
+  });
+
+  it('names a bad iteration list', async () => {
+    const { code, stderr } = await airtime('converge', PRESET, '--iterations', '20,0');
+    expect(code).toBe(2);
+    expect(stderr).toContain('--iterations takes whole numbers from 1 to 500, got "20,0"');
+  });
+});

@@ -4,6 +4,7 @@
 //   airtime optimize <motion.json> --event <i> [--range s] [--samples n] [--out <file>]
 //   airtime audit [motion.json ...]
 //   airtime bench
+//   airtime converge <motion.json> [--iterations 10,20,40,80]
 import { PROFILE } from '../sim/abi';
 import { benchOverlays } from './benchOverlays';
 import { readFile, writeFile } from 'node:fs/promises';
@@ -27,6 +28,7 @@ import { evaluateTiming, firstAffectedStep, pickBest, planTiming, DEFAULT_RANGE,
 import { MotionPlayer } from '../sim/MotionPlayer';
 import { durationSteps } from '../sim/runMotion';
 import { checkMotionActions } from '../model/motion';
+import { jointGaps, takeoffOf } from '../analysis/convergence';
 
 const USAGE = `usage:
   airtime sim <motion.json | link> [--trajectory <out.json>] [--csv <out.csv>] [--bvh <out.bvh>]
@@ -45,7 +47,9 @@ const USAGE = `usage:
                                                                run <code> (105C, bLTL); print the verdict
   airtime check <link>                                         a challenge link: simulate its motion, judge it
                                                                and say whether it meets the link's goal
-  airtime bench                                                real-time factor and optimization time`;
+  airtime bench                                                real-time factor and optimization time
+  airtime converge <motion.json> [--iterations <n,n,...>]      the motion at several solver iteration counts
+                                                               (10,20,40,80): joint separation, take-off, verdict`;
 
 const DEFAULT_BASE = 'http://127.0.0.1:4173/';
 
@@ -308,6 +312,45 @@ async function cmdAudit(args: string[]): Promise<number> {
   return 0;
 }
 
+/** The motion replayed with the scene's QuickStep iteration count replaced by each of several: what
+ *  fewer (or more) sweeps cost in joint separation, in the take-off and in the verdict, and what
+ *  they save in time. The row at the scene's own count is the motion as every other command runs it. */
+async function cmdConverge(args: string[]): Promise<number> {
+  const { positional, flags } = parseArgs(args, ['iterations']);
+  if (positional.length !== 1) throw new UsageError('converge takes one motion file');
+  const counts = (flags.get('iterations') ?? '10,20,40,80').split(',').map((s) => Number(s.trim()));
+  const bad = counts.find((n) => !Number.isInteger(n) || n < 1 || n > 500);
+  if (bad !== undefined) throw new UsageError(`--iterations takes whole numbers from 1 to 500, got "${flags.get('iterations')}"`);
+  const { motion, source } = await readMotionArg(positional[0]);
+  const bundle = await loadSceneBundle(nodeReader, motion.scene);
+  if (bundle.scene.physics.solverIterations === 0) throw new UsageError(`scene "${bundle.scene.id}" uses ODE's direct solver (solverIterations 0): there are no iterations to vary`);
+  checkMotionActions(source, motion, bundle.palette);
+  const module = await loadModuleNode();
+  const surfaceY = bundle.scene.water ? bundle.scene.water.surfaceY : null;
+  const mm = (m: number) => (m * 1000).toFixed(2);
+  process.stdout.write(`${source} (scene ${bundle.scene.id}, ${bundle.scene.physics.solverIterations} iterations as authored)\n`);
+  process.stdout.write('| iterations | µs per step | judged | joint gap touching (mm) | joint gap free (mm) | worst joint | take-off upward speed | L at take-off | state hash |\n');
+  process.stdout.write('|---|---|---|---|---|---|---|---|---|\n');
+  for (const n of counts) {
+    const variant: SceneBundle = { ...bundle, scene: { ...bundle.scene, physics: { ...bundle.scene.physics, solverIterations: n } } };
+    const core = new SimCore(module, variant);
+    const result = runMotion(core, motion, { trajectory: true, source });
+    const t0 = performance.now();
+    runMotion(core, motion, { source });
+    const us = ((performance.now() - t0) * 1000) / result.steps;
+    const frames = result.trajectory ?? [];
+    const gaps = jointGaps(bundle.character, frames);
+    const takeoff = takeoffOf(bundle.character, frames, surfaceY);
+    const verdict = judgeRun(variant, result);
+    const cells = [
+      String(n), us.toFixed(1), result.blownUp ? 'blew up' : verdict?.code || '-', mm(gaps.touching), mm(gaps.free), gaps.worstJoint,
+      takeoff ? `${takeoff.verticalSpeed.toFixed(2)} m/s` : '-', takeoff ? `${takeoff.momentum.toFixed(1)} kg m²/s` : '-', result.stateHash,
+    ];
+    process.stdout.write(`| ${cells.join(' | ')} |\n`);
+  }
+  return 0;
+}
+
 /** Each scene's benchmark motion and target (index.json's scenes[].bench). */
 function benchOf(scene: ModelIndex['scenes'][number]) {
   if (!scene.bench) throw new Error(`bench: index.json gives scene "${scene.id}" no "bench" {motion, realtimeTarget}`);
@@ -421,6 +464,7 @@ export async function main(argv: string[]): Promise<number> {
     if (command === 'bench') return await cmdBench();
     if (command === 'find') return await cmdFind(rest);
     if (command === 'check') return await cmdCheck(rest);
+    if (command === 'converge') return await cmdConverge(rest);
     if (command === undefined || command === 'help' || command === '--help') {
       process.stdout.write(USAGE + '\n');
       return command === undefined ? 2 : 0;
