@@ -218,8 +218,8 @@ describe('airtime converge', () => {
   });
 
   it('names a bad iteration list', async () => {
-    const { code, stderr } = await airtime('converge', PRESET, '--iterations', '20,0');
+    const { code, stderr } = await airtime('converge', PRESET, '--iterations', '20,-1');
     expect(code).toBe(2);
-    expect(stderr).toContain('--iterations takes whole numbers from 1 to 500, got "20,0"');
+    expect(stderr).toContain('--iterations takes whole numbers from 0 (ODE\'s direct solver) to 500, got "20,-1"');
   });
 });

@@ -4,7 +4,7 @@
 //   airtime optimize <motion.json> --event <i> [--range s] [--samples n] [--out <file>]
 //   airtime audit [motion.json ...]
 //   airtime bench
-//   airtime converge <motion.json> [--iterations 10,20,40,80]
+//   airtime converge <motion.json> [--iterations 0,10,20,40,80]
 import { PROFILE } from '../sim/abi';
 import { benchOverlays } from './benchOverlays';
 import { readFile, writeFile } from 'node:fs/promises';
@@ -49,7 +49,8 @@ const USAGE = `usage:
                                                                and say whether it meets the link's goal
   airtime bench                                                real-time factor and optimization time
   airtime converge <motion.json> [--iterations <n,n,...>]      the motion at several solver iteration counts
-                                                               (10,20,40,80): joint separation, take-off, verdict`;
+                                                               (10,20,40,80; 0: ODE's direct solver, exact):
+                                                               joint separation, take-off, verdict`;
 
 const DEFAULT_BASE = 'http://127.0.0.1:4173/';
 
@@ -319,16 +320,17 @@ async function cmdConverge(args: string[]): Promise<number> {
   const { positional, flags } = parseArgs(args, ['iterations']);
   if (positional.length !== 1) throw new UsageError('converge takes one motion file');
   const counts = (flags.get('iterations') ?? '10,20,40,80').split(',').map((s) => Number(s.trim()));
-  const bad = counts.find((n) => !Number.isInteger(n) || n < 1 || n > 500);
-  if (bad !== undefined) throw new UsageError(`--iterations takes whole numbers from 1 to 500, got "${flags.get('iterations')}"`);
+  // 0 is ODE's direct solver (dWorldStep, an exact solve of the step's LCP): the converged reference.
+  const bad = counts.find((n) => !Number.isInteger(n) || n < 0 || n > 500);
+  if (bad !== undefined) throw new UsageError(`--iterations takes whole numbers from 0 (ODE's direct solver) to 500, got "${flags.get('iterations')}"`);
   const { motion, source } = await readMotionArg(positional[0]);
   const bundle = await loadSceneBundle(nodeReader, motion.scene);
-  if (bundle.scene.physics.solverIterations === 0) throw new UsageError(`scene "${bundle.scene.id}" uses ODE's direct solver (solverIterations 0): there are no iterations to vary`);
   checkMotionActions(source, motion, bundle.palette);
   const module = await loadModuleNode();
   const surfaceY = bundle.scene.water ? bundle.scene.water.surfaceY : null;
   const mm = (m: number) => (m * 1000).toFixed(2);
-  process.stdout.write(`${source} (scene ${bundle.scene.id}, ${bundle.scene.physics.solverIterations} iterations as authored)\n`);
+  const authored = bundle.scene.physics.solverIterations;
+  process.stdout.write(`${source} (scene ${bundle.scene.id}, ${authored === 0 ? "ODE's direct solver" : `${authored} iterations`} as authored; 0 below is the direct solver)\n`);
   process.stdout.write('| iterations | µs per step | judged | joint gap touching (mm) | joint gap free (mm) | worst joint | take-off upward speed | L at take-off | state hash |\n');
   process.stdout.write('|---|---|---|---|---|---|---|---|---|\n');
   for (const n of counts) {
