@@ -8,8 +8,6 @@ import type { TrajectoryFrame } from '../sim/runMotion';
 import { freeFlight, momentumOf } from './flightAudit';
 import { norm, rotate, rotateInverse, sub, type V3 } from './geometry';
 
-const STRIDE = 13; // px py pz qx qy qz qw vx vy vz wx wy wz, as in the trajectory's bodies
-
 export interface JointGaps {
   /** Largest anchor separation (m) over the frames that touch the surroundings. */
   touching: number;
@@ -72,6 +70,6 @@ export function takeoffOf(character: CharacterDef, frames: readonly TrajectoryFr
   const window = freeFlight(character, frames, surfaceY);
   if (!window) return null;
   const f = frames[window.from];
-  const m = momentumOf(character, f.bodies.flat(), STRIDE);
+  const m = momentumOf(character, f.bodies.flat());
   return { t: f.t, verticalSpeed: m.vcom[1], momentum: norm(m.L) };
 }
