@@ -19,12 +19,11 @@ export interface JointGaps {
 
 /** Each joint's anchor in its parent's and its child's body frame (from the zero pose). */
 function localAnchors(character: CharacterDef) {
-  const index = new Map(character.bodies.map((b, i) => [b.name, i]));
   return character.joints.map((j) => {
     const ends = [j.parent, j.child].map((name) => {
-      const i = index.get(name)!;
+      const i = character.bodyIndex(name);
       const b = character.bodies[i];
-      return { i, local: rotateInverse(b.quaternion, 0, sub(j.anchor as V3, b.com as V3)) };
+      return { i, local: rotateInverse(b.quaternion, 0, sub(j.anchor, b.com)) };
     });
     return { name: j.name, ends };
   });

@@ -337,6 +337,7 @@ async function cmdConverge(args: string[]): Promise<number> {
     const variant: SceneBundle = { ...bundle, scene: { ...bundle.scene, physics: { ...bundle.scene.physics, solverIterations: n } } };
     const core = new SimCore(module, variant);
     const result = runMotion(core, motion, { trajectory: true, source });
+    // Timed on a second run without the trajectory, whose recording would count in the µs.
     const t0 = performance.now();
     runMotion(core, motion, { source });
     const us = ((performance.now() - t0) * 1000) / result.steps;
